@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(mocapblend VERSION 0.1.0 LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "In-source builds are not allowed: configure with `cmake -B build`.")
+endif()
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(BUILD_TESTS "Build the test executables" ${PROJECT_IS_TOP_LEVEL})
+option(BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(BUILD_STUDIO "Build the OpenGL studio" ON)
+option(WERROR "Treat warnings as errors (ON in CI)" OFF)
+option(ASAN "Build with AddressSanitizer and UBSan" OFF)
+
+set(PROJECT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
+if(WERROR)
+  list(APPEND PROJECT_WARNINGS -Werror)
+endif()
+if(ASAN)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+add_subdirectory(solver)
+add_subdirectory(engine)
+add_subdirectory(app)
+
+if(BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,5 @@
+add_subdirectory(cli)
+if(BUILD_STUDIO AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)
+  add_subdirectory(render)
+  add_subdirectory(studio)
+endif()

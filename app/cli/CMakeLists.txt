@@ -1,0 +1,5 @@
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS *.cpp)
+add_executable(mocapblend ${CLI_SOURCES})
+target_link_libraries(mocapblend PRIVATE mocapblend_engine)
+target_compile_definitions(mocapblend PRIVATE MOCAPBLEND_VERSION="${PROJECT_VERSION}")
+target_compile_options(mocapblend PRIVATE ${PROJECT_WARNINGS})

@@ -1,0 +1,35 @@
+# Shared set-up for scripts/studio and scripts/test: install missing Debian packages, configure, build.
+# Sourced, not run. Sets BUILD_DIR.
+set -euo pipefail
+ROOT_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD_DIR="${BUILD_DIR:-$ROOT_DIR/build}"
+
+missing_packages() {
+  local pkg
+  while read -r pkg; do
+    [[ -z "$pkg" || "$pkg" == \#* ]] && continue
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || echo "$pkg"
+  done <"$ROOT_DIR/scripts/debian-packages.txt"
+}
+
+install_missing_packages() {
+  local missing
+  missing=$(missing_packages | tr '\n' ' ')
+  [[ -z "${missing// /}" ]] && return 0
+  if [[ $(id -u) -eq 0 ]]; then
+    echo "mocapblend: installing Debian packages: $missing"
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing
+  else
+    echo "mocapblend: missing Debian packages. Run this, then try again:"
+    echo "  sudo apt-get install -y $missing"
+    exit 1
+  fi
+}
+
+configure_and_build() {
+  local werror=OFF
+  [[ "${CI:-}" == "true" ]] && werror=ON
+  cmake -S "$ROOT_DIR" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DWERROR=$werror "$@" >/dev/null
+  cmake --build "$BUILD_DIR" --parallel "$(nproc)"
+}

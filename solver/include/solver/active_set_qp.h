@@ -1,0 +1,77 @@
+#pragma once
+// An exact primal active-set method for the small dense QP behind every blendshape solve.
+//
+//   min_x  x^T Q x - 2 c^T x
+//   s.t.   x >= 0 and, by mode,  sum(x) <= 1   (Constraint::simplex)
+//                           or  x <= 1         (Constraint::box)
+//
+// Q (n by n, both triangles stored) is symmetric positive semi-definite; it may be singular (duplicate poses, a region that sees few
+// markers). The feasible set is bounded, so a minimizer always exists; when it is not unique the method returns
+// one deterministically. Each iteration solves the equality-constrained subproblem on the free variables with a
+// pivoted Cholesky factorization; directions of zero curvature are followed to the next constraint.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "solver/settings.h"
+
+namespace solver {
+
+// Where each variable sits in the working set.
+enum class Bound : std::uint8_t { free, lower, upper };
+
+// The working set: which bounds are held active, and (simplex only) whether sum(x) = 1 is held active.
+struct WorkingSet {
+  std::vector<Bound> bounds;  // #n
+  bool sum_active = false;
+
+  // The working set of x = 0 (every lower bound active): the cold start.
+  static WorkingSet coldStart(int n);
+};
+
+struct QpResult {
+  bool converged = false;
+  int iterations = 0;
+  double kkt_residual = 0.0;  // max violation of stationarity, dual feasibility and complementarity, relative
+};
+
+class ActiveSetQp {
+ public:
+  // Allocates the workspace for problems of up to n variables. Nothing allocates after this.
+  explicit ActiveSetQp(int n = 0);
+  void resize(int n);
+  int size() const { return n_; }
+  // Q x - c at the x returned by the last solve.
+  const Eigen::VectorXd& gradient() const { return g_; }
+
+  // Solves the QP from a feasible start.
+  // @param[in]     Q     n by n symmetric PSD
+  // @param[in]     c     n linear term (the objective is x^T Q x - 2 c^T x)
+  // @param[in]     mode  which constraint set
+  // @param[in,out] x     n; in: a feasible point consistent with `ws` (the warm start), out: the minimizer
+  // @param[in,out] ws    the working set at x; out: the working set at the minimizer
+  // @param[in]     max_iterations  > 0
+  // @return convergence flag, iterations and the relative KKT residual at the returned x.
+  // Preconditions: x feasible; variables marked lower are 0, upper are 1; sum_active implies sum(x) = 1.
+  QpResult solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& c,
+                 Constraint mode, Eigen::Ref<Eigen::VectorXd> x, WorkingSet& ws, int max_iterations);
+
+ private:
+  // Computes the step p on the free variables; returns false when x is already stationary on them.
+  bool subproblemStep(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& x,
+                      const WorkingSet& ws, double gradient_scale, bool& zero_curvature);
+  double kktResidual(const Eigen::Ref<const Eigen::VectorXd>& x, const WorkingSet& ws, Constraint mode,
+                     double gradient_scale) const;
+
+  int n_ = 0;
+  Eigen::VectorXd g_;        // Q x - c, kept up to date incrementally
+  Eigen::VectorXd p_;        // step, full length (zero on fixed variables)
+  Eigen::MatrixXd H_;        // reduced Hessian workspace, factorized in place
+  Eigen::VectorXd rhs_;      // reduced right-hand side / solution workspace
+  Eigen::VectorXd tmp_;
+  std::vector<int> free_;    // indices of free variables
+  std::vector<int> reduced_; // free variables that stay independent in the reduced problem
+  std::vector<int> perm_;    // pivot order of the pivoted Cholesky
+};
+
+}  // namespace solver
