@@ -14,9 +14,11 @@ function(mocapblend_add_bench name)
   target_compile_definitions(${name} PRIVATE MOCAPBLEND_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 endfunction()
 
-mocapblend_add_bench(solver_bench)
+mocapblend_add_bench(solver_bench solver_bench_problem.cpp alglib_qp_peer.cpp dlib_qp_peer.cpp)
 if(TARGET solver_bench)
-  target_link_libraries(solver_bench PRIVATE mocapblend_solver ${ALGLIB_LIBRARY} PkgConfig::DLIB)
+  # DLIB_LDFLAGS_OTHER (libblas, ...) again as libraries: the imported target passes them as link options ahead of
+  # the objects, where --as-needed drops them, and Debian's dlib is built with DLIB_USE_BLAS (cblas_dgemv).
+  target_link_libraries(solver_bench PRIVATE mocapblend_solver ${ALGLIB_LIBRARY} PkgConfig::DLIB ${DLIB_LDFLAGS_OTHER})
   target_include_directories(solver_bench PRIVATE ${ALGLIB_INCLUDE_DIR})
 endif()
 mocapblend_add_bench(engine_bench)

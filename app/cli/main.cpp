@@ -1,12 +1,62 @@
-// mocapblend: the command line. Subcommands arrive with the engine; --version and --help work now.
+// mocapblend: the command line. Every subcommand has --help; bad input exits 1 with one error line on stderr.
 #include <cstdio>
 #include <cstring>
+#include <string>
+
+#include "command.h"
+
+namespace cli {
+
+int fail(const std::string& text) {
+  std::fprintf(stderr, "mocapblend: error: %s\n", text.c_str());
+  return 1;
+}
+int fail(const engine::Status& status) { return fail(status.text()); }
+void warn(const std::string& text) { std::fprintf(stderr, "mocapblend: warning: %s\n", text.c_str()); }
+
+}  // namespace cli
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: mocapblend <command> [options]\n"
+    "\n"
+    "Turns facial mocap takes into localized blendshape weights.\n"
+    "\n"
+    "commands:\n"
+    "  retarget PROJECT --out FILE.csv     solve a take's blendshape weights per region\n"
+    "  marker-weights PROJECT --out FILE   per-marker region weights m_k(q) from the masks\n"
+    "  convert TAKE --out FILE.csv|.trc    marker trajectories of a C3D/TRC/CSV take\n"
+    "  place-markers PROJECT               project marker positions onto the mesh and write their UVs\n"
+    "  info PROJECT|TAKE                   a readable summary and every validation problem\n"
+    "  make-sample DIR                     write the bundled sample project\n"
+    "\n"
+    "  mocapblend <command> --help         options of one command\n"
+    "  mocapblend --version\n";
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  if (argc >= 2 && (std::strcmp(argv[1], "--version") == 0)) {
+  if (argc < 2) {
+    std::fputs(kUsage, stderr);
+    return 1;
+  }
+  const std::string command = argv[1];
+  if (command == "--version") {
     std::printf("mocapblend %s\n", MOCAPBLEND_VERSION);
     return 0;
   }
-  std::printf("usage: mocapblend [--version] [--help]\n");
-  return argc >= 2 && std::strcmp(argv[1], "--help") == 0 ? 0 : 1;
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  const cli::Words args(argv + 2, argv + argc);
+  if (command == "retarget") return cli::runRetarget(args);
+  if (command == "marker-weights") return cli::runMarkerWeights(args);
+  if (command == "convert") return cli::runConvert(args);
+  if (command == "place-markers") return cli::runPlaceMarkers(args);
+  if (command == "info") return cli::runInfo(args);
+  if (command == "make-sample") return cli::runMakeSample(args);
+
+  return cli::fail("unknown command \"" + command + "\" (see mocapblend --help)");
 }

@@ -18,6 +18,42 @@ constexpr double kMultiplierTolerance = 1e-12;
 // A pivot below this fraction of the largest diagonal is a zero-curvature direction.
 constexpr double kPivotTolerance = 1e-12;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// A variable the step moves to within this of a bound is put on the bound (weights live in [0, 1]).
+constexpr double kBoundSnap = 1e-14;
+// Factor updates between factorizations from scratch (each update adds rounding of order eps * cond).
+constexpr int kMaxFactorUpdates = 16;
+
+// g += a Q.col(i) + b Q.col(j) in one pass over g (the step's gradient update is a few such column pairs).
+void addTwoColumns(const Eigen::Ref<const Eigen::MatrixXd>& Q, int i, double a, int j, double b, double* g) {
+  const double* qi = Q.data() + i * Q.outerStride();
+  const double* qj = Q.data() + j * Q.outerStride();
+  const Eigen::Index n = Q.rows();
+  for (Eigen::Index r = 0; r < n; ++r) g[r] += a * qi[r] + b * qj[r];
+}
+
+void addColumn(const Eigen::Ref<const Eigen::MatrixXd>& Q, int i, double a, double* g) {
+  const double* qi = Q.data() + i * Q.outerStride();
+  const Eigen::Index n = Q.rows();
+  for (Eigen::Index r = 0; r < n; ++r) g[r] += a * qi[r];
+}
+
+// g = Q x - c, summing only the columns of Q where x is nonzero: most weights sit at their lower bound 0, so this is
+// a few columns instead of a full n by n product.
+void exactGradient(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& c,
+                   const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& g) {
+  g = -c;
+  int pending = -1;
+  for (int j = 0; j < static_cast<int>(x.size()); ++j) {
+    if (x[j] == 0.0) continue;
+    if (pending < 0) {
+      pending = j;
+      continue;
+    }
+    addTwoColumns(Q, pending, x[pending], j, x[j], g.data());
+    pending = -1;
+  }
+  if (pending >= 0) addColumn(Q, pending, x[pending], g.data());
+}
 
 }  // namespace
 
@@ -41,15 +77,22 @@ void ActiveSetQp::resize(int n) {
   free_.reserve(n);
   reduced_.reserve(n);
   perm_.resize(n);
+  factor_vars_.resize(n);
+  factor_slot_.assign(n, -1);
+  factor_valid_ = false;
+  free_current_ = false;
 }
 
 bool ActiveSetQp::subproblemStep(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& x,
                                  const WorkingSet& ws, double gradient_scale, bool& zero_curvature) {
   zero_curvature = false;
   p_.setZero();
-  free_.clear();
-  for (int i = 0; i < n_; ++i)
-    if (ws.bounds[i] == Bound::free) free_.push_back(i);
+  if (!free_current_) {
+    free_.clear();
+    for (int i = 0; i < n_; ++i)
+      if (ws.bounds[i] == Bound::free) free_.push_back(i);
+    free_current_ = true;
+  }
   const int m = static_cast<int>(free_.size());
   if (m == 0) return false;
 
@@ -63,14 +106,19 @@ bool ActiveSetQp::subproblemStep(const Eigen::Ref<const Eigen::MatrixXd>& Q, con
   for (int i : free_) projected = std::max(projected, std::abs(g_[i] - mean));
   if (projected <= kStationaryTolerance * gradient_scale) return false;
 
-  // With sum(x) = 1 held, one free variable (the largest, for conditioning) depends on the others:
-  // p_l = -sum(p_a), so the reduced Hessian is Z^T Q Z with Z = [I; -1^T].
+  // With sum(x) = 1 held, one free variable depends on the others: p_l = -sum(p_a), so the reduced Hessian is
+  // Z^T Q Z with Z = [I; -1^T]. It is the largest free variable (for conditioning), or the one the cached factor
+  // was built for while it stays free (so the factor can be updated).
   int dependent = -1;
   reduced_.clear();
   if (ws.sum_active) {
-    dependent = free_[0];
-    for (int i : free_)
-      if (x[i] > x[dependent]) dependent = i;
+    if (factor_valid_ && factor_dependent_ >= 0 && ws.bounds[factor_dependent_] == Bound::free) {
+      dependent = factor_dependent_;
+    } else {
+      dependent = free_[0];
+      for (int i : free_)
+        if (x[i] > x[dependent]) dependent = i;
+    }
     for (int i : free_)
       if (i != dependent) reduced_.push_back(i);
   } else {
@@ -79,51 +127,184 @@ bool ActiveSetQp::subproblemStep(const Eigen::Ref<const Eigen::MatrixXd>& Q, con
   const int r = static_cast<int>(reduced_.size());
   if (r == 0) return false;
 
-  auto H = H_.topLeftCorner(r, r);
-  auto b = rhs_.head(r);
-  for (int a = 0; a < r; ++a) {
-    const int ia = reduced_[a];
-    for (int bb = a; bb < r; ++bb) {
-      const int ib = reduced_[bb];
-      double h = Q(ia, ib);
-      if (dependent >= 0) h += Q(dependent, dependent) - Q(ia, dependent) - Q(dependent, ib);
-      H(bb, a) = h;  // lower triangle
+  // the factor of the reduced Hessian: updated when one variable joined or left, otherwise from scratch
+  int rank = r;
+  if (!(factor_valid_ && factor_dependent_ == dependent && updateFactor(Q, ws, dependent))) {
+    auto H = H_.topLeftCorner(r, r);
+    double max_diag = 0.0;
+    for (int a = 0; a < r; ++a) {
+      const int ia = reduced_[a];
+      for (int bb = a; bb < r; ++bb) {
+        const int ib = reduced_[bb];
+        double h = Q(ia, ib);
+        if (dependent >= 0) h += Q(dependent, dependent) - Q(ia, dependent) - Q(dependent, ib);
+        H(bb, a) = h;  // lower triangle
+      }
+      max_diag = std::max(max_diag, H(a, a));
     }
-    b[a] = -(g_[ia] - (dependent >= 0 ? g_[dependent] : 0.0));
+    rank = detail::pivotedCholesky(H, perm_, kPivotTolerance);
+    factor_valid_ = rank == r;
+    if (factor_valid_) {
+      factor_size_ = r;
+      factor_dependent_ = dependent;
+      factor_updates_ = 0;
+      factor_max_diag_ = max_diag;
+      for (int j = 0; j < r; ++j) {
+        factor_vars_[j] = reduced_[perm_[j]];
+        factor_slot_[factor_vars_[j]] = j;
+      }
+    }
   }
+  const double g_dependent = dependent >= 0 ? g_[dependent] : 0.0;
 
-  const int rank = detail::pivotedCholesky(H, perm_, kPivotTolerance);
-  // work in pivoted order: z = P b
-  auto z = tmp_.head(r);
-  for (int j = 0; j < r; ++j) z[j] = b[perm_[j]];
-  auto L11 = H.topLeftCorner(rank, rank).triangularView<Eigen::Lower>();
-  // forward solve L11 y1 = z1
-  L11.solveInPlace(z.head(rank));
-  // d = z2 - L21 y1: the gradient's component in the null space of the reduced Hessian (sign: descent)
-  const int null_dim = r - rank;
-  double null_gradient = 0.0;
-  if (null_dim > 0) {
-    z.tail(null_dim).noalias() -= H.bottomLeftCorner(null_dim, rank) * z.head(rank);
-    null_gradient = z.tail(null_dim).cwiseAbs().maxCoeff();
-  }
-  if (null_dim > 0 && null_gradient > kStationaryTolerance * gradient_scale) {
-    // A descent direction of zero curvature: y = [-L11^-T L21^T d; d]. The feasible set is bounded, so
-    // following it reaches a constraint.
-    zero_curvature = true;
-    z.head(rank).noalias() = -H.bottomLeftCorner(null_dim, rank).transpose() * z.tail(null_dim);
-    L11.transpose().solveInPlace(z.head(rank));
+  if (rank == r) {
+    // Full rank: the Newton step H y = -(g_a - g_l), by a forward and a back substitution with L (factor order).
+    // (the reciprocal pivots first: independent divisions, off the substitutions' dependency chains)
+    const double* L = H_.data();
+    const Eigen::Index ld = H_.outerStride();
+    double* z = tmp_.data();
+    double* inverse = rhs_.data();
+    for (int k = 0; k < r; ++k) inverse[k] = 1.0 / L[k + k * ld];
+    for (int j = 0; j < r; ++j) z[j] = -(g_[factor_vars_[j]] - g_dependent);
+    for (int k = 0; k < r; ++k) {
+      const double* column = L + k * ld;
+      const double zk = z[k] *= inverse[k];
+      for (int i = k + 1; i < r; ++i) z[i] -= column[i] * zk;
+    }
+    for (int k = r - 1; k >= 0; --k) {
+      const double* column = L + k * ld;
+      double sum = z[k];
+      for (int i = k + 1; i < r; ++i) sum -= column[i] * z[i];
+      z[k] = sum * inverse[k];
+    }
+    for (int j = 0; j < r; ++j) p_[factor_vars_[j]] = z[j];
   } else {
-    // The basic solution: H11 y1 = z1, y2 = 0. It is a minimizer of the reduced problem.
-    L11.transpose().solveInPlace(z.head(rank));
-    z.tail(null_dim).setZero();
+    // Rank deficient (only from a factorization from scratch, in pivoted order): work with z = P b.
+    auto H = H_.topLeftCorner(r, r);
+    auto z = tmp_.head(r);
+    for (int j = 0; j < r; ++j) z[j] = -(g_[reduced_[perm_[j]]] - g_dependent);
+    auto L11 = H.topLeftCorner(rank, rank).triangularView<Eigen::Lower>();
+    // forward solve L11 y1 = z1
+    L11.solveInPlace(z.head(rank));
+    // d = z2 - L21 y1: the gradient's component in the null space of the reduced Hessian (sign: descent)
+    const int null_dim = r - rank;
+    z.tail(null_dim).noalias() -= H.bottomLeftCorner(null_dim, rank) * z.head(rank);
+    const double null_gradient = z.tail(null_dim).cwiseAbs().maxCoeff();
+    if (null_gradient > kStationaryTolerance * gradient_scale) {
+      // A descent direction of zero curvature: y = [-L11^-T L21^T d; d]. The feasible set is bounded, so
+      // following it reaches a constraint.
+      zero_curvature = true;
+      z.head(rank).noalias() = -H.bottomLeftCorner(null_dim, rank).transpose() * z.tail(null_dim);
+      L11.transpose().solveInPlace(z.head(rank));
+    } else {
+      // The basic solution: H11 y1 = z1, y2 = 0. It is a minimizer of the reduced problem.
+      L11.transpose().solveInPlace(z.head(rank));
+      z.tail(null_dim).setZero();
+    }
+    for (int j = 0; j < r; ++j) p_[reduced_[perm_[j]]] = z[j];
   }
-  for (int j = 0; j < r; ++j) p_[reduced_[perm_[j]]] = z[j];
   if (dependent >= 0) {
     double sum = 0.0;
     for (int i : reduced_) sum += p_[i];
     p_[dependent] = -sum;
   }
   return true;
+}
+
+bool ActiveSetQp::updateFactor(const Eigen::Ref<const Eigen::MatrixXd>& Q, const WorkingSet& ws, int dependent) {
+  // refactorize from scratch now and then, so that rounding in the updates cannot build up
+  if (factor_updates_ >= kMaxFactorUpdates) return false;
+  const int r = static_cast<int>(reduced_.size());
+  int kept = 0, added = -1;
+  for (int i : reduced_) {
+    if (factor_slot_[i] >= 0 && factor_slot_[i] < factor_size_ && factor_vars_[factor_slot_[i]] == i) {
+      ++kept;
+    } else {
+      added = i;
+    }
+  }
+  if (kept == factor_size_ && r == factor_size_) return true;  // the same set (a step after a drift check)
+  if (kept == factor_size_ && r == factor_size_ + 1) {
+    if (!appendToFactor(Q, dependent, added)) return false;
+    ++factor_updates_;
+    return true;
+  }
+  if (kept == r && r == factor_size_ - 1) {
+    // the variable that left is the factor row whose variable is no longer free
+    for (int row = 0; row < factor_size_; ++row)
+      if (ws.bounds[factor_vars_[row]] != Bound::free) {
+        removeFromFactor(row);
+        ++factor_updates_;
+        return true;
+      }
+  }
+  return false;
+}
+
+bool ActiveSetQp::appendToFactor(const Eigen::Ref<const Eigen::MatrixXd>& Q, int dependent, int variable) {
+  const int s = factor_size_;
+  double* L = H_.data();
+  const Eigen::Index ld = H_.outerStride();
+  // the new row of the reduced Hessian, H(variable, factor_vars_), and its diagonal entry
+  auto entry = [&](int a, int b) {
+    double h = Q(a, b);
+    if (dependent >= 0) h += Q(dependent, dependent) - Q(a, dependent) - Q(dependent, b);
+    return h;
+  };
+  double* w = tmp_.data();
+  for (int i = 0; i < s; ++i) w[i] = entry(factor_vars_[i], variable);
+  const double diagonal = entry(variable, variable);
+  // w = L^-1 h (column-oriented forward substitution), then the new pivot d = h_jj - w^T w
+  for (int k = 0; k < s; ++k) {
+    const double* column = L + k * ld;
+    const double wk = w[k] /= column[k];
+    for (int i = k + 1; i < s; ++i) w[i] -= column[i] * wk;
+  }
+  double d = diagonal;
+  for (int i = 0; i < s; ++i) d -= w[i] * w[i];
+  const double max_diag = std::max(factor_max_diag_, diagonal);
+  if (!(d > kPivotTolerance * max_diag)) return false;  // (nearly) dependent: the caller refactorizes with pivoting
+  for (int i = 0; i < s; ++i) L[s + i * ld] = w[i];
+  L[s + s * ld] = std::sqrt(d);
+  factor_vars_[s] = variable;
+  factor_slot_[variable] = s;
+  factor_size_ = s + 1;
+  factor_max_diag_ = max_diag;
+  return true;
+}
+
+void ActiveSetQp::removeFromFactor(int row) {
+  const int s = factor_size_;
+  double* L = H_.data();
+  const Eigen::Index ld = H_.outerStride();
+  auto at = [&](int i, int j) -> double& { return L[i + j * ld]; };
+  // Dropping row/column `row` of H = L L^T leaves the rows below it with L22 L22^T + v v^T, v = L(row+1:, row):
+  // a rank-1 update (never a downdate, so always stable), done with plane rotations.
+  double* v = tmp_.data();
+  for (int i = row + 1; i < s; ++i) v[i] = at(i, row);
+  for (int k = row + 1; k < s; ++k) {
+    const double lkk = at(k, k), vk = v[k];
+    const double radius = std::sqrt(lkk * lkk + vk * vk);
+    const double inverse = 1.0 / lkk;
+    const double cosine = radius * inverse, sine = vk * inverse, inverse_cosine = lkk / radius;
+    at(k, k) = radius;
+    for (int i = k + 1; i < s; ++i) {
+      const double lik = (at(i, k) + sine * v[i]) * inverse_cosine;
+      v[i] = cosine * v[i] - sine * lik;
+      at(i, k) = lik;
+    }
+  }
+  // close the gap: rows below `row` move up one, columns right of it move left one (lower triangle only)
+  for (int j = 0; j < row; ++j)
+    for (int i = row + 1; i < s; ++i) at(i - 1, j) = at(i, j);
+  for (int j = row + 1; j < s; ++j)
+    for (int i = j; i < s; ++i) at(i - 1, j - 1) = at(i, j);
+  factor_slot_[factor_vars_[row]] = -1;
+  for (int j = row + 1; j < s; ++j) {
+    factor_vars_[j - 1] = factor_vars_[j];
+    factor_slot_[factor_vars_[j - 1]] = j - 1;
+  }
+  factor_size_ = s - 1;
 }
 
 double ActiveSetQp::kktResidual(const Eigen::Ref<const Eigen::VectorXd>& x, const WorkingSet& ws, Constraint mode,
@@ -163,52 +344,68 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
   assert((mode == Constraint::simplex || !ws.sum_active) && "the sum constraint exists only in simplex mode");
 
   QpResult result;
+  factor_valid_ = false;  // Q may differ from the last call's
+  free_current_ = false;  // and so may the working set
   // The gradient scale: the size of Q's entries (for PSD Q, |Q_ij| <= max diag) and of c.
   double gradient_scale = std::numeric_limits<double>::min();
   for (int i = 0; i < n_; ++i) gradient_scale = std::max({gradient_scale, Q(i, i), std::abs(c[i])});
-  g_.noalias() = Q * x;
-  g_ -= c;
+  exactGradient(Q, c, x, g_);
+  bool g_exact = true;  // g_ was just computed from scratch (not updated step by step)
+
+  // The constraint with the most negative multiplier (lowest index on ties; the sum wins ties, which arise when a
+  // variable's column of Q and its c are zero and its multiplier is exactly the sum's), or none.
+  int release = -1;
+  bool release_sum = false;
+  auto chooseRelease = [&] {
+    double mu = 0.0;
+    int free_count = 0;
+    for (int i = 0; i < n_; ++i)
+      if (ws.bounds[i] == Bound::free) {
+        mu -= g_[i];
+        ++free_count;
+      }
+    mu = (ws.sum_active && free_count > 0) ? mu / free_count : 0.0;
+    release = -1;
+    release_sum = false;
+    double most_negative = -kMultiplierTolerance * gradient_scale;
+    for (int i = 0; i < n_; ++i) {
+      double lambda = kInfinity;
+      if (ws.bounds[i] == Bound::lower) lambda = g_[i] + mu;
+      if (ws.bounds[i] == Bound::upper) lambda = -g_[i];
+      if (lambda < most_negative) {
+        most_negative = lambda;
+        release = i;
+      }
+    }
+    if (ws.sum_active && mu <= most_negative) {
+      release = -1;
+      release_sum = true;
+    }
+  };
 
   while (result.iterations < max_iterations) {
     bool zero_curvature = false;
     if (!subproblemStep(Q, x, ws, gradient_scale, zero_curvature)) {
-      // Stationary on the working set. Refresh g exactly before trusting the multipliers.
-      g_.noalias() = Q * x;
-      g_ -= c;
-      if (subproblemStep(Q, x, ws, gradient_scale, zero_curvature)) continue;  // drift: take the step
-      double mu = 0.0;
-      int free_count = 0;
-      for (int i = 0; i < n_; ++i)
-        if (ws.bounds[i] == Bound::free) {
-          mu -= g_[i];
-          ++free_count;
-        }
-      mu = (ws.sum_active && free_count > 0) ? mu / free_count : 0.0;
-      // release the constraint with the most negative multiplier (lowest index on ties, the sum last)
-      int release = -1;
-      bool release_sum = false;
-      double most_negative = -kMultiplierTolerance * gradient_scale;
-      for (int i = 0; i < n_; ++i) {
-        double lambda = kInfinity;
-        if (ws.bounds[i] == Bound::lower) lambda = g_[i] + mu;
-        if (ws.bounds[i] == Bound::upper) lambda = -g_[i];
-        if (lambda < most_negative) {
-          most_negative = lambda;
-          release = i;
-        }
-      }
-      if (ws.sum_active && mu < most_negative) {
-        release = -1;
-        release_sum = true;
+      // Stationary on the working set. The step-by-step g_ is accurate to far below the multiplier tolerance,
+      // enough to choose a constraint to release; before declaring convergence, g_ is refreshed exactly and the
+      // point checked again.
+      chooseRelease();
+      if (release < 0 && !release_sum && !g_exact) {
+        exactGradient(Q, c, x, g_);
+        g_exact = true;
+        if (subproblemStep(Q, x, ws, gradient_scale, zero_curvature)) continue;  // drift: take the step
+        chooseRelease();
       }
       if (release < 0 && !release_sum) {
         result.converged = true;
         break;
       }
-      if (release_sum)
+      if (release_sum) {
         ws.sum_active = false;
-      else
+      } else {
         ws.bounds[release] = Bound::free;
+        free_current_ = false;
+      }
       ++result.iterations;
       continue;
     }
@@ -262,16 +459,41 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
     if (!std::isfinite(alpha)) alpha = 0.0;  // no curvature and no constraint ahead: only possible for p ~ 0
     alpha = std::max(alpha, 0.0);
     for (int i : free_) x[i] += alpha * p_[i];
+    // g += Q (x_new - x_old), two columns per pass
+    int pending = -1;
     for (int j : free_) {
-      const double step = alpha * p_[j];
-      if (step == 0.0) continue;
-      g_.noalias() += step * Q.col(j);
+      if (alpha * p_[j] == 0.0) continue;
+      g_exact = false;
+      if (pending < 0) {
+        pending = j;
+        continue;
+      }
+      addTwoColumns(Q, pending, alpha * p_[pending], j, alpha * p_[j], g_.data());
+      pending = -1;
     }
+    if (pending >= 0) addColumn(Q, pending, alpha * p_[pending], g_.data());
     if (blocking >= 0) {
       x[blocking] = blocking_bound == Bound::lower ? 0.0 : 1.0;
       ws.bounds[blocking] = blocking_bound;
+      free_current_ = false;
     } else if (blocking_sum) {
       ws.sum_active = true;
+    }
+    // A variable the step drove to within kBoundSnap of a bound (but not past the blocking one) joins the working
+    // set there too: a Newton step whose minimizer lies on a bound lands on it only up to rounding, and a weight
+    // left free at 1e-17 would stay in every later factorization (and frame, through the warm start).
+    for (int i : free_) {
+      if (ws.bounds[i] != Bound::free) continue;
+      Bound snap = Bound::free;
+      if (p_[i] < 0.0 && x[i] < kBoundSnap) snap = Bound::lower;
+      if (mode == Constraint::box && p_[i] > 0.0 && x[i] > 1.0 - kBoundSnap) snap = Bound::upper;
+      if (snap == Bound::free) continue;
+      const double target = snap == Bound::lower ? 0.0 : 1.0;
+      addColumn(Q, i, target - x[i], g_.data());
+      g_exact = false;
+      x[i] = target;
+      ws.bounds[i] = snap;
+      free_current_ = false;
     }
     ++result.iterations;
   }

@@ -81,6 +81,8 @@ std::string BlendSolver::setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const
     region.G.noalias() = deltas_ * coordinate_weight.asDiagonal() * deltas_.transpose();
     region.G.diagonal().array() += regularisation;
     region.Q.resize(shape_count_, shape_count_);
+    region.q_missing.assign(markers, 0);
+    region.q_valid = false;
     region.c.resize(shape_count_);
     region.qp.resize(shape_count_);
   }
@@ -133,28 +135,44 @@ bool BlendSolver::project(const double* t, const std::uint8_t* present, FramePro
 void BlendSolver::solveRegion(int k, const FrameProjection& frame, const std::uint8_t* present, bool warm,
                               double* w_out, SolveInfo* info) {
   RegionState& region = regions_[k];
-  // downdate G by the rank-3 terms of the missing markers instead of rebuilding it
-  const Eigen::MatrixXd* Q = &region.G;
+  // Downdate G by the rank-3 terms of the missing markers instead of rebuilding it. Occlusions last many frames, so
+  // the downdated Q is kept and redone only when the set of missing weighted markers changes.
   double weight_present = 0.0;
-  bool downdated = false;
+  bool any_missing = false, same_missing = region.q_valid;
   for (int q = 0; q < marker_count_; ++q) {
     const double a2 = region.a2[q];
-    if (!present || present[q]) {
-      weight_present += a2;
-      continue;
-    }
-    if (a2 == 0.0) continue;
-    if (!downdated) {
-      region.Q = region.G;
-      downdated = true;
-    }
-    for (int d = 0; d < 3; ++d) region.Q.noalias() -= a2 * deltas_.col(3 * q + d) * deltas_.col(3 * q + d).transpose();
+    const bool missing = present && !present[q];
+    if (!missing) weight_present += a2;
+    const bool drops = missing && a2 != 0.0;
+    any_missing = any_missing || drops;
+    same_missing = same_missing && (region.q_missing[q] != 0) == drops;
   }
-  if (downdated) Q = &region.Q;
+  const Eigen::MatrixXd* Q = &region.G;
+  if (any_missing) {
+    if (!same_missing) {
+      region.Q = region.G;
+      for (int q = 0; q < marker_count_; ++q) {
+        const double a2 = region.a2[q];
+        region.q_missing[q] = present && !present[q] && a2 != 0.0;
+        if (!region.q_missing[q]) continue;
+        for (int d = 0; d < 3; ++d)
+          region.Q.noalias() -= a2 * deltas_.col(3 * q + d) * deltas_.col(3 * q + d).transpose();
+      }
+      region.q_valid = true;
+    }
+    Q = &region.Q;
+  }
 
   // c = P a^2 + smoothing * x_prev; the constant term makes the reported objective the true one
-  region.c.noalias() = frame.P * region.a2;
-  double constant = frame.rr.dot(region.a2);
+  // (only the markers this region weighs: a soft mask covers a fraction of the face)
+  region.c.setZero();
+  double constant = 0.0;
+  for (int q = 0; q < marker_count_; ++q) {
+    const double a2 = region.a2[q];
+    if (a2 == 0.0) continue;
+    region.c.noalias() += a2 * frame.P.col(q);
+    constant += a2 * frame.rr[q];
+  }
   const double anchor_norm2 = region.x.squaredNorm();
   if (settings_.smoothing > 0.0) {
     region.c += settings_.smoothing * region.x;

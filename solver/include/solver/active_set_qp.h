@@ -8,7 +8,9 @@
 // Q (n by n, both triangles stored) is symmetric positive semi-definite; it may be singular (duplicate poses, a region that sees few
 // markers). The feasible set is bounded, so a minimizer always exists; when it is not unique the method returns
 // one deterministically. Each iteration solves the equality-constrained subproblem on the free variables with a
-// pivoted Cholesky factorization; directions of zero curvature are followed to the next constraint.
+// Cholesky factorization of the reduced Hessian: updated in O(r^2) when one variable joins or leaves the free set,
+// recomputed with diagonal pivoting (which detects rank) otherwise; directions of zero curvature are followed to the
+// next constraint. A variable that a step leaves within 1e-14 of a bound is put on that bound.
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>
@@ -62,16 +64,33 @@ class ActiveSetQp {
                       const WorkingSet& ws, double gradient_scale, bool& zero_curvature);
   double kktResidual(const Eigen::Ref<const Eigen::VectorXd>& x, const WorkingSet& ws, Constraint mode,
                      double gradient_scale) const;
+  // Brings the cached factor to the reduced set reduced_ (eliminated variable `dependent`) when it differs from the
+  // cached one by at most one variable; false when it cannot (then the caller refactorizes from scratch).
+  bool updateFactor(const Eigen::Ref<const Eigen::MatrixXd>& Q, const WorkingSet& ws, int dependent);
+  // Appends `variable` as the factor's last row; false (factor untouched) when its pivot is below the rank tolerance.
+  bool appendToFactor(const Eigen::Ref<const Eigen::MatrixXd>& Q, int dependent, int variable);
+  // Drops factor row `row` (a rank-1 update of the rows below it).
+  void removeFromFactor(int row);
 
   int n_ = 0;
   Eigen::VectorXd g_;        // Q x - c, kept up to date incrementally
   Eigen::VectorXd p_;        // step, full length (zero on fixed variables)
   Eigen::MatrixXd H_;        // reduced Hessian workspace, factorized in place
-  Eigen::VectorXd rhs_;      // reduced right-hand side / solution workspace
+  Eigen::VectorXd rhs_;      // workspace (reciprocal pivots of the factor)
   Eigen::VectorXd tmp_;
   std::vector<int> free_;    // indices of free variables
+  bool free_current_ = false;  // free_ matches the working set (solve clears it whenever a bound changes)
   std::vector<int> reduced_; // free variables that stay independent in the reduced problem
   std::vector<int> perm_;    // pivot order of the pivoted Cholesky
+  // The full-rank Cholesky factor of the last reduced Hessian, kept in H_ (lower triangle, rows in factor order)
+  // between the iterations of one solve, so that adding or dropping one variable costs O(r^2) instead of O(r^3).
+  bool factor_valid_ = false;
+  int factor_size_ = 0;
+  int factor_dependent_ = -1;     // the variable eliminated through sum(p) = 0, -1 when the sum is not held
+  int factor_updates_ = 0;        // updates since the last factorization from scratch
+  double factor_max_diag_ = 0.0;  // largest diagonal entry of the factored matrix (the rank tolerance's scale)
+  std::vector<int> factor_vars_;  // #factor_size_: the variable of each factor row
+  std::vector<int> factor_slot_;  // #n: the factor row of each variable, or -1
 };
 
 }  // namespace solver

@@ -75,7 +75,9 @@ class BlendSolver {
  private:
   struct RegionState {
     Eigen::MatrixXd G;  // D^T A^2 D + (damping + smoothing) I, #shapes by #shapes
-    Eigen::MatrixXd Q;  // G downdated for the current frame's missing markers
+    Eigen::MatrixXd Q;  // G downdated for the missing markers flagged in q_missing
+    std::vector<std::uint8_t> q_missing;  // #markers: the weighted markers Q leaves out (valid when q_valid)
+    bool q_valid = false;
     Eigen::VectorXd a2; // #markers squared marker weights
     Eigen::VectorXd c;  // linear term of the current frame
     Eigen::VectorXd x;  // the last solution: warm start and smoothing anchor

@@ -1,0 +1,136 @@
+// mocapblend info PROJECT|TAKE: a readable summary and every validation problem found.
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "arguments.h"
+#include "command.h"
+#include "engine/mask_set.h"
+#include "engine/project.h"
+#include "engine/retarget.h"
+#include "engine/rig.h"
+#include "engine/take_io.h"
+
+namespace cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+void printTake(const engine::Take& take, const std::string& indent) {
+  std::printf("%smarkers: %d\n%sframes:  %d at %g fps (%.2f s), first frame number %d\n", indent.c_str(),
+              take.markerCount(), indent.c_str(), take.frameCount(), take.rate,
+              take.rate > 0 ? take.frameCount() / take.rate : 0.0, take.first_frame);
+  int with_gaps = 0;
+  for (int m = 0; m < take.markerCount(); ++m) {
+    int missing = 0, gaps = 0;
+    bool in_gap = false;
+    for (int f = 0; f < take.frameCount(); ++f) {
+      const bool absent = !take.present(f, m);
+      missing += absent;
+      gaps += absent && !in_gap;
+      in_gap = absent;
+    }
+    if (missing == 0) continue;
+    if (with_gaps++ == 0) std::printf("%sgaps per marker:\n", indent.c_str());
+    std::printf("%s  %-24s %6d missing samples in %d gap%s\n", indent.c_str(), take.labels[m].c_str(), missing, gaps,
+                gaps == 1 ? "" : "s");
+  }
+  if (with_gaps == 0) std::printf("%sgaps: none\n", indent.c_str());
+}
+
+int takeInfo(const std::string& path) {
+  engine::Take take;
+  if (auto s = engine::readTake(path, take); !s) return fail(s);
+  std::printf("take %s\n", path.c_str());
+  printTake(take, "  ");
+  return 0;
+}
+
+int projectInfo(const std::string& path) {
+  std::vector<std::string> problems = engine::projectProblems(path);
+  engine::Project project;
+  const engine::Status read = engine::readProject(path, project);
+  if (!read) {
+    std::printf("project %s\n", path.c_str());
+  } else {
+    std::printf("project %s\n", project.file.c_str());
+    std::printf("  shapes (%zu):", project.rig.shapes.size());
+    for (const auto& s : project.rig.shapes) std::printf(" %s", s.name.c_str());
+    std::printf("\n  face markers: %zu, head markers: %zu (%s)\n", project.face_markers.size(),
+                project.head_markers.size(), project.head_markers.empty() ? "no stabilization" : "stabilized");
+    std::printf("  regions (%zu):", project.masks.size());
+    for (const auto& m : project.masks) std::printf(" %s", m.region.c_str());
+    std::printf("\n  solver: %s, %s, damping %g, smoothing %g\n", engine::solveModeName(project.mode),
+                solver::constraintName(project.solver.constraint), project.solver.damping, project.solver.smoothing);
+
+    // the files the project names: rig, masks, takes, basis
+    engine::Rig rig;
+    if (auto s = engine::loadRig(project.rig, rig); !s)
+      problems.push_back(s.text());
+    else
+      std::printf("  rig: %d vertices, %d triangles, %d shapes\n", rig.vertexCount(), rig.neutral.faceCount(),
+                  rig.shapeCount());
+    if (!project.masks.empty()) {
+      engine::MaskSet masks;
+      if (auto s = engine::loadMaskSet(project.masks, masks); !s)
+        problems.push_back(s.text());
+      else
+        std::printf("  masks: %d x %d\n", masks.width(), masks.height());
+    }
+    for (const auto& name : project.face_markers)
+      if (!project.marker_uv.count(name)) {
+        problems.push_back(path + ": markers.uv: face marker \"" + name + "\" has no UV (run place-markers)");
+      }
+    engine::TakeCache cache;
+    for (const auto& take_path : project.takes) {
+      engine::Status status;
+      const engine::Take* take = cache.get(take_path, status);
+      std::printf("  take %s\n", take_path.c_str());
+      if (!take) {
+        problems.push_back(status.text());
+        continue;
+      }
+      printTake(*take, "    ");
+      engine::TakeBinding binding;
+      if (auto s = engine::bindTake(*take, take_path.string(), project.face_markers, project.head_markers, binding); !s)
+        problems.push_back(s.text());
+    }
+    engine::RetargetSetup setup;
+    if (auto s = engine::prepareRetarget(project, {}, cache, setup); !s) problems.push_back(s.text());
+  }
+  // report each problem once
+  std::set<std::string> seen;
+  std::vector<std::string> unique;
+  for (auto& p : problems)
+    if (seen.insert(p).second) unique.push_back(p);
+  if (unique.empty()) {
+    std::printf("  no problems found\n");
+    return 0;
+  }
+  std::printf("  problems (%zu):\n", unique.size());
+  for (const auto& p : unique) std::printf("    - %s\n", p.c_str());
+  return fail(path + ": " + std::to_string(unique.size()) + " problem" + (unique.size() == 1 ? "" : "s") + " found");
+}
+
+}  // namespace
+
+int runInfo(const Words& words) {
+  Arguments args;
+  if (!args.parse(words, {}, {})) return fail("info: " + args.error());
+  if (args.help()) {
+    std::fputs(
+        "usage: mocapblend info PROJECT|TAKE\n"
+        "\n"
+        "Prints a readable summary (shapes, markers, regions, frames, rate, gaps per marker) and every validation\n"
+        "problem found. Exits 1 when there are problems.\n",
+        stdout);
+    return 0;
+  }
+  if (args.positionals().size() != 1) return fail("info: expected one PROJECT or TAKE");
+  const std::string path = args.positionals()[0];
+  std::string ext = fs::path(path).extension().string();
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".json" ? projectInfo(path) : takeInfo(path);
+}
+
+}  // namespace cli

@@ -1,0 +1,107 @@
+// mocapblend retarget PROJECT [--take PATH] [--mode ...] [--constraint ...] [--damping X] [--smoothing X] --out FILE
+#include <cstdio>
+#include <filesystem>
+
+#include "arguments.h"
+#include "command.h"
+#include "engine/project.h"
+#include "engine/retarget.h"
+#include "progress_bar.h"
+
+namespace cli {
+namespace {
+
+constexpr const char* kHelp =
+    "usage: mocapblend retarget PROJECT [--take PATH] [--mode localized|global] [--constraint simplex|box]\n"
+    "                           [--damping X] [--smoothing X] --out FILE.csv\n"
+    "\n"
+    "Solves the take's blendshape weights, per region (localized) or for the whole face (global).\n"
+    "  --take PATH         the take to solve (default: the project's first take)\n"
+    "  --mode M            localized (one solve per painted region) or global (one solve)\n"
+    "  --constraint C      simplex (w >= 0, sum w = 1, the paper) or box (0 <= w <= 1 on deltas)\n"
+    "  --damping X         penalty on the weights' size (>= 0)\n"
+    "  --smoothing X       penalty on the change from the previous frame (>= 0)\n"
+    "  --out FILE.csv      frame,time,<region>/<shape>,... one row per take frame\n"
+    "Options override the project's solver block.\n";
+
+std::string lowerExtension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+}  // namespace
+
+int runRetarget(const Words& words) {
+  Arguments args;
+  if (!args.parse(words, {"--take", "--mode", "--constraint", "--damping", "--smoothing", "--out"}, {}))
+    return fail("retarget: " + args.error());
+  if (args.help()) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (args.positionals().size() != 1) return fail("retarget: expected one PROJECT (see mocapblend retarget --help)");
+  const auto out = args.value("--out");
+  if (!out) return fail("retarget: --out FILE is required");
+
+  engine::RetargetOverrides overrides;
+  std::string problem;
+  if (!args.number("--damping", overrides.damping, problem) || !args.number("--smoothing", overrides.smoothing, problem))
+    return fail("retarget: " + problem);
+  if (const auto mode = args.value("--mode")) {
+    engine::SolveMode parsed;
+    if (!engine::parseSolveMode(*mode, parsed))
+      return fail("retarget: --mode expects localized or global, got \"" + *mode + "\"");
+    overrides.mode = parsed;
+  }
+  if (const auto constraint = args.value("--constraint")) {
+    solver::Constraint parsed;
+    if (!solver::parseConstraint(*constraint, parsed))
+      return fail("retarget: --constraint expects simplex or box, got \"" + *constraint + "\"");
+    overrides.constraint = parsed;
+  }
+  const std::filesystem::path out_path(*out);
+  const std::string ext = lowerExtension(out_path);
+  if (ext != ".csv") return fail(out_path.string() + ": unsupported output format \"" + ext + "\" (expected .csv)");
+
+  engine::Project project;
+  if (auto s = engine::readProject(args.positionals()[0], project); !s) return fail(s);
+  std::filesystem::path take_path;
+  if (const auto take = args.value("--take")) {
+    take_path = *take;
+  } else if (!project.takes.empty()) {
+    take_path = project.takes.front();
+  } else {
+    return fail(project.file.string() + ": takes: the project lists no takes; pass --take PATH");
+  }
+
+  engine::TakeCache cache;
+  engine::RetargetSetup setup;
+  if (auto s = engine::prepareRetarget(project, overrides, cache, setup); !s) return fail(s);
+  engine::Status status;
+  const engine::Take* take = cache.get(take_path, status);
+  if (!take) return fail(status);
+
+  engine::RetargetSummary summary;
+  ProgressBar bar("retarget");
+  status = engine::retargetToCsv(setup, *take, take_path.string(), out_path, &summary,
+                                 [&](double f) { bar.update(f); });
+  if (!status) return fail(status);
+  const std::string of_frames = " of " + std::to_string(summary.frames) + " frames ";
+  if (summary.too_few_head_frames > 0)
+    warn(take_path.string() + ": " + std::to_string(summary.too_few_head_frames) + of_frames +
+         "have fewer than 3 visible head markers and were not solved (they repeat the previous frame's weights)");
+  if (summary.collinear_head_frames > 0)
+    warn(take_path.string() + ": " + std::to_string(summary.collinear_head_frames) + of_frames +
+         "have collinear visible head markers and were not solved (they repeat the previous frame's weights)");
+  const int other = summary.unsolved_frames - summary.too_few_head_frames - summary.collinear_head_frames;
+  if (other > 0)
+    warn(take_path.string() + ": " + std::to_string(other) + of_frames +
+         "have non-finite marker positions and were not solved (they repeat the previous frame's weights)");
+  if (summary.iteration_limit_solves > 0)
+    warn(take_path.string() + ": " + std::to_string(summary.iteration_limit_solves) +
+         " region-frames stopped at the solver's iteration limit");
+  return 0;
+}
+
+}  // namespace cli

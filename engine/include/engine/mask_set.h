@@ -1,0 +1,39 @@
+#pragma once
+// MaskSet: the region masks of a rig, loaded from one grayscale PNG per region and normalized across regions.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/mask_image.h"
+#include "engine/status.h"
+
+namespace engine {
+
+// One region and the PNG that holds its mask.
+struct MaskSource {
+  std::string region;         // region name, unique and non-empty
+  std::filesystem::path path; // 8- or 16-bit PNG; for non-gray colour types the first channel is used
+};
+
+struct MaskSet {
+  std::vector<std::string> region_names; // #regions, in the order of the sources
+  MaskImage image;                       // regions = #regions planes of width x height, normalized
+
+  int width() const { return image.width; }
+  int height() const { return image.height; }
+  int regionCount() const { return image.regions; }
+};
+
+// Loads and normalizes the region masks.
+//
+// Each file's first channel is divided by its bit depth's maximum (255 or 65535) and then every texel is normalized
+// so that its values sum to 1 over the regions: m_k(t) = raw_k(t) / sum_j raw_j(t). A texel where every region is 0
+// gets equal shares 1 / #regions (MaskImage::normalize()).
+//
+// @param[in]  sources  >= 1 regions with their PNG files; all files must have the same width and height
+// @param[out] out      the normalized masks; left empty on failure
+// @return ok, or the first problem, naming the file: anything readMaskPng() reports, "is 512x256, but
+//         <first file> is 1024x1024", an empty or duplicate region name, no sources at all.
+Status loadMaskSet(const std::vector<MaskSource>& sources, MaskSet& out);
+
+} // namespace engine

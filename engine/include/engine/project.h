@@ -1,0 +1,67 @@
+#pragma once
+// Project: the JSON project file (format "mocapblend-project", version 1). See docs/PROJECT_FORMAT.md.
+// Paths are stored relative to the project file and held here as absolute paths. Unknown keys survive a save.
+#include <Eigen/Core>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/mask_set.h"
+#include "engine/rig.h"
+#include "engine/status.h"
+#include "solver/settings.h"
+
+namespace engine {
+
+// One pose of the training session: a take and a 0-based frame, or an inclusive frame range to average.
+struct BasisFrames {
+  std::filesystem::path take;
+  int first = 0;
+  int last = 0;  // == first for a single frame
+};
+
+enum class SolveMode { localized, global };
+const char* solveModeName(SolveMode mode);
+bool parseSolveMode(const std::string& text, SolveMode& out);
+
+struct Project {
+  std::filesystem::path file;  // the project file itself (absolute); paths below are absolute too
+
+  RigDescription rig;
+
+  std::vector<std::string> face_markers;  // solved, in project order
+  std::vector<std::string> head_markers;  // rigid, for stabilization: none, or at least 3
+  std::map<std::string, Eigen::Vector2d> marker_uv;  // face marker -> UV in [0,1]^2 (may be incomplete before
+                                                     // place-markers)
+
+  BasisFrames basis_neutral;
+  std::map<std::string, BasisFrames> basis_shapes;  // rig shape name -> its pose
+
+  std::vector<MaskSource> masks;  // one region per mask, in project order
+
+  SolveMode mode = SolveMode::localized;
+  solver::Settings solver;
+
+  std::vector<std::filesystem::path> takes;
+
+  std::string document;  // the JSON as read (or last written): keys this version does not know are kept from it
+
+  // UVs of the face markers in project order; false (and `missing` names the first) when one has none.
+  bool faceMarkerUvs(std::vector<Eigen::Vector2d>& out, std::string* missing = nullptr) const;
+};
+
+// Reads and validates a project file: JSON syntax, format and version, types, and the rules of docs/PROJECT_FORMAT.md
+// that need no other file (marker lists, UV range, basis frames >= 0, solver settings, every rig shape has a pose).
+// @return ok, or a Status naming the project file and the first problem (with the JSON key path).
+Status readProject(const std::filesystem::path& path, Project& out);
+
+// Every problem readProject would find in the file, not just the first (for `mocapblend info`).
+std::vector<std::string> projectProblems(const std::filesystem::path& path);
+
+// Writes the project to `path` atomically, with paths relative to `path`'s folder. Keys in project.document that this
+// version does not know are kept. Updates project.file and project.document on success.
+Status writeProject(const std::filesystem::path& path, Project& project);
+
+}  // namespace engine

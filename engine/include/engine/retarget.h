@@ -1,0 +1,105 @@
+#pragma once
+// Retargeting: the project's basis, marker weights and stabilization, set up once, then whole takes solved frame by
+// frame (streamed in chunks, so an hour-long take never holds its weights in memory).
+#include <Eigen/Core>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/head_stabilizer.h"
+#include "engine/project.h"
+#include "engine/status.h"
+#include "engine/take.h"
+#include "solver/blend_solver.h"
+
+namespace engine {
+
+// CLI flags that override the project's solver block.
+struct RetargetOverrides {
+  std::optional<SolveMode> mode;
+  std::optional<solver::Constraint> constraint;
+  std::optional<double> damping;
+  std::optional<double> smoothing;
+};
+
+// Takes read from disk, shared by the basis poses and the performance takes (a training take is read once).
+class TakeCache {
+ public:
+  // @return the take, or nullptr with `status` set.
+  const Take* get(const std::filesystem::path& path, Status& status);
+
+ private:
+  std::map<std::filesystem::path, std::unique_ptr<Take>> takes_;
+};
+
+// Everything the per-frame solve needs, built from a project.
+struct RetargetSetup {
+  SolveMode mode = SolveMode::localized;
+  solver::Settings settings;
+  std::vector<std::string> region_names;  // #regions: the project's masks in order, or {"global"}
+  std::vector<std::string> shape_names;   // #shapes: the rig's shapes in order
+  std::vector<std::string> face_markers;  // #markers
+  std::vector<std::string> head_markers;
+  Eigen::MatrixXd S;  // 3*#markers by (#shapes+1): stabilized basis poses, neutral first, millimetres
+  Eigen::MatrixXd A;  // #markers by #regions: m_k(q) (localized) or 1 (global)
+  HeadStabilizer stabilizer;
+
+  int markerCount() const { return static_cast<int>(face_markers.size()); }
+  int shapeCount() const { return static_cast<int>(shape_names.size()); }
+  int regionCount() const { return static_cast<int>(region_names.size()); }
+};
+
+// Builds the basis (averaging frame ranges, stabilizing every basis frame), the per-marker region weights from the
+// masks and the neutral mesh's paintable UVs, and the solver settings (project values, then overrides).
+// @return ok, or an error naming the file and the problem (a missing face marker in a basis frame names the pose and
+//         the marker; a frame out of range names the pose, the frame and the take's frame count).
+Status prepareRetarget(const Project& project, const RetargetOverrides& overrides, TakeCache& cache,
+                       RetargetSetup& out);
+
+// The training session's stabilized poses: column i of S holds pose i's face markers (neutral first, then the rig's
+// shapes; frame ranges averaged), every frame aligned to the head markers of the basis neutral frame.
+// @param[in]  neutral_only  build only the neutral column (for marker placement)
+// @param[out] S             3*#face markers by (#shapes+1), or by 1 with neutral_only
+// @param[out] stabilizer    holds the neutral frame's head markers as the reference
+Status buildBasis(const Project& project, TakeCache& cache, bool neutral_only, Eigen::MatrixXd& S,
+                  HeadStabilizer& stabilizer);
+
+// Per-marker region weights m_k(q) for the project's masks (the marker-weights command and the localized solve).
+// @param[out] weights  #face markers by #masks
+Status projectMarkerWeights(const Project& project, Eigen::MatrixXd& weights);
+
+struct RetargetSummary {
+  int frames = 0;
+  int unsolved_frames = 0;        // frames not solved (their weights repeat the previous frame's):
+  int too_few_head_frames = 0;    //   of them, frames with fewer than 3 visible head markers
+  int collinear_head_frames = 0;  //   of them, frames whose visible head markers are collinear
+  int iteration_limit_solves = 0; // region-frames that stopped at the iteration limit
+  double mean_fit_rms = 0.0;      // mean over solved region-frames of the weighted marker residual (mm)
+};
+
+// Receives solved frames in order: W is (#shapes*#regions) by count, region-major (rows k*#shapes.. for region k);
+// frame `first` is W's column 0. Returns an empty string to go on, or a message to stop with.
+using WeightSink = std::function<std::string(int first, const Eigen::MatrixXd& W)>;
+// Told the fraction done, from 0 to 1.
+using Progress = std::function<void(double)>;
+
+// Solves every frame of a take.
+// @param[in] setup  from prepareRetarget
+// @param[in] take   the take (markers matched by label)
+// @param[in] file   the take's file, for messages
+// @param[in] sink   receives the weights, chunk by chunk
+// @return ok, or an error naming the file (a marker the take lacks entirely, or what the sink said).
+Status retargetTake(const RetargetSetup& setup, const Take& take, const std::string& file, const WeightSink& sink,
+                    RetargetSummary* summary = nullptr, const Progress& progress = {}, int threads = 0);
+
+// Writes a weight CSV: `frame,time,<region>/<shape>,...`, one row per take frame, shortest round-trip digits
+// (at least 9 significant digits of precision). Atomic: on failure no partial file is left behind.
+Status retargetToCsv(const RetargetSetup& setup, const Take& take, const std::string& take_file,
+                     const std::filesystem::path& out, RetargetSummary* summary = nullptr,
+                     const Progress& progress = {});
+
+}  // namespace engine

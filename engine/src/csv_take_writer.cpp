@@ -1,0 +1,84 @@
+#include "engine/csv_take_writer.h"
+
+#include <cmath>
+#include <string>
+
+#include "engine/atomic_file.h"
+#include "take_text_numbers.h"
+
+namespace engine {
+
+namespace {
+
+// RFC 4180 quoting for a header field that needs it.
+std::string csvField(const std::string& text) {
+  const bool needs_quotes = text.find_first_of(",\"") != std::string::npos || text.front() == ' ' ||
+                            text.back() == ' ' || text.front() == '#';
+  if (!needs_quotes) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+} // namespace
+
+Status writeTakeCsv(const std::filesystem::path& path, const Take& take) {
+  const std::string file = path.string();
+  auto fail = [&](const std::string& message) { return Status::failure(file, message); };
+  const int64_t markers = take.markerCount();
+  const int64_t frames = take.frameCount();
+  if (take.positions.rows() != 3 * markers)
+    return fail("the take has " + std::to_string(markers) + " labels but " + std::to_string(take.positions.rows()) +
+                " position rows (expected 3 per marker)");
+  if (!(std::isfinite(take.rate) && take.rate > 0.0))
+    return fail("the take's rate " + std::to_string(take.rate) + " Hz is not a positive finite number");
+  for (int64_t m = 0; m < markers; ++m) {
+    if (take.labels[m].empty()) return fail("marker " + std::to_string(m) + " has an empty label");
+    if (take.labels[m].find_first_of("\r\n") != std::string::npos)
+      return fail("marker " + std::to_string(m) + " label '" + take.labels[m] + "' contains a line break");
+  }
+
+  return writeFileAtomically(path, [&](std::ostream& stream) -> std::string {
+    std::string text;
+    text.reserve(size_t(1) << 20);
+    text += "# rate=";
+    detail::appendShortest(text, take.rate);
+    text += "\nframe,time";
+    for (int64_t m = 0; m < markers; ++m)
+      for (const char* axis : {".x", ".y", ".z"}) {
+        text += ',';
+        text += csvField(take.labels[m] + axis);
+      }
+    text += '\n';
+    for (int64_t f = 0; f < frames; ++f) {
+      detail::appendInteger(text, int64_t(take.first_frame) + f);
+      text += ',';
+      detail::appendGeneral(text, double(f) / take.rate, 12);
+      const float* column = take.positions.data() + f * 3 * markers;
+      for (int64_t m = 0; m < markers; ++m) {
+        const float* xyz = column + 3 * m;
+        if (std::isnan(xyz[0]) || std::isnan(xyz[1]) || std::isnan(xyz[2])) {
+          text += ",,,";
+          continue;
+        }
+        for (int k = 0; k < 3; ++k) {
+          text += ',';
+          detail::appendFloat9(text, xyz[k]);
+        }
+      }
+      text += '\n';
+      if (text.size() >= (size_t(1) << 20)) {
+        stream.write(text.data(), static_cast<std::streamsize>(text.size()));
+        text.clear();
+        if (!stream) return "write failed at frame " + std::to_string(f);
+      }
+    }
+    stream.write(text.data(), static_cast<std::streamsize>(text.size()));
+    return std::string();
+  });
+}
+
+} // namespace engine

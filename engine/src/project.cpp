@@ -1,0 +1,468 @@
+#include "engine/project.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "engine/atomic_file.h"
+
+namespace engine {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+// A readable name for a JSON value's type, for messages.
+std::string typeName(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::object: return "an object";
+    case json::value_t::array: return "an array";
+    case json::value_t::string: return "a string";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::number_float: return "a number";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned: return "an integer";
+    default: return "a value";
+  }
+}
+
+// Parses one field at a time and records the first problem with its key path ("rig.shapes[2].mesh: ...").
+class Reader {
+ public:
+  explicit Reader(fs::path dir) : dir_(std::move(dir)) {}
+  std::vector<std::string> problems;
+
+  void fail(const std::string& key, const std::string& what) { problems.push_back(key + ": " + what); }
+
+  const json* field(const json& object, const std::string& name, const std::string& key, bool required) {
+    if (!object.is_object()) return nullptr;
+    auto it = object.find(name);
+    if (it == object.end()) {
+      if (required) fail(key, "is missing");
+      return nullptr;
+    }
+    return &*it;
+  }
+  bool string(const json* j, const std::string& key, std::string& out) {
+    if (!j) return false;
+    if (!j->is_string()) {
+      fail(key, "expected a string, got " + typeName(*j));
+      return false;
+    }
+    out = j->get<std::string>();
+    return true;
+  }
+  bool path(const json* j, const std::string& key, fs::path& out) {
+    std::string text;
+    if (!string(j, key, text)) return false;
+    if (text.empty()) {
+      fail(key, "is an empty path");
+      return false;
+    }
+    out = (dir_ / fs::path(text)).lexically_normal();
+    return true;
+  }
+  bool integer(const json* j, const std::string& key, int& out) {
+    if (!j) return false;
+    if (!j->is_number_integer()) {
+      fail(key, "expected an integer, got " + typeName(*j));
+      return false;
+    }
+    const auto value = j->get<long long>();
+    if (value < 0 || value > 1'000'000'000) {
+      fail(key, "frame " + std::to_string(value) + " is out of range (frames are 0-based)");
+      return false;
+    }
+    out = static_cast<int>(value);
+    return true;
+  }
+  bool number(const json* j, const std::string& key, double& out) {
+    if (!j) return false;
+    if (!j->is_number()) {
+      fail(key, "expected a number, got " + typeName(*j));
+      return false;
+    }
+    out = j->get<double>();
+    return true;
+  }
+  bool stringList(const json* j, const std::string& key, std::vector<std::string>& out) {
+    if (!j) return false;
+    if (!j->is_array()) {
+      fail(key, "expected an array of strings, got " + typeName(*j));
+      return false;
+    }
+    out.clear();
+    for (size_t i = 0; i < j->size(); ++i) {
+      std::string s;
+      if (!string(&(*j)[i], key + "[" + std::to_string(i) + "]", s)) return false;
+      out.push_back(s);
+    }
+    return true;
+  }
+  void basisFrames(const json* j, const std::string& key, BasisFrames& out) {
+    if (!j) return;
+    if (!j->is_object()) {
+      fail(key, "expected an object {\"take\": ..., \"frame\": N} or {\"take\": ..., \"frames\": [first, last]}");
+      return;
+    }
+    path(field(*j, "take", key + ".take", true), key + ".take", out.take);
+    const json* frame = field(*j, "frame", key + ".frame", false);
+    const json* frames = field(*j, "frames", key + ".frames", false);
+    if (frame && frames) {
+      fail(key, "has both \"frame\" and \"frames\"; give one");
+    } else if (frame) {
+      if (integer(frame, key + ".frame", out.first)) out.last = out.first;
+    } else if (frames) {
+      if (!frames->is_array() || frames->size() != 2) {
+        fail(key + ".frames", "expected [first, last]");
+        return;
+      }
+      if (integer(&(*frames)[0], key + ".frames[0]", out.first) &&
+          integer(&(*frames)[1], key + ".frames[1]", out.last) && out.last < out.first)
+        fail(key + ".frames", "last frame " + std::to_string(out.last) + " is before first frame " +
+                                  std::to_string(out.first));
+    } else {
+      fail(key, "needs \"frame\" or \"frames\"");
+    }
+  }
+
+ private:
+  fs::path dir_;
+};
+
+void checkUnique(Reader& reader, const std::vector<std::string>& names, const std::string& key) {
+  std::set<std::string> seen;
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (names[i].empty()) reader.fail(key + "[" + std::to_string(i) + "]", "is an empty name");
+    if (!seen.insert(names[i]).second) reader.fail(key + "[" + std::to_string(i) + "]", "\"" + names[i] + "\" is listed twice");
+  }
+}
+
+void parseDocument(const json& root, Reader& r, Project& p) {
+  if (!root.is_object()) {
+    r.fail("(top level)", "expected a JSON object, got " + typeName(root));
+    return;
+  }
+  std::string format;
+  if (r.string(r.field(root, "format", "format", true), "format", format) && format != "mocapblend-project")
+    r.fail("format", "expected \"mocapblend-project\", got \"" + format + "\"");
+  int version = 0;
+  if (const json* v = r.field(root, "version", "version", true)) {
+    if (!v->is_number_integer())
+      r.fail("version", "expected an integer, got " + typeName(*v));
+    else if ((version = v->get<int>()) != 1)
+      r.fail("version", "version " + std::to_string(version) + " is not supported (this mocapblend reads version 1)");
+  }
+
+  // rig
+  if (const json* rig = r.field(root, "rig", "rig", true)) {
+    r.path(r.field(*rig, "neutral", "rig.neutral", true), "rig.neutral", p.rig.neutral);
+    if (const json* shapes = r.field(*rig, "shapes", "rig.shapes", true)) {
+      if (!shapes->is_array()) r.fail("rig.shapes", "expected an array, got " + typeName(*shapes));
+      for (size_t i = 0; shapes->is_array() && i < shapes->size(); ++i) {
+        const std::string key = "rig.shapes[" + std::to_string(i) + "]";
+        const json& s = (*shapes)[i];
+        RigShapeSource source;
+        r.string(r.field(s, "name", key + ".name", true), key + ".name", source.name);
+        if (const json* mesh = r.field(s, "mesh", key + ".mesh", true)) {
+          if (mesh->is_array()) {
+            if (mesh->empty()) r.fail(key + ".mesh", "is an empty list");
+            for (size_t m = 0; m < mesh->size(); ++m) {
+              fs::path path;
+              if (r.path(&(*mesh)[m], key + ".mesh[" + std::to_string(m) + "]", path)) source.meshes.push_back(path);
+            }
+          } else {
+            fs::path path;
+            if (r.path(mesh, key + ".mesh", path)) source.meshes.push_back(path);
+          }
+        }
+        p.rig.shapes.push_back(source);
+      }
+      if (shapes->is_array() && shapes->empty()) r.fail("rig.shapes", "lists no shapes");
+    }
+    if (const json* materials = r.field(*rig, "mask_materials", "rig.mask_materials", false))
+      r.stringList(materials, "rig.mask_materials", p.rig.mask_materials);
+  }
+  std::vector<std::string> shape_names;
+  for (const auto& s : p.rig.shapes) shape_names.push_back(s.name);
+  checkUnique(r, shape_names, "rig.shapes (names)");
+
+  // markers
+  if (const json* markers = r.field(root, "markers", "markers", true)) {
+    r.stringList(r.field(*markers, "face", "markers.face", true), "markers.face", p.face_markers);
+    if (const json* head = r.field(*markers, "head", "markers.head", false))
+      r.stringList(head, "markers.head", p.head_markers);
+    if (const json* uv = r.field(*markers, "uv", "markers.uv", false)) {
+      if (!uv->is_object()) r.fail("markers.uv", "expected an object of marker: [u, v], got " + typeName(*uv));
+      for (auto it = uv->begin(); uv->is_object() && it != uv->end(); ++it) {
+        const std::string key = "markers.uv." + it.key();
+        const json& value = it.value();
+        if (!value.is_array() || value.size() != 2 || !value[0].is_number() || !value[1].is_number()) {
+          r.fail(key, "expected [u, v]");
+          continue;
+        }
+        p.marker_uv[it.key()] = Eigen::Vector2d(value[0].get<double>(), value[1].get<double>());
+      }
+    }
+  }
+
+  // basis
+  if (const json* basis = r.field(root, "basis", "basis", true)) {
+    r.basisFrames(r.field(*basis, "neutral", "basis.neutral", true), "basis.neutral", p.basis_neutral);
+    if (const json* shapes = r.field(*basis, "shapes", "basis.shapes", true)) {
+      if (!shapes->is_object()) r.fail("basis.shapes", "expected an object of shape: {take, frame}");
+      for (auto it = shapes->begin(); shapes->is_object() && it != shapes->end(); ++it) {
+        BasisFrames frames;
+        r.basisFrames(&it.value(), "basis.shapes." + it.key(), frames);
+        p.basis_shapes[it.key()] = frames;
+      }
+    }
+  }
+
+  // masks
+  if (const json* masks = r.field(root, "masks", "masks", false)) {
+    if (!masks->is_array()) r.fail("masks", "expected an array of {name, image}, got " + typeName(*masks));
+    for (size_t i = 0; masks->is_array() && i < masks->size(); ++i) {
+      const std::string key = "masks[" + std::to_string(i) + "]";
+      MaskSource source;
+      r.string(r.field((*masks)[i], "name", key + ".name", true), key + ".name", source.region);
+      r.path(r.field((*masks)[i], "image", key + ".image", true), key + ".image", source.path);
+      p.masks.push_back(source);
+    }
+  }
+
+  // solver
+  if (const json* s = r.field(root, "solver", "solver", false)) {
+    std::string text;
+    if (r.string(r.field(*s, "mode", "solver.mode", false), "solver.mode", text) && !parseSolveMode(text, p.mode))
+      r.fail("solver.mode", "expected \"localized\" or \"global\", got \"" + text + "\"");
+    if (r.string(r.field(*s, "constraint", "solver.constraint", false), "solver.constraint", text) &&
+        !solver::parseConstraint(text, p.solver.constraint))
+      r.fail("solver.constraint", "expected \"simplex\" or \"box\", got \"" + text + "\"");
+    r.number(r.field(*s, "damping", "solver.damping", false), "solver.damping", p.solver.damping);
+    r.number(r.field(*s, "smoothing", "solver.smoothing", false), "solver.smoothing", p.solver.smoothing);
+  }
+
+  // takes
+  if (const json* takes = r.field(root, "takes", "takes", false)) {
+    if (!takes->is_array()) r.fail("takes", "expected an array of paths, got " + typeName(*takes));
+    for (size_t i = 0; takes->is_array() && i < takes->size(); ++i) {
+      fs::path path;
+      if (r.path(&(*takes)[i], "takes[" + std::to_string(i) + "]", path)) p.takes.push_back(path);
+    }
+  }
+}
+
+// The rules that relate fields to each other.
+void checkRules(const Project& p, std::vector<std::string>& problems) {
+  auto fail = [&](const std::string& key, const std::string& what) { problems.push_back(key + ": " + what); };
+  std::set<std::string> face(p.face_markers.begin(), p.face_markers.end());
+  if (p.face_markers.empty()) fail("markers.face", "lists no face markers");
+  {
+    Reader unique_check{fs::path()};
+    checkUnique(unique_check, p.face_markers, "markers.face");
+    checkUnique(unique_check, p.head_markers, "markers.head");
+    for (auto& problem : unique_check.problems) problems.push_back(problem);
+  }
+  if (!p.head_markers.empty() && p.head_markers.size() < 3)
+    fail("markers.head", "lists " + std::to_string(p.head_markers.size()) +
+                             " head markers; stabilization needs none or at least 3");
+  for (const auto& h : p.head_markers)
+    if (face.count(h)) fail("markers.head", "\"" + h + "\" is also a face marker");
+  for (const auto& [name, uv] : p.marker_uv) {
+    if (!face.count(name)) fail("markers.uv." + name, "is not a face marker");
+    if (!(uv.x() >= 0.0 && uv.x() <= 1.0 && uv.y() >= 0.0 && uv.y() <= 1.0))
+      fail("markers.uv." + name, "UV (" + std::to_string(uv.x()) + ", " + std::to_string(uv.y()) +
+                                     ") is outside [0,1]^2");
+  }
+  for (const auto& s : p.rig.shapes)
+    if (!p.basis_shapes.count(s.name)) fail("basis.shapes", "has no pose for rig shape \"" + s.name + "\"");
+  for (const auto& [name, frames] : p.basis_shapes) {
+    bool known = false;
+    for (const auto& s : p.rig.shapes) known = known || s.name == name;
+    if (!known) fail("basis.shapes." + name, "is not a rig shape");
+  }
+  std::vector<std::string> regions;
+  for (const auto& m : p.masks) regions.push_back(m.region);
+  {
+    Reader unique_check{fs::path()};
+    checkUnique(unique_check, regions, "masks (names)");
+    for (auto& problem : unique_check.problems) problems.push_back(problem);
+  }
+  if (p.mode == SolveMode::localized && p.masks.empty()) fail("masks", "mode \"localized\" needs at least one mask");
+  for (const auto& problem : solver::validateSettings(p.solver)) fail("solver", problem);
+}
+
+std::string relativePath(const fs::path& path, const fs::path& dir) {
+  std::error_code ec;
+  fs::path rel = fs::relative(path, dir, ec);
+  if (ec || rel.empty()) return path.generic_string();
+  return rel.generic_string();
+}
+
+json basisJson(const BasisFrames& frames, const fs::path& dir) {
+  json j = {{"take", relativePath(frames.take, dir)}};
+  if (frames.first == frames.last)
+    j["frame"] = frames.first;
+  else
+    j["frames"] = {frames.first, frames.last};
+  return j;
+}
+
+}  // namespace
+
+const char* solveModeName(SolveMode mode) { return mode == SolveMode::localized ? "localized" : "global"; }
+
+bool parseSolveMode(const std::string& text, SolveMode& out) {
+  if (text == "localized") out = SolveMode::localized;
+  else if (text == "global") out = SolveMode::global;
+  else return false;
+  return true;
+}
+
+bool Project::faceMarkerUvs(std::vector<Eigen::Vector2d>& out, std::string* missing) const {
+  out.clear();
+  for (const auto& name : face_markers) {
+    auto it = marker_uv.find(name);
+    if (it == marker_uv.end()) {
+      if (missing) *missing = name;
+      return false;
+    }
+    out.push_back(it->second);
+  }
+  return true;
+}
+
+std::vector<std::string> projectProblems(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {fs::exists(path) ? "cannot read the file" : "no such file"};
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  json root;
+  try {
+    root = json::parse(buffer.str());
+  } catch (const json::exception& e) {
+    return {std::string("not valid JSON: ") + e.what()};
+  }
+  Project scratch;
+  scratch.file = fs::absolute(path).lexically_normal();
+  Reader reader(scratch.file.parent_path());
+  parseDocument(root, reader, scratch);
+  std::vector<std::string> problems = reader.problems;
+  checkRules(scratch, problems);
+  return problems;
+}
+
+Status readProject(const std::filesystem::path& path, Project& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::failure(path.string(), fs::exists(path) ? "cannot read the file" : "no such file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  Project p;
+  p.file = fs::absolute(path).lexically_normal();
+  p.document = buffer.str();
+  json root;
+  try {
+    root = json::parse(p.document);
+  } catch (const json::parse_error& e) {
+    // nlohmann's message names the line and column
+    std::string what = e.what();
+    const auto pos = what.find("parse error");
+    return Status::failure(path.string(), "not valid JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
+  }
+  Reader reader(p.file.parent_path());
+  parseDocument(root, reader, p);
+  if (!reader.problems.empty()) return Status::failure(path.string(), reader.problems.front());
+  std::vector<std::string> problems;
+  checkRules(p, problems);
+  if (!problems.empty()) return Status::failure(path.string(), problems.front());
+  out = std::move(p);
+  return Status::success();
+}
+
+Status writeProject(const std::filesystem::path& path, Project& project) {
+  const fs::path target = fs::absolute(path).lexically_normal();
+  const fs::path dir = target.parent_path();
+  json root = json::object();
+  if (!project.document.empty()) {
+    try {
+      root = json::parse(project.document);
+    } catch (const json::exception&) {
+      root = json::object();
+    }
+    if (!root.is_object()) root = json::object();
+  }
+  root["format"] = "mocapblend-project";
+  root["version"] = 1;
+
+  // rig, keeping unknown keys inside each object
+  json& rig = root["rig"];
+  if (!rig.is_object()) rig = json::object();
+  rig["neutral"] = relativePath(project.rig.neutral, dir);
+  json shapes = json::array();
+  for (const auto& s : project.rig.shapes) {
+    json shape = {{"name", s.name}};
+    if (s.meshes.size() == 1) {
+      shape["mesh"] = relativePath(s.meshes[0], dir);
+    } else {
+      shape["mesh"] = json::array();
+      for (const auto& m : s.meshes) shape["mesh"].push_back(relativePath(m, dir));
+    }
+    shapes.push_back(shape);
+  }
+  rig["shapes"] = shapes;
+  if (!project.rig.mask_materials.empty())
+    rig["mask_materials"] = project.rig.mask_materials;
+  else
+    rig.erase("mask_materials");
+
+  json& markers = root["markers"];
+  if (!markers.is_object()) markers = json::object();
+  markers["face"] = project.face_markers;
+  markers["head"] = project.head_markers;
+  json uv = json::object();
+  for (const auto& name : project.face_markers) {
+    auto it = project.marker_uv.find(name);
+    if (it != project.marker_uv.end()) uv[name] = {it->second.x(), it->second.y()};
+  }
+  markers["uv"] = uv;
+
+  json& basis = root["basis"];
+  if (!basis.is_object()) basis = json::object();
+  basis["neutral"] = basisJson(project.basis_neutral, dir);
+  json basis_shapes = json::object();
+  for (const auto& s : project.rig.shapes) {
+    auto it = project.basis_shapes.find(s.name);
+    if (it != project.basis_shapes.end()) basis_shapes[s.name] = basisJson(it->second, dir);
+  }
+  basis["shapes"] = basis_shapes;
+
+  json masks = json::array();
+  for (const auto& m : project.masks) masks.push_back({{"name", m.region}, {"image", relativePath(m.path, dir)}});
+  root["masks"] = masks;
+
+  json& s = root["solver"];
+  if (!s.is_object()) s = json::object();
+  s["mode"] = solveModeName(project.mode);
+  s["constraint"] = solver::constraintName(project.solver.constraint);
+  s["damping"] = project.solver.damping;
+  s["smoothing"] = project.solver.smoothing;
+
+  json takes = json::array();
+  for (const auto& t : project.takes) takes.push_back(relativePath(t, dir));
+  root["takes"] = takes;
+
+  const std::string text = root.dump(2) + "\n";
+  Status status = writeFileAtomically(target, [&](std::ostream& out) {
+    out << text;
+    return std::string();
+  });
+  if (!status) return status;
+  project.file = target;
+  project.document = text;
+  return Status::success();
+}
+
+}  // namespace engine

@@ -1,0 +1,80 @@
+#include "engine/trc_writer.h"
+
+#include <cmath>
+#include <string>
+
+#include "engine/atomic_file.h"
+#include "take_text_numbers.h"
+
+namespace engine {
+
+Status writeTrc(const std::filesystem::path& path, const Take& take) {
+  const std::string file = path.string();
+  auto fail = [&](const std::string& message) { return Status::failure(file, message); };
+  const int64_t markers = take.markerCount();
+  const int64_t frames = take.frameCount();
+  if (take.positions.rows() != 3 * markers)
+    return fail("the take has " + std::to_string(markers) + " labels but " + std::to_string(take.positions.rows()) +
+                " position rows (expected 3 per marker)");
+  if (!(std::isfinite(take.rate) && take.rate > 0.0))
+    return fail("the take's rate " + std::to_string(take.rate) + " Hz is not a positive finite number");
+  for (int64_t m = 0; m < markers; ++m) {
+    const std::string& label = take.labels[m];
+    const std::string where = "marker " + std::to_string(m) + " label '" + label + "'";
+    if (label.empty()) return fail("marker " + std::to_string(m) + " has an empty label");
+    if (label.find_first_of("\t\r\n") != std::string::npos)
+      return fail(where + " contains a tab or a line break, which TRC cannot hold");
+    if (label.front() == ' ' || label.back() == ' ')
+      return fail(where + " starts or ends with a space, which TRC readers trim");
+  }
+
+  return writeFileAtomically(path, [&](std::ostream& stream) -> std::string {
+    std::string text;
+    text.reserve(size_t(1) << 20);
+    // [SECTION] Header
+    std::string rate;
+    detail::appendShortest(rate, take.rate);
+    text += "PathFileType\t4\t(X/Y/Z)\t" + path.filename().string() + "\n";
+    text += "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames\n";
+    text += rate + "\t" + rate + "\t" + std::to_string(frames) + "\t" + std::to_string(markers) + "\tmm\t" + rate +
+            "\t" + std::to_string(take.first_frame) + "\t" + std::to_string(frames) + "\n";
+    text += "Frame#\tTime";
+    for (int64_t m = 0; m < markers; ++m)
+      text += "\t" + take.labels[m] + (m + 1 < markers ? "\t\t" : "");
+    text += "\n\t";
+    for (int64_t m = 1; m <= markers; ++m) {
+      const std::string i = std::to_string(m);
+      text += "\tX" + i + "\tY" + i + "\tZ" + i;
+    }
+    text += "\n\n";
+
+    // [SECTION] Rows, flushed about every megabyte
+    for (int64_t f = 0; f < frames; ++f) {
+      detail::appendInteger(text, int64_t(take.first_frame) + f);
+      text += '\t';
+      detail::appendGeneral(text, double(f) / take.rate, 10);
+      const float* column = take.positions.data() + f * 3 * markers;
+      for (int64_t m = 0; m < markers; ++m) {
+        const float* xyz = column + 3 * m;
+        if (std::isnan(xyz[0]) || std::isnan(xyz[1]) || std::isnan(xyz[2])) {
+          text += "\t\t\t";
+          continue;
+        }
+        for (int k = 0; k < 3; ++k) {
+          text += '\t';
+          detail::appendFloat9(text, xyz[k]);
+        }
+      }
+      text += '\n';
+      if (text.size() >= (size_t(1) << 20)) {
+        stream.write(text.data(), static_cast<std::streamsize>(text.size()));
+        text.clear();
+        if (!stream) return "write failed at frame " + std::to_string(f);
+      }
+    }
+    stream.write(text.data(), static_cast<std::streamsize>(text.size()));
+    return std::string();
+  });
+}
+
+} // namespace engine
