@@ -6,9 +6,12 @@ namespace bench {
 
 const char* alglibAlgorithmName(AlglibAlgorithm algorithm) {
   switch (algorithm) {
-    case AlglibAlgorithm::dense_ipm: return "dense_ipm";
-    case AlglibAlgorithm::bleic: return "bleic";
-    case AlglibAlgorithm::dense_aul: return "dense_aul";
+  case AlglibAlgorithm::dense_ipm:
+    return "dense_ipm";
+  case AlglibAlgorithm::bleic:
+    return "bleic";
+  case AlglibAlgorithm::dense_aul:
+    return "dense_aul";
   }
   return "?";
 }
@@ -27,8 +30,8 @@ void AlglibQpPeer::setup(int n, solver::Constraint mode, AlglibAlgorithm algorit
   scale.setlength(n);
   for (int i = 0; i < n; ++i) {
     lower[i] = 0.0;
-    upper[i] = 1.0;  // implied by the simplex too; explicit bounds help every minqp algorithm
-    scale[i] = 1.0;  // weights live in [0, 1]
+    upper[i] = 1.0; // implied by the simplex too; explicit bounds help every minqp algorithm
+    scale[i] = 1.0; // weights live in [0, 1]
   }
   alglib::minqpsetbc(state_, lower, upper);
   alglib::minqpsetscale(state_, scale);
@@ -36,23 +39,31 @@ void AlglibQpPeer::setup(int n, solver::Constraint mode, AlglibAlgorithm algorit
     // one row [1 .. 1 | 1] with type -1: sum(x) <= 1
     alglib::real_2d_array row;
     row.setlength(1, n + 1);
-    for (int i = 0; i <= n; ++i) row[0][i] = 1.0;
+    for (int i = 0; i <= n; ++i)
+      row[0][i] = 1.0;
     alglib::integer_1d_array type;
     type.setlength(1);
     type[0] = -1;
     alglib::minqpsetlc(state_, row, type);
   }
   switch (algorithm) {
-    case AlglibAlgorithm::dense_ipm: alglib::minqpsetalgodenseipm(state_, eps); break;
-    case AlglibAlgorithm::bleic: alglib::minqpsetalgobleic(state_, 0.0, 0.0, eps, 0); break;
-    case AlglibAlgorithm::dense_aul: alglib::minqpsetalgodenseaul(state_, eps, 1e4, 12); break;
+  case AlglibAlgorithm::dense_ipm:
+    alglib::minqpsetalgodenseipm(state_, eps);
+    break;
+  case AlglibAlgorithm::bleic:
+    alglib::minqpsetalgobleic(state_, 0.0, 0.0, eps, 0);
+    break;
+  case AlglibAlgorithm::dense_aul:
+    alglib::minqpsetalgodenseaul(state_, eps, 1e4, 12);
+    break;
   }
 }
 
 void AlglibQpPeer::setQuadratic(const Eigen::Ref<const Eigen::MatrixXd>& Q) {
   assert(Q.rows() == n_ && Q.cols() == n_ && "Q must be n by n");
   for (int i = 0; i < n_; ++i)
-    for (int j = 0; j < n_; ++j) a_[i][j] = 2.0 * Q(i, j);
+    for (int j = 0; j < n_; ++j)
+      a_[i][j] = 2.0 * Q(i, j);
   alglib::minqpsetquadraticterm(state_, a_, true);
 }
 
@@ -67,8 +78,9 @@ int AlglibQpPeer::solve(const Eigen::Ref<const Eigen::VectorXd>& c, const Eigen:
   alglib::minqpsetstartingpoint(state_, start_);
   alglib::minqpoptimize(state_);
   alglib::minqpresultsbuf(state_, x_, report_);
-  for (int i = 0; i < n_; ++i) x[i] = x_[i];
+  for (int i = 0; i < n_; ++i)
+    x[i] = x_[i];
   return static_cast<int>(report_.terminationtype);
 }
 
-}  // namespace bench
+} // namespace bench

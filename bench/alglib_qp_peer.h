@@ -9,9 +9,9 @@ namespace bench {
 
 // Which minqp algorithm runs.
 enum class AlglibAlgorithm {
-  dense_ipm,  // minqpsetalgodenseipm: interior point, the solver ALGLIB recommends for convex dense QPs
-  bleic,      // minqpsetalgobleic: active set on top of L-BFGS; uses the starting point
-  dense_aul,  // minqpsetalgodenseaul: augmented Lagrangian with a dense preconditioner
+  dense_ipm, // minqpsetalgodenseipm: interior point, the solver ALGLIB recommends for convex dense QPs
+  bleic,     // minqpsetalgobleic: active set on top of L-BFGS; uses the starting point
+  dense_aul, // minqpsetalgodenseaul: augmented Lagrangian with a dense preconditioner
 };
 
 const char* alglibAlgorithmName(AlglibAlgorithm algorithm);
@@ -19,7 +19,7 @@ const char* alglibAlgorithmName(AlglibAlgorithm algorithm);
 // Solves  min_x x^T Q x - 2 c^T x  s.t. x >= 0 and sum(x) <= 1 (simplex) or x <= 1 (box) with ALGLIB's minqp, in
 // ALGLIB's form  min 0.5 x^T (2Q) x + (-2c)^T x  with minqpsetbc for the bounds and minqpsetlc for the sum.
 class AlglibQpPeer {
- public:
+public:
   // Creates the minqp state with the bounds, the sum constraint (simplex only), unit variable scales and the algorithm.
   // @param[in] n          variables, >= 1
   // @param[in] mode       constraint set
@@ -39,7 +39,7 @@ class AlglibQpPeer {
   int solve(const Eigen::Ref<const Eigen::VectorXd>& c, const Eigen::Ref<const Eigen::VectorXd>& start,
             Eigen::Ref<Eigen::VectorXd> x);
 
- private:
+private:
   int n_ = 0;
   alglib::minqpstate state_;
   alglib::minqpreport report_;
@@ -47,4 +47,4 @@ class AlglibQpPeer {
   alglib::real_2d_array a_;
 };
 
-}  // namespace bench
+} // namespace bench

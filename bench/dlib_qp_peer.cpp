@@ -10,7 +10,8 @@ void DlibQpPeer::setQuadratic(const Eigen::Ref<const Eigen::MatrixXd>& Q) {
   const long n = static_cast<long>(Q.rows());
   Q_.set_size(n, n);
   for (long i = 0; i < n; ++i)
-    for (long j = 0; j < n; ++j) Q_(i, j) = Q(i, j);
+    for (long j = 0; j < n; ++j)
+      Q_(i, j) = Q(i, j);
   b_.set_size(n);
   alpha_.set_size(n);
 }
@@ -24,8 +25,9 @@ unsigned long DlibQpPeer::solve(const Eigen::Ref<const Eigen::VectorXd>& b, Eige
     alpha_(i) = w[i];
   }
   const unsigned long iterations = dlib::solve_qp_using_smo(Q_, b_, alpha_, eps, max_iterations);
-  for (long i = 0; i < n; ++i) w[i] = alpha_(i);
+  for (long i = 0; i < n; ++i)
+    w[i] = alpha_(i);
   return iterations;
 }
 
-}  // namespace bench
+} // namespace bench

@@ -8,7 +8,7 @@ namespace bench {
 // Solves  min_w 0.5 w^T Q w - b^T w  s.t. w >= 0, sum(w) = 1  over the #shapes+1 full weights (neutral first) with
 // dlib's SMO. With Q = S^T A^2 S and b = S^T A^2 t this is (half) the region's least-squares fit minus a constant.
 class DlibQpPeer {
- public:
+public:
   // Sets Q, (#shapes+1) squared, symmetric PSD. The benchmark calls it outside the timed region.
   void setQuadratic(const Eigen::Ref<const Eigen::MatrixXd>& Q);
 
@@ -22,9 +22,9 @@ class DlibQpPeer {
   unsigned long solve(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::Ref<Eigen::VectorXd> w, double eps,
                       unsigned long max_iterations);
 
- private:
+private:
   dlib::matrix<double> Q_;
   dlib::matrix<double, 0, 1> b_, alpha_;
 };
 
-}  // namespace bench
+} // namespace bench

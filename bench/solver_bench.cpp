@@ -1,14 +1,18 @@
 // solver_bench: BlendSolver against ALGLIB's dense QP (minqp) and dlib's solve_qp_using_smo on one synthetic take.
 //
-//   solver_bench --summary-json [--peer-stride N] [--alglib dense_ipm|bleic|dense_aul]
+//   solver_bench --summary-json [--peer-stride N] [--alglib dense_ipm|bleic|dense_aul] [--alglib-eps E]
 //       prints one JSON line (medians per region-frame) on stdout, details on stderr, and exits 0
-//   solver_bench [google benchmark flags]
+//   solver_bench [the same options] [Google Benchmark flags]
 //       the detailed Google Benchmark table (means per region-frame)
 //
 // Every figure comes from the same problem (bench/solver_bench_problem.h): 53 shapes, 85 markers, 8 soft regions,
-// 7,200 frames. Our solver runs on every frame; the peers run on every N-th frame (default 10) because they are
-// slow, warm-started from the exact optimum of the frame before (as if they had solved it), with the same
-// per-region quadratic terms precomputed outside the timed region. Everything is single-threaded.
+// 7,200 frames, the simplex constraint, default settings (no damping, no smoothing). Our solver runs on every frame;
+// the peers run on every N-th frame (default 10) because they are slow. They are warm-started from the exact optimum
+// of the frame before (as if they had solved it), get the same per-region quadratic terms precomputed outside the
+// timed region, and pay, like ours, for one shared projection of the targets per frame plus, per region, the linear
+// term and the solve. They must reach the full least-squares objective within 1e-9 relative: ALGLIB DENSE-IPM with
+// eps = 1e-12 (the fastest minqp algorithm that does on this take), dlib with its duality-gap eps set from the
+// previous frame's objective. Everything is single-threaded.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -72,7 +76,8 @@ double median(std::vector<double> values) {
 
 double mean(const std::vector<double>& values) {
   double sum = 0.0;
-  for (double v : values) sum += v;
+  for (double v : values)
+    sum += v;
   return values.empty() ? 0.0 : sum / static_cast<double>(values.size());
 }
 
@@ -81,11 +86,11 @@ double mean(const std::vector<double>& values) {
 struct Scenario {
   bench::SolverBenchProblem problem;
   int nb = 0, nm = 0, regions = 0, frames = 0;
-  Eigen::MatrixXd Dt;      // #shapes by 3*#markers: (S_i - S_0)^T, marker q's 3 columns contiguous
-  Eigen::MatrixXd St;      // (#shapes+1) by 3*#markers: S^T
-  Eigen::MatrixXd a2;      // #markers by #regions squared region weights
-  Eigen::MatrixXd reference;      // (#shapes*#regions) by #frames: BlendSolver::solveFrames, warm, 1 thread
-  Eigen::MatrixXd reference_objective;  // #regions by #frames: SolveInfo::objective of the reference
+  Eigen::MatrixXd Dt;                  // #shapes by 3*#markers: (S_i - S_0)^T, marker q's 3 columns contiguous
+  Eigen::MatrixXd St;                  // (#shapes+1) by 3*#markers: S^T
+  Eigen::MatrixXd a2;                  // #markers by #regions squared region weights
+  Eigen::MatrixXd reference;           // (#shapes*#regions) by #frames: BlendSolver::solveFrames, warm, 1 thread
+  Eigen::MatrixXd reference_objective; // #regions by #frames: SolveInfo::objective of the reference
   int reference_not_converged = 0;
 
   // The full least-squares objective of region k at frame f: sum_q a_kq^2 ||(S_0 + D x - t)_q||^2 over present q,
@@ -104,7 +109,8 @@ struct Scenario {
   // Region k's quadratic terms for the presence pattern of frame f: delta form D^T W D and full form S^T W S.
   void quadratics(int k, int f, Eigen::MatrixXd& Q, Eigen::MatrixXd& Q_full) const {
     Eigen::VectorXd w(3 * nm);
-    for (int q = 0; q < nm; ++q) w.segment<3>(3 * q).setConstant(problem.present(q, f) ? a2(q, k) : 0.0);
+    for (int q = 0; q < nm; ++q)
+      w.segment<3>(3 * q).setConstant(problem.present(q, f) ? a2(q, k) : 0.0);
     Q.noalias() = Dt * w.asDiagonal() * Dt.transpose();
     Q_full.noalias() = St * w.asDiagonal() * St.transpose();
   }
@@ -152,9 +158,10 @@ const Scenario& scenario() {
 
 // ALGLIB minqp on the delta form (the same x, Q and c as BlendSolver).
 class AlglibFrames {
- public:
+public:
   AlglibFrames(const Scenario& s, bench::AlglibAlgorithm algorithm, double eps) : s_(s), peers_(s.regions) {
-    for (auto& peer : peers_) peer.setup(s.nb, solver::Constraint::simplex, algorithm, eps);
+    for (auto& peer : peers_)
+      peer.setup(s.nb, solver::Constraint::simplex, algorithm, eps);
     P_.resize(s.nb, s.nm);
     c_.resize(s.nb);
     X_.resize(s.nb, s.regions);
@@ -189,17 +196,17 @@ class AlglibFrames {
   }
   const Eigen::MatrixXd& solution() const { return X_; }
 
- private:
+private:
   const Scenario& s_;
   std::vector<bench::AlglibQpPeer> peers_;
-  std::vector<int> last_;  // frame whose presence pattern each region's quadratic term has
+  std::vector<int> last_; // frame whose presence pattern each region's quadratic term has
   Eigen::MatrixXd P_, Q_, Q_full_, X_;
   Eigen::VectorXd c_;
 };
 
 // dlib SMO on the full-weight form: Q = S^T A^2 S, b = S^T A^2 t over the #shapes+1 weights, sum(w) = 1.
 class DlibFrames {
- public:
+public:
   explicit DlibFrames(const Scenario& s) : s_(s), peers_(s.regions) {
     P_.resize(s.nb + 1, s.nm);
     b_.resize(s.nb + 1);
@@ -244,7 +251,7 @@ class DlibFrames {
   const Eigen::MatrixXd& solution() const { return X_; }
   double iterations() const { return iterations_; }
 
- private:
+private:
   const Scenario& s_;
   std::vector<bench::DlibQpPeer> peers_;
   std::vector<int> last_;
@@ -257,7 +264,7 @@ struct Options {
   bool summary_json = false;
   int peer_stride = 10;
   bench::AlglibAlgorithm alglib = bench::AlglibAlgorithm::dense_ipm;
-  double alglib_eps = 0.0;  // 0 = the algorithm's default below
+  double alglib_eps = 0.0; // 0 = the algorithm's default below
 };
 Options g_options;
 
@@ -265,16 +272,20 @@ Options g_options;
 double alglibEps() {
   if (g_options.alglib_eps > 0.0) return g_options.alglib_eps;
   switch (g_options.alglib) {
-    case bench::AlglibAlgorithm::dense_ipm: return 1e-12;
-    case bench::AlglibAlgorithm::bleic: return 1e-9;
-    case bench::AlglibAlgorithm::dense_aul: return 1e-9;
+  case bench::AlglibAlgorithm::dense_ipm:
+    return 1e-12;
+  case bench::AlglibAlgorithm::bleic:
+    return 1e-9;
+  case bench::AlglibAlgorithm::dense_aul:
+    return 1e-9;
   }
   return 1e-12;
 }
 
 std::vector<int> peerFrames(const Scenario& s, int stride) {
   std::vector<int> frames;
-  for (int f = stride; f < s.frames; f += stride) frames.push_back(f);
+  for (int f = stride; f < s.frames; f += stride)
+    frames.push_back(f);
   return frames;
 }
 
@@ -398,7 +409,8 @@ int runSummary() {
 
 void setRegionFrameCounters(benchmark::State& state, double frames_per_iteration) {
   const double region_frames = static_cast<double>(state.iterations()) * frames_per_iteration * scenario().regions;
-  state.counters["per_region_frame"] = benchmark::Counter(region_frames, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["per_region_frame"] =
+      benchmark::Counter(region_frames, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.SetItemsProcessed(static_cast<int64_t>(region_frames));
 }
 
@@ -414,7 +426,8 @@ void BM_BlendSolver_solveFrame(benchmark::State& state, bool warm) {
   for (auto _ : state) {
     solver.solveFrame(s.problem.T.col(f), s.problem.present.col(f).data(), W, info.data(), warm);
     benchmark::DoNotOptimize(W.data());
-    for (const auto& i : info) iterations += i.iterations;
+    for (const auto& i : info)
+      iterations += i.iterations;
     f = (f + 1) % s.frames;
   }
   setRegionFrameCounters(state, 1.0);
@@ -496,7 +509,8 @@ bool parseOptions(int& argc, char** argv) {
     } else if (arg == "--alglib" && i + 1 < argc) {
       const std::string name = argv[++i];
       bool found = false;
-      for (auto a : {bench::AlglibAlgorithm::dense_ipm, bench::AlglibAlgorithm::bleic, bench::AlglibAlgorithm::dense_aul})
+      for (auto a :
+           {bench::AlglibAlgorithm::dense_ipm, bench::AlglibAlgorithm::bleic, bench::AlglibAlgorithm::dense_aul})
         if (name == bench::alglibAlgorithmName(a)) {
           g_options.alglib = a;
           found = true;
@@ -513,13 +527,13 @@ bool parseOptions(int& argc, char** argv) {
   return true;
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv) {
   if (!parseOptions(argc, argv)) {
-    std::fprintf(stderr,
-                 "usage: solver_bench [--summary-json] [--peer-stride N >= 1] [--alglib dense_ipm|bleic|dense_aul] [--alglib-eps E] "
-                 "[benchmark flags]\n");
+    std::fprintf(stderr, "usage: solver_bench [--summary-json] [--peer-stride N >= 1] [--alglib "
+                         "dense_ipm|bleic|dense_aul] [--alglib-eps E] "
+                         "[benchmark flags]\n");
     return 2;
   }
   try {

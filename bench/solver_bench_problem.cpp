@@ -45,7 +45,8 @@ std::vector<Eigen::Vector2d> markerLayout(int markers, std::mt19937_64& rng) {
       const Eigen::Vector2d p(ux(rng), uy(rng));
       if (!insideFace(p.x(), p.y())) continue;
       bool far = true;
-      for (const auto& r : right) far = far && (r - p).norm() >= spacing;
+      for (const auto& r : right)
+        far = far && (r - p).norm() >= spacing;
       if (far) right.push_back(p);
     }
   }
@@ -56,7 +57,8 @@ std::vector<Eigen::Vector2d> markerLayout(int markers, std::mt19937_64& rng) {
   }
   // forehead, nose bridge, nose tip, upper lip, chin (and the lower lip for an even count)
   const double midline_y[] = {70.0, 30.0, 0.0, -35.0, -80.0, -55.0};
-  for (int i = 0; i < midline; ++i) layout.emplace_back(0.0, midline_y[i]);
+  for (int i = 0; i < midline; ++i)
+    layout.emplace_back(0.0, midline_y[i]);
   return layout;
 }
 
@@ -64,7 +66,7 @@ struct Pose {
   Eigen::Vector2d center;
   double radius = 0.0;
   Eigen::Vector3d displacement;
-  double stretch = 0.0;  // radial expansion (> 0) or contraction (< 0), in units of |displacement| per radius
+  double stretch = 0.0; // radial expansion (> 0) or contraction (< 0), in units of |displacement| per radius
 };
 
 // The pose delta of one marker: a smooth bump of compact support times a displacement with a little radial stretch.
@@ -87,7 +89,7 @@ Pose randomPose(std::mt19937_64& rng, bool midline) {
   } while (!insideFace(pose.center.x(), pose.center.y()));
   pose.radius = midline ? 35.0 + 25.0 * uniform(rng) : 25.0 + 25.0 * uniform(rng);
   Eigen::Vector3d direction(normal(rng), normal(rng), 0.6 * normal(rng));
-  if (midline) direction.x() = 0.0;  // symmetric poses (jaw open, pucker) move along the midline plane
+  if (midline) direction.x() = 0.0; // symmetric poses (jaw open, pucker) move along the midline plane
   pose.displacement = (1.5 + 4.5 * uniform(rng)) * direction.normalized();
   pose.stretch = 0.6 * (uniform(rng) - 0.5);
   return pose;
@@ -97,14 +99,14 @@ Pose randomPose(std::mt19937_64& rng, bool midline) {
 double pulse(double t, double start, double length, double amplitude) {
   const double u = (t - start) / length;
   if (u <= 0.0 || u >= 1.0) return 0.0;
-  const double ramp = 0.3;  // attack and release take 30% of the pulse each
+  const double ramp = 0.3; // attack and release take 30% of the pulse each
   double s = 1.0;
   if (u < ramp) s = 0.5 - 0.5 * std::cos(std::numbers::pi * u / ramp);
   if (u > 1.0 - ramp) s = 0.5 - 0.5 * std::cos(std::numbers::pi * (1.0 - u) / ramp);
   return amplitude * s;
 }
 
-}  // namespace
+} // namespace
 
 SolverBenchProblem solverBenchProblem(const SolverBenchProblemOptions& options) {
   assert(options.shapes >= 1 && options.markers >= 7 && options.frames >= 1 && "problem sizes out of range");
@@ -117,7 +119,8 @@ SolverBenchProblem solverBenchProblem(const SolverBenchProblemOptions& options) 
   // [SECTION] neutral layout on the face-like surface
   const std::vector<Eigen::Vector2d> layout = markerLayout(nm, rng);
   std::vector<Eigen::Vector3d> neutral(nm);
-  for (int q = 0; q < nm; ++q) neutral[q] = Eigen::Vector3d(layout[q].x(), layout[q].y(), faceDepth(layout[q].x(), layout[q].y()));
+  for (int q = 0; q < nm; ++q)
+    neutral[q] = Eigen::Vector3d(layout[q].x(), layout[q].y(), faceDepth(layout[q].x(), layout[q].y()));
 
   // [SECTION] poses: left/right mirror pairs first, then the unpaired ones on the midline
   const int pairs = std::min(20, nb / 3);
@@ -133,21 +136,24 @@ SolverBenchProblem solverBenchProblem(const SolverBenchProblemOptions& options) 
     poses.push_back(left);
     poses.push_back(right);
   }
-  while (static_cast<int>(poses.size()) < nb) poses.push_back(randomPose(rng, true));
+  while (static_cast<int>(poses.size()) < nb)
+    poses.push_back(randomPose(rng, true));
   problem.S.resize(3 * nm, nb + 1);
   for (int q = 0; q < nm; ++q) {
     problem.S.block<3, 1>(3 * q, 0) = neutral[q];
-    for (int i = 0; i < nb; ++i) problem.S.block<3, 1>(3 * q, i + 1) = neutral[q] + poseDelta(poses[i], neutral[q]);
+    for (int i = 0; i < nb; ++i)
+      problem.S.block<3, 1>(3 * q, i + 1) = neutral[q] + poseDelta(poses[i], neutral[q]);
   }
 
   // [SECTION] soft region masks: 4 horizontal bands times 2 sides, smooth transitions, a partition of unity
-  const double band_edges[] = {45.0, 10.0, -30.0};  // brow|eye, eye|cheek, cheek|mouth, mm
-  const double band_blend = 10.0, side_blend = 12.0;  // half-widths of the transitions, mm
+  const double band_edges[] = {45.0, 10.0, -30.0};   // brow|eye, eye|cheek, cheek|mouth, mm
+  const double band_blend = 10.0, side_blend = 12.0; // half-widths of the transitions, mm
   problem.A.resize(nm, kRegions);
   for (int q = 0; q < nm; ++q) {
     const double x = neutral[q].x(), y = neutral[q].y();
-    double above[3];  // smooth indicator of "above edge e"
-    for (int e = 0; e < 3; ++e) above[e] = smoothstep((y - band_edges[e] + band_blend) / (2.0 * band_blend));
+    double above[3]; // smooth indicator of "above edge e"
+    for (int e = 0; e < 3; ++e)
+      above[e] = smoothstep((y - band_edges[e] + band_blend) / (2.0 * band_blend));
     const double band[4] = {above[0], above[1] - above[0], above[2] - above[1], 1.0 - above[2]};
     const double right = smoothstep((x + side_blend) / (2.0 * side_blend));
     for (int b = 0; b < 4; ++b) {
@@ -156,7 +162,8 @@ SolverBenchProblem solverBenchProblem(const SolverBenchProblemOptions& options) 
     }
   }
   for (const char* band : {"brow", "eye", "cheek", "mouth"})
-    for (const char* side : {"left", "right"}) problem.region_names.push_back(std::string(band) + "_" + side);
+    for (const char* side : {"left", "right"})
+      problem.region_names.push_back(std::string(band) + "_" + side);
 
   // [SECTION] ground-truth weights: a few smooth pulses per shape; mirror pairs often fire together
   problem.truth = Eigen::MatrixXd::Zero(nb, frames);
@@ -186,7 +193,8 @@ SolverBenchProblem solverBenchProblem(const SolverBenchProblemOptions& options) 
   const Eigen::MatrixXd D = problem.S.rightCols(nb).colwise() - problem.S.col(0);
   problem.T = (D * problem.truth).colwise() + problem.S.col(0);
   for (int f = 0; f < frames; ++f)
-    for (int i = 0; i < 3 * nm; ++i) problem.T(i, f) += options.noise_mm * normal(rng);
+    for (int i = 0; i < 3 * nm; ++i)
+      problem.T(i, f) += options.noise_mm * normal(rng);
   problem.present.setOnes(nm, frames);
   std::uniform_int_distribution<int> any_marker(0, nm - 1), any_frame(0, frames - 1), length(5, 60);
   for (int e = 0; e < options.occlusion_events; ++e) {
@@ -199,4 +207,4 @@ SolverBenchProblem solverBenchProblem(const SolverBenchProblemOptions& options) 
   return problem;
 }
 
-}  // namespace bench
+} // namespace bench

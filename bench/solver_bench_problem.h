@@ -10,11 +10,11 @@ namespace bench {
 
 // Sizes and randomness of the synthetic take. The defaults are the benchmark's problem.
 struct SolverBenchProblemOptions {
-  int shapes = 53;             // #shapes, the non-neutral poses (the ICT face rig has 53)
-  int markers = 85;            // #markers (the paper's marker count); >= 7
-  int frames = 7200;           // #frames: one minute at 120 fps
-  double noise_mm = 0.2;       // standard deviation of the i.i.d. Gaussian noise on every target coordinate
-  int occlusion_events = 40;   // how many times a marker drops out (for 5 to 60 frames each)
+  int shapes = 53;           // #shapes, the non-neutral poses (the ICT face rig has 53)
+  int markers = 85;          // #markers (the paper's marker count); >= 7
+  int frames = 7200;         // #frames: one minute at 120 fps
+  double noise_mm = 0.2;     // standard deviation of the i.i.d. Gaussian noise on every target coordinate
+  int occlusion_events = 40; // how many times a marker drops out (for 5 to 60 frames each)
   std::uint64_t seed = 20240611;
 };
 
@@ -26,14 +26,14 @@ struct SolverBenchProblem {
   // #markers by 8: soft region masks a_kq in [0, 1], each row sums to 1. Column k = 2 * band + side with bands
   // brow, eye, cheek, mouth (top to bottom) and sides left (0), right (1).
   Eigen::MatrixXd A;
-  std::vector<std::string> region_names;  // 8 names, e.g. "brow_left"
+  std::vector<std::string> region_names; // 8 names, e.g. "brow_left"
   // #shapes by #frames: the ground-truth weights, smooth in time, sparse, x >= 0 and sum(x) <= 0.95.
   Eigen::MatrixXd truth;
   // 3*#markers by #frames targets: S_0 + D truth + noise, NaN for missing markers.
   Eigen::MatrixXd T;
   // #markers by #frames: 1 = present, 0 = occluded.
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> present;
-  std::vector<int> mirror;  // #shapes: the left/right partner of each shape, or -1 for the unpaired ones
+  std::vector<int> mirror; // #shapes: the left/right partner of each shape, or -1 for the unpaired ones
 };
 
 // Builds the synthetic take, deterministically from options.seed.
@@ -47,4 +47,4 @@ struct SolverBenchProblem {
 // @return the problem.
 SolverBenchProblem solverBenchProblem(const SolverBenchProblemOptions& options = {});
 
-}  // namespace bench
+} // namespace bench

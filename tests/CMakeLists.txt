@@ -15,7 +15,8 @@ function(mocapblend_add_test name layer_target)
   target_link_libraries(test_${name} PRIVATE ${layer_target} GTest::gtest GTest::gtest_main)
   target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   # Test builds keep asserts on, whatever the build type.
-  target_compile_options(test_${name} PRIVATE ${PROJECT_WARNINGS} -UNDEBUG)
+  # -Wno-restrict: GCC 12 reports a false -Wrestrict inside std::string concatenation at -O3 (GCC bug 105329)
+  target_compile_options(test_${name} PRIVATE ${PROJECT_WARNINGS} -Wno-restrict -UNDEBUG)
   target_compile_definitions(test_${name} PRIVATE
     MOCAPBLEND_SHARED_DATA="${MOCAPBLEND_SHARED_DATA}"
     MOCAPBLEND_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

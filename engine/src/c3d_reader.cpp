@@ -83,9 +83,9 @@ void decodeFrames(const unsigned char* data, int64_t frames, int64_t points, int
           out[2] = detail::c3dLoadFloat(p + 8, P);
         } else {
           // float arithmetic: a huge garbage value overflows to inf, no undefined double-to-float cast
-          const float f = static_cast<float>(factor);
+          const float to_mm = static_cast<float>(factor);
           for (int k = 0; k < 3; ++k)
-            out[k] = detail::c3dLoadFloat(p + 4 * k, P) * f;
+            out[k] = detail::c3dLoadFloat(p + 4 * k, P) * to_mm;
         }
         p += 16;
       } else {

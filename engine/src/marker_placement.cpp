@@ -29,10 +29,10 @@ struct Triangles {
   std::vector<std::vector<int>> cells;  // triangle indices per cell
 
   Eigen::Vector3i cellOf(const Eigen::Vector3d& p) const {
-    Eigen::Vector3i c;
+    Eigen::Vector3i index;
     for (int d = 0; d < 3; ++d)
-      c[d] = std::clamp(static_cast<int>(std::floor((p[d] - origin[d]) / cell)), 0, dims[d] - 1);
-    return c;
+      index[d] = std::clamp(static_cast<int>(std::floor((p[d] - origin[d]) / cell)), 0, dims[d] - 1);
+    return index;
   }
   const std::vector<int>& at(int x, int y, int z) const {
     return cells[(static_cast<size_t>(z) * dims.y() + y) * dims.x() + x];

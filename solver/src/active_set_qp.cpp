@@ -88,9 +88,14 @@ bool ActiveSetQp::subproblemStep(const Eigen::Ref<const Eigen::MatrixXd>& Q, con
   zero_curvature = false;
   p_.setZero();
   if (!free_current_) {
-    free_.clear();
-    for (int i = 0; i < n_; ++i)
-      if (ws.bounds[i] == Bound::free) free_.push_back(i);
+    // branch-free compaction: which variables are free is data, not a pattern the branch predictor could learn
+    free_.resize(n_);
+    int count = 0;
+    for (int i = 0; i < n_; ++i) {
+      free_[count] = i;
+      count += ws.bounds[i] == Bound::free;
+    }
+    free_.resize(count);
     free_current_ = true;
   }
   const int m = static_cast<int>(free_.size());
@@ -357,21 +362,16 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
   int release = -1;
   bool release_sum = false;
   auto chooseRelease = [&] {
+    // (subproblemStep has just brought free_ up to date with the working set)
     double mu = 0.0;
-    int free_count = 0;
-    for (int i = 0; i < n_; ++i)
-      if (ws.bounds[i] == Bound::free) {
-        mu -= g_[i];
-        ++free_count;
-      }
-    mu = (ws.sum_active && free_count > 0) ? mu / free_count : 0.0;
+    for (int i : free_) mu -= g_[i];
+    mu = (ws.sum_active && !free_.empty()) ? mu / static_cast<double>(free_.size()) : 0.0;
     release = -1;
     release_sum = false;
     double most_negative = -kMultiplierTolerance * gradient_scale;
     for (int i = 0; i < n_; ++i) {
-      double lambda = kInfinity;
-      if (ws.bounds[i] == Bound::lower) lambda = g_[i] + mu;
-      if (ws.bounds[i] == Bound::upper) lambda = -g_[i];
+      const Bound bound = ws.bounds[i];
+      const double lambda = bound == Bound::lower ? g_[i] + mu : (bound == Bound::upper ? -g_[i] : kInfinity);
       if (lambda < most_negative) {
         most_negative = lambda;
         release = i;

@@ -29,7 +29,9 @@ std::string problemWith(const std::string& text) {
   const auto file = dir.write("project.json", text);
   engine::Project project;
   const engine::Status status = engine::readProject(file, project);
-  if (!status.ok()) EXPECT_EQ(status.file, file.string());
+  if (!status.ok()) {
+    EXPECT_EQ(status.file, file.string());
+  }
   return status.message;
 }
 

@@ -1,6 +1,8 @@
 // readTake / writeTake: dispatch on the extension (case-insensitive), round trips through every format, errors.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
 #include <string>
 
 #include "engine/c3d_reader.h"
@@ -79,6 +81,27 @@ TEST(TakeIo, ReadsTheRealSamplesByExtension) {
       engine::readTake(test_support::sharedData("btk-c3d-samples/C3DSamples/c3d.org/sample10/TYPE-2.C3D"), upper);
   EXPECT_TRUE(status.ok()) << status.text();
   EXPECT_EQ(upper.markerCount(), 13);
+}
+
+// Not a benchmark: a guard against pathological reading (per-sample allocations, quadratic growth). 10000 frames of
+// 85 markers is 2.8 minutes at 60 Hz; an hour at 120 Hz is 43 times more. Measured numbers are in the report.
+TEST(TakeIo, LongTakesReadWithoutPathologicalCost) {
+  TempDir dir;
+  const Take take = take_test::syntheticTake(85, 10000, 60.0, 1);
+  for (const char* name : {"long.c3d", "long.trc", "long.csv"}) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(engine::writeTake(dir / name, take).ok());
+    Take back;
+    const auto start = std::chrono::steady_clock::now();
+    ASSERT_TRUE(engine::readTake(dir / name, back).ok());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_TRUE(take_test::sameBits(take, back));
+#if !defined(__SANITIZE_ADDRESS__)
+    // 850k samples: ~0.1 s for C3D and ~1 s for text on one loaded core; 10 s means something is badly wrong.
+    EXPECT_LT(seconds, 10.0) << "reading " << name << " took " << seconds << " s";
+#endif
+    std::printf("[          ] %s: 850000 samples read in %.3f s\n", name, seconds);
+  }
 }
 
 TEST(TakeIo, MissingFileNamesThePath) {

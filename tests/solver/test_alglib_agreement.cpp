@@ -24,7 +24,7 @@ constexpr double kRelativeTolerance = 1e-9;
 
 struct AlglibResult {
   Eigen::VectorXd x;
-  int termination = 0;  // ALGLIB's terminationtype, > 0 on success
+  int termination = 0; // ALGLIB's terminationtype, > 0 on success
 };
 
 // ALGLIB minqp on  min x^T Q x - 2 c^T x  s.t. x >= 0 and sum(x) <= 1 (simplex) or x <= 1 (box), as ALGLIB's
@@ -41,7 +41,8 @@ AlglibResult alglibSolve(const Eigen::MatrixXd& Q, const Eigen::VectorXd& c, Con
   scale.setlength(n);
   start.setlength(n);
   for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) a[i][j] = 2.0 * Q(i, j);
+    for (int j = 0; j < n; ++j)
+      a[i][j] = 2.0 * Q(i, j);
     b[i] = -2.0 * c[i];
     lower[i] = 0.0;
     upper[i] = 1.0;
@@ -58,10 +59,11 @@ AlglibResult alglibSolve(const Eigen::MatrixXd& Q, const Eigen::VectorXd& c, Con
   if (mode == Constraint::simplex) {
     alglib::real_2d_array row;
     row.setlength(1, n + 1);
-    for (int i = 0; i <= n; ++i) row[0][i] = 1.0;
+    for (int i = 0; i <= n; ++i)
+      row[0][i] = 1.0;
     alglib::integer_1d_array type;
     type.setlength(1);
-    type[0] = -1;  // row . x <= 1
+    type[0] = -1; // row . x <= 1
     alglib::minqpsetlc(state, row, type);
   }
   alglib::minqpsetalgobleic(state, 0.0, 0.0, 1e-13, 0);
@@ -71,12 +73,15 @@ AlglibResult alglibSolve(const Eigen::MatrixXd& Q, const Eigen::VectorXd& c, Con
   alglib::minqpresults(state, x, report);
   AlglibResult result;
   result.x.resize(n);
-  for (int i = 0; i < n; ++i) result.x[i] = x[i];
+  for (int i = 0; i < n; ++i)
+    result.x[i] = x[i];
   result.termination = static_cast<int>(report.terminationtype);
   return result;
 }
 
-double leastSquares(const test::LsqProblem& p, const Eigen::VectorXd& x) { return (p.D * x - p.r).squaredNorm(); }
+double leastSquares(const test::LsqProblem& p, const Eigen::VectorXd& x) {
+  return (p.D * x - p.r).squaredNorm();
+}
 
 // The feasibility ALGLIB's answer must have for its objective to be comparable.
 double infeasibility(const Eigen::VectorXd& x, Constraint mode) {
@@ -134,11 +139,14 @@ TEST(AlglibAgreement, BlendSolverFramesWithOcclusionsReachTheSameObjective) {
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const int markers = 30, shapes = 12, regions = 3, frames = 40;
   Eigen::MatrixXd S(3 * markers, shapes + 1), A(markers, regions);
-  for (int i = 0; i < S.rows(); ++i) S(i, 0) = 100.0 * normal(rng);
+  for (int i = 0; i < S.rows(); ++i)
+    S(i, 0) = 100.0 * normal(rng);
   for (int j = 1; j <= shapes; ++j)
-    for (int i = 0; i < S.rows(); ++i) S(i, j) = S(i, 0) + 5.0 * normal(rng);
+    for (int i = 0; i < S.rows(); ++i)
+      S(i, j) = S(i, 0) + 5.0 * normal(rng);
   for (int k = 0; k < regions; ++k)
-    for (int q = 0; q < markers; ++q) A(q, k) = uniform(rng) < 0.3 ? 0.0 : uniform(rng);
+    for (int q = 0; q < markers; ++q)
+      A(q, k) = uniform(rng) < 0.3 ? 0.0 : uniform(rng);
   // the pure problem in both constraint sets, and the simplex with both penalties (the smoothing anchor is the
   // previous frame's answer, zero before the first frame)
   solver::Settings variants[3];
@@ -157,9 +165,11 @@ TEST(AlglibAgreement, BlendSolverFramesWithOcclusionsReachTheSameObjective) {
       if (f >= 5 && f < 15) present[7] = 0;
       if (f >= 25 && f < 33) present[11] = present[12] = present[13] = 0;
       Eigen::VectorXd x_true(shapes);
-      for (int i = 0; i < shapes; ++i) x_true[i] = std::max(0.0, 0.15 * std::sin(0.2 * f + i));
+      for (int i = 0; i < shapes; ++i)
+        x_true[i] = std::max(0.0, 0.15 * std::sin(0.2 * f + i));
       Eigen::VectorXd t = S.col(0) + (S.rightCols(shapes).colwise() - S.col(0)) * x_true;
-      for (int i = 0; i < t.size(); ++i) t[i] += 0.2 * normal(rng);
+      for (int i = 0; i < t.size(); ++i)
+        t[i] += 0.2 * normal(rng);
       ASSERT_EQ(blend.solveFrame(t, present.data(), W, nullptr), solver::SolveError::none);
       for (int k = 0; k < regions; ++k) {
         // the region's problem, written out densely: rows a_q (S_i - S_0) and a_q (t - S_0) for present markers,
@@ -174,7 +184,8 @@ TEST(AlglibAgreement, BlendSolverFramesWithOcclusionsReachTheSameObjective) {
           if (!present[q]) continue;
           for (int d = 0; d < 3; ++d) {
             const int row = 3 * q + d;
-            for (int i = 0; i < shapes; ++i) p.D(row, i) = A(q, k) * (S(row, i + 1) - S(row, 0));
+            for (int i = 0; i < shapes; ++i)
+              p.D(row, i) = A(q, k) * (S(row, i + 1) - S(row, 0));
             p.r[row] = A(q, k) * (t[row] - S(row, 0));
           }
         }
@@ -192,6 +203,6 @@ TEST(AlglibAgreement, BlendSolverFramesWithOcclusionsReachTheSameObjective) {
   }
 }
 
-}  // namespace
+} // namespace
 
-#endif  // MOCAPBLEND_HAVE_ALGLIB
+#endif // MOCAPBLEND_HAVE_ALGLIB

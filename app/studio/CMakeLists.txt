@@ -1,0 +1,28 @@
+# mocapblend_studio_lib: the studio's window-independent logic and panels (Dear ImGui, no window);
+# mocapblend-studio: the GLFW window, the ImGui backends and the main loop.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)
+
+add_library(mocapblend_studio_lib STATIC
+  document.cpp
+  orbit_camera.cpp
+  playback_clock.cpp
+  region_edit_command.cpp
+  solve_job.cpp
+  studio.cpp
+  studio_panels.cpp
+  studio_views.cpp
+  ui_theme.cpp)
+target_include_directories(mocapblend_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${IMGUI_INCLUDEDIR}/backends)
+# Debian's libimgui.a holds the GLFW and OpenGL3 backends: it needs glfw, and dl for its GL loader.
+target_link_libraries(mocapblend_studio_lib PUBLIC mocapblend_render PkgConfig::IMGUI PkgConfig::GLFW3
+                      PkgConfig::EPOXY Threads::Threads ${CMAKE_DL_LIBS})
+target_compile_options(mocapblend_studio_lib PRIVATE ${PROJECT_WARNINGS})
+
+add_executable(mocapblend-studio main.cpp studio_window.cpp)
+target_link_libraries(mocapblend-studio PRIVATE mocapblend_studio_lib)
+target_compile_options(mocapblend-studio PRIVATE ${PROJECT_WARNINGS})
+# Shaders beside the binary, so a build tree runs anywhere; the source tree is the fallback.
+add_custom_command(TARGET mocapblend-studio POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/shaders $<TARGET_FILE_DIR:mocapblend-studio>/shaders
+  COMMENT "Copying shaders beside mocapblend-studio")

@@ -1,0 +1,78 @@
+#pragma once
+// Document: the open project and everything derived from it that the studio shows and edits. The engine objects are
+// the single source of truth (masks, painter, undo); the renderer only holds caches of them.
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/marker_cells.h"
+#include "engine/mask_painter.h"
+#include "engine/mask_set.h"
+#include "engine/mask_undo_stack.h"
+#include "engine/project.h"
+#include "engine/rig.h"
+#include "engine/status.h"
+#include "engine/uv_coverage.h"
+#include "engine/vertex_region_weights.h"
+
+namespace studio {
+
+// Where a face marker sits on the neutral surface: the paintable triangle containing its UV.
+struct MarkerSurfacePoint {
+  int face = -1; // triangle index, -1 when the marker has no UV on the layout
+  Eigen::Vector3f barycentric = Eigen::Vector3f(1, 0, 0);
+};
+
+struct Document {
+  engine::Project project;
+  engine::Rig rig;
+  engine::MaskSet masks;                        // region_names + the normalized image the painter edits
+  std::unique_ptr<engine::MaskPainter> painter; // paints masks.image
+  engine::MaskUndoStack undo;
+
+  // [SECTION] Derived from the rig (fixed while the project is open)
+  engine::Mesh::RowsX3f normals;                    // #V by 3, neutral
+  std::vector<engine::Mesh::RowsX3f> shape_normals; // #S normal deltas
+  engine::VertexMaskSampling sampling;
+  engine::UvCoverage coverage; // at the masks' resolution
+  Eigen::Vector3f bounds_min = Eigen::Vector3f::Zero(), bounds_max = Eigen::Vector3f::Zero();
+
+  // [SECTION] Derived from the markers (recomputed when a marker's UV changes)
+  bool markers_complete = false;   // every face marker has a UV
+  engine::Mesh::RowsX2f marker_uv; // #face markers by 2 (0 where unknown)
+  engine::MarkerCells cells;
+  std::vector<MarkerSurfacePoint> marker_points; // #face markers
+
+  // [SECTION] Derived from the masks (recomputed after every paint step, see refreshMaskWeights)
+  Eigen::MatrixXf vertex_weights;          // #V by #K, r_k(v)
+  Eigen::MatrixXf marker_weights;          // #face markers by #K, m_k(q)
+  std::uint64_t mask_weights_revision = 0; // bumped whenever the two above change
+
+  int regionCount() const { return masks.regionCount(); }
+  // Diagonal of the neutral's bounding box (model units).
+  float headSize() const { return (bounds_max - bounds_min).norm(); }
+};
+
+// Opens a project: reads and validates it, loads the rig and the masks and builds the derived data.
+// @param[in]  path  the project file
+// @param[out] out   the document (allocated here: the painter points into it, so it must not move)
+// @return ok, or the first problem naming the file (readProject, loadRig, loadMaskSet messages)
+engine::Status loadDocument(const std::filesystem::path& path, std::unique_ptr<Document>& out);
+
+// Recomputes r_k(v) and m_k(q) from the current masks (after painting, undo, redo, region edits).
+void refreshMaskWeights(Document& document);
+
+// Recomputes the marker cells and surface points from project.marker_uv (after markers moved).
+void refreshMarkers(Document& document);
+
+// Writes the masks (16-bit PNGs at the project's mask paths) and then the project file, each atomically, and marks
+// the undo stack saved. Saving to another folder writes the masks into <folder>/masks/.
+// @param[in,out] document  project.file and the mask paths are updated to the new location
+// @param[in]     path      the project file to write
+// @return ok, or the first write failure (naming the file)
+engine::Status saveDocument(Document& document, const std::filesystem::path& path);
+
+} // namespace studio

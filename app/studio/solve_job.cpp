@@ -1,0 +1,100 @@
+#include "solve_job.h"
+
+#include <chrono>
+
+#include "engine/take_io.h"
+
+namespace studio {
+
+SolveJob::~SolveJob() {
+  cancel();
+}
+
+void SolveJob::start(const engine::Project& project, int take_index, const Eigen::MatrixXf& marker_weights,
+                     const std::vector<std::string>& region_names, std::uint64_t mask_revision, bool reuse_setup) {
+  cancel();
+  cancel_ = false;
+  progress_ = 0.0;
+  running_ = true;
+  worker_ =
+      std::thread(&SolveJob::run, this, project, take_index, marker_weights, region_names, mask_revision, reuse_setup);
+}
+
+void SolveJob::cancel() {
+  cancel_ = true;
+  if (worker_.joinable()) worker_.join();
+  running_ = false;
+}
+
+bool SolveJob::takeResult(SolveResult& out) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!result_) return false;
+  out = std::move(*result_);
+  result_.reset();
+  if (worker_.joinable() && !running_) worker_.join();
+  return true;
+}
+
+bool SolveJob::wait(double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (running_ && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  return !running_;
+}
+
+void SolveJob::run(engine::Project project, int take_index, Eigen::MatrixXf marker_weights,
+                   std::vector<std::string> region_names, std::uint64_t mask_revision, bool reuse_setup) {
+  const auto started = std::chrono::steady_clock::now();
+  SolveResult result;
+  result.mask_revision = mask_revision;
+  auto finish = [&] {
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!cancel_) result_ = std::move(result);
+    running_ = false;
+  };
+  if (take_index < 0 || take_index >= static_cast<int>(project.takes.size())) {
+    result.status =
+        engine::Status::failure(project.file.string(), "the project has no take " + std::to_string(take_index) +
+                                                           " (it has " + std::to_string(project.takes.size()) + ")");
+    return finish();
+  }
+  result.take_file = project.takes[take_index];
+  // The basis and stabilizer depend only on the project; reuse them when only the masks changed.
+  if (!reuse_setup || !setup_) {
+    auto setup = std::make_unique<engine::RetargetSetup>();
+    result.status = engine::prepareRetarget(project, {}, cache_, *setup);
+    if (!result.status) {
+      setup_.reset();
+      return finish();
+    }
+    setup_ = std::move(setup);
+  }
+  engine::RetargetSetup& setup = *setup_;
+  // Live masks: the painted m_k(q) (and regions added or removed since the save) replace what prepareRetarget read
+  // from the PNG files.
+  if (setup.mode == engine::SolveMode::localized && marker_weights.rows() == setup.markerCount() &&
+      marker_weights.cols() == static_cast<Eigen::Index>(region_names.size())) {
+    setup.A = marker_weights.cast<double>();
+    setup.region_names = region_names;
+  }
+
+  const engine::Take* take = cache_.get(result.take_file, result.status);
+  if (take == nullptr) return finish();
+  result.rate = take->rate;
+  result.frame_count = take->frameCount();
+  result.region_count = setup.regionCount();
+  result.shape_count = setup.shapeCount();
+  result.weights.setZero(static_cast<Eigen::Index>(setup.regionCount()) * setup.shapeCount(), take->frameCount());
+  const engine::WeightSink sink = [&](int first, const Eigen::MatrixXd& W) -> std::string {
+    if (cancel_) return "cancelled";
+    result.weights.middleCols(first, W.cols()) = W.cast<float>();
+    return {};
+  };
+  const engine::Progress progress = [this](double fraction) { progress_ = fraction; };
+  result.status = engine::retargetTake(setup, *take, result.take_file.string(), sink, &result.summary, progress);
+  progress_ = 1.0;
+  finish();
+}
+
+} // namespace studio

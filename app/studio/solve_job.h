@@ -1,0 +1,76 @@
+#pragma once
+// SolveJob: retargets a whole take on a worker thread (engine::prepareRetarget + engine::retargetTake) so the UI
+// never waits for it; the UI polls progress() and takes the finished weights with takeResult().
+#include <Eigen/Core>
+#include <atomic>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "engine/project.h"
+#include "engine/retarget.h"
+#include "engine/status.h"
+
+namespace studio {
+
+// A solved take.
+struct SolveResult {
+  engine::Status status;           // could the solve run at all
+  engine::RetargetSummary summary; // how well it ran
+  std::filesystem::path take_file;
+  double rate = 0.0; // frames per second of the take
+  int frame_count = 0;
+  int region_count = 0; // #regions of the solve (1 in global mode)
+  int shape_count = 0;
+  // (#shapes * #regions) by #frames, region-major: row k * #shapes + i = weight of shape i in region k.
+  Eigen::MatrixXf weights;
+  std::uint64_t mask_revision = 0; // the Document::mask_weights_revision the solve used
+  double seconds = 0.0;            // wall time
+};
+
+class SolveJob {
+public:
+  SolveJob() = default;
+  ~SolveJob(); // cancels and joins
+  SolveJob(const SolveJob&) = delete;
+  SolveJob& operator=(const SolveJob&) = delete;
+
+  // Starts solving take `take_index` of `project`; a running solve is cancelled first.
+  // @param[in] project         copied; the worker never touches the caller's
+  // @param[in] take_index      index into project.takes
+  // @param[in] marker_weights  #face markers by #regions live m_k(q) (the masks as painted, not as saved); used in
+  //                            localized mode instead of the weights prepareRetarget derives from the mask files
+  // @param[in] mask_revision   stored in the result
+  // @param[in] reuse_setup     keep the previous prepareRetarget() result (same project, only the masks changed)
+  void start(const engine::Project& project, int take_index, const Eigen::MatrixXf& marker_weights,
+             const std::vector<std::string>& region_names, std::uint64_t mask_revision, bool reuse_setup);
+  // Stops a running solve (its result is dropped) and waits for the worker.
+  void cancel();
+  bool running() const { return running_.load(); }
+  // Fraction done in [0, 1] of the running solve.
+  double progress() const { return progress_.load(); }
+  // Moves a finished result out (once). @return false if none is ready
+  bool takeResult(SolveResult& out);
+  // Blocks until the running solve is done or `seconds` passed. @return true if nothing is running any more
+  bool wait(double seconds);
+
+private:
+  void run(engine::Project project, int take_index, Eigen::MatrixXf marker_weights,
+           std::vector<std::string> region_names, std::uint64_t mask_revision, bool reuse_setup);
+
+  std::thread worker_;
+  std::atomic<bool> running_{false};
+  std::atomic<bool> cancel_{false};
+  std::atomic<double> progress_{0.0};
+  std::mutex mutex_;
+  std::optional<SolveResult> result_;
+  // Worker-only state (the worker is joined before start() touches it).
+  engine::TakeCache cache_;
+  std::unique_ptr<engine::RetargetSetup> setup_;
+};
+
+} // namespace studio

@@ -1,0 +1,440 @@
+#include "studio.h"
+
+#include "engine/add_mask_region.h"
+#include "engine/remove_mask_region.h"
+#include "region_edit_command.h"
+
+#include <GLFW/glfw3.h> // key codes only: the GLFW backend fills io.KeysDown[] with them
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <imgui.h>
+
+namespace studio {
+
+glm::vec3 regionPaletteColour(int index) {
+  // Hand-picked hues that stay apart on a dark UI and on skin.
+  static const glm::vec3 kPalette[] = {
+      {0.95f, 0.42f, 0.26f}, {0.22f, 0.62f, 0.98f}, {0.36f, 0.85f, 0.42f}, {0.96f, 0.80f, 0.22f},
+      {0.78f, 0.42f, 0.95f}, {0.20f, 0.88f, 0.86f}, {0.98f, 0.45f, 0.70f}, {0.62f, 0.78f, 0.30f},
+  };
+  const int n = static_cast<int>(sizeof(kPalette) / sizeof(kPalette[0]));
+  const glm::vec3 base = kPalette[((index % n) + n) % n];
+  // Later cycles get darker so that 16 regions stay distinguishable.
+  return base * (1.0f - 0.25f * static_cast<float>((index / n) % 3));
+}
+
+Studio::Studio(render::Renderer& renderer, StudioOptions options) : renderer_(renderer), options_(options) {
+  brush_.radius = 0.03f;
+  brush_.strength = 0.8f;
+  brush_.hardness = 0.4f;
+}
+
+Studio::~Studio() {
+  endStroke(true);
+  solve_job_.cancel();
+}
+
+void Studio::setError(const std::string& text) {
+  error_ = text;
+  if (!text.empty()) std::fprintf(stderr, "mocapblend-studio: error: %s\n", text.c_str());
+}
+
+void Studio::closeDocument() {
+  endStroke(true);
+  solve_job_.cancel();
+  solve_.reset();
+  document_.reset();
+  rig_uploaded_ = false;
+  frame_weights_.resize(0, 0);
+}
+
+bool Studio::openProject(const std::filesystem::path& path) {
+  closeDocument();
+  std::unique_ptr<Document> document;
+  const engine::Status status = loadDocument(path, document);
+  if (!status) {
+    setError(status.text());
+    return false;
+  }
+  error_.clear();
+  document_ = std::move(document);
+  const int regions = document_->regionCount();
+  region_colours_.clear();
+  region_visible_.assign(static_cast<size_t>(regions), true);
+  for (int k = 0; k < regions; ++k)
+    region_colours_.push_back(regionPaletteColour(k));
+  solo_region_ = -1;
+  selected_marker_ = -1;
+  brush_.region = 0;
+  camera_ = OrbitCamera{};
+  camera_.frame(glm::vec3(document_->bounds_min.x(), document_->bounds_min.y(), document_->bounds_min.z()),
+                glm::vec3(document_->bounds_max.x(), document_->bounds_max.y(), document_->bounds_max.z()));
+  uv_zoom_ = 0.0f;
+  seen_paint_revision_ = document_->painter->revision();
+  seen_undo_revision_ = document_->undo.revision();
+  styles_dirty_ = markers_dirty_ = frame_weights_dirty_ = true;
+  mask_realloc_ = true;
+  uploaded_mask_weights_revision_ = 0;
+  uploaded_frame_ = -1;
+  frame_weights_.setZero(regions, document_->rig.shapeCount());
+  take_index_ = 0;
+  clock_ = PlaybackClock{};
+  if (!document_->project.takes.empty()) startSolve(false);
+  return true;
+}
+
+void Studio::selectTake(int index) {
+  if (!document_ || index < 0 || index >= static_cast<int>(document_->project.takes.size())) return;
+  take_index_ = index;
+  solve_.reset();
+  frame_weights_dirty_ = true;
+  startSolve(true);
+}
+
+void Studio::startSolve(bool reuse_setup) {
+  if (!document_ || document_->project.takes.empty()) return;
+  solve_job_.start(document_->project, take_index_, document_->marker_weights, document_->masks.region_names,
+                   document_->mask_weights_revision, reuse_setup);
+  resolve_pending_ = false;
+}
+
+void Studio::pollSolve() {
+  SolveResult result;
+  if (!solve_job_.takeResult(result)) return;
+  if (!result.status) {
+    setError(result.status.text());
+    solve_ = std::move(result);
+    return;
+  }
+  const bool first = !solve_ || solve_->take_file != result.take_file;
+  solved_mask_revision_ = result.mask_revision;
+  solve_ = std::move(result);
+  if (first) clock_.setTake(solve_->rate, solve_->frame_count);
+  frame_weights_dirty_ = true;
+}
+
+void Studio::updateFrameWeights() {
+  if (!document_) return;
+  const int regions = document_->regionCount(), shapes = document_->rig.shapeCount();
+  frame_weights_.setZero(regions, shapes);
+  if (!hasSolve() || solve_->shape_count != shapes || solve_->frame_count == 0) return;
+  const int frame = std::clamp(clock_.frame(), 0, solve_->frame_count - 1);
+  for (int k = 0; k < regions; ++k) {
+    // Global mode solves one region: every mask region gets its weights.
+    const int solved = std::min(k, solve_->region_count - 1);
+    for (int i = 0; i < shapes; ++i)
+      frame_weights_(k, i) = solve_->weights(solved * shapes + i, frame);
+  }
+}
+
+void Studio::syncRegionUi() {
+  // Regions come and go with edits and their undo: keep the colours of the ones that stay, colour the new ones.
+  const int regions = document_ ? document_->regionCount() : 0;
+  if (static_cast<int>(region_colours_.size()) == regions) return;
+  while (static_cast<int>(region_colours_.size()) < regions)
+    region_colours_.push_back(regionPaletteColour(static_cast<int>(region_colours_.size())));
+  region_colours_.resize(static_cast<size_t>(regions));
+  region_visible_.resize(static_cast<size_t>(regions), true);
+  if (solo_region_ >= regions) solo_region_ = -1;
+  brush_.region = std::clamp(brush_.region, 0, std::max(regions - 1, 0));
+  rename_region_ = -1;
+  styles_dirty_ = true;
+}
+
+bool Studio::addRegion(const std::string& name_in) {
+  if (!document_ || stroke_ || document_->regionCount() >= 16) return false;
+  Document& doc = *document_;
+  std::string name = name_in;
+  for (int n = doc.regionCount() + 1; name.empty(); ++n) {
+    const std::string candidate = "region" + std::to_string(n);
+    if (std::find(doc.masks.region_names.begin(), doc.masks.region_names.end(), candidate) ==
+        doc.masks.region_names.end())
+      name = candidate;
+  }
+  if (std::find(doc.masks.region_names.begin(), doc.masks.region_names.end(), name) != doc.masks.region_names.end())
+    return false;
+  engine::MaskImage before = doc.masks.image;
+  std::vector<std::string> names_before = doc.masks.region_names;
+  if (const engine::Status s = engine::addMaskRegion(doc.masks.image, doc.regionCount()); !s) {
+    setError(s.text());
+    return false;
+  }
+  doc.masks.region_names.push_back(name);
+  doc.undo.pushCommand(std::make_unique<RegionEditCommand>(&doc.masks.image, std::move(before), &doc.masks.region_names,
+                                                           std::move(names_before), "Add region " + name));
+  syncRegionUi();
+  brush_.region = doc.regionCount() - 1;
+  return true;
+}
+
+bool Studio::removeRegion(int region) {
+  if (!document_ || stroke_ || region < 0 || region >= document_->regionCount() || document_->regionCount() < 2)
+    return false;
+  Document& doc = *document_;
+  engine::MaskImage before = doc.masks.image;
+  std::vector<std::string> names_before = doc.masks.region_names;
+  if (const engine::Status s = engine::removeMaskRegion(doc.masks.image, region); !s) {
+    setError(s.text());
+    return false;
+  }
+  const std::string name = doc.masks.region_names[region];
+  doc.masks.region_names.erase(doc.masks.region_names.begin() + region);
+  doc.undo.pushCommand(std::make_unique<RegionEditCommand>(&doc.masks.image, std::move(before), &doc.masks.region_names,
+                                                           std::move(names_before), "Remove region " + name));
+  region_colours_.erase(region_colours_.begin() + region);
+  region_visible_.erase(region_visible_.begin() + region);
+  syncRegionUi();
+  styles_dirty_ = true;
+  return true;
+}
+
+bool Studio::renameRegion(int region, const std::string& name) {
+  if (!document_ || region < 0 || region >= document_->regionCount()) return false;
+  Document& doc = *document_;
+  if (doc.masks.region_names[region] == name) return true;
+  const bool bad_char = name.find_first_of("/\\:*?\"<>|") != std::string::npos; // it becomes a file name
+  if (name.empty() || bad_char ||
+      std::find(doc.masks.region_names.begin(), doc.masks.region_names.end(), name) != doc.masks.region_names.end()) {
+    setError("region name \"" + name + "\" is empty, already used or not a valid file name");
+    return false;
+  }
+  std::vector<std::string> names_before = doc.masks.region_names;
+  doc.masks.region_names[region] = name;
+  doc.undo.pushCommand(std::make_unique<RegionEditCommand>(nullptr, engine::MaskImage{}, &doc.masks.region_names,
+                                                           std::move(names_before), "Rename region " + name));
+  return true;
+}
+
+void Studio::syncRenderer() {
+  if (!document_) return;
+  syncRegionUi();
+  Document& doc = *document_;
+  if (!rig_uploaded_) {
+    std::string error;
+    if (!renderer_.setRig(doc.rig, doc.normals, doc.shape_normals, &error))
+      setError(doc.project.file.string() + ": " + error);
+    rig_uploaded_ = true;
+    mask_realloc_ = true;
+    uploaded_mask_weights_revision_ = 0;
+    frame_weights_dirty_ = styles_dirty_ = markers_dirty_ = true;
+  }
+  // The masks changed (paint, undo, redo): derived weights first, then the partial texture upload.
+  mask_dirty_.unite(doc.painter->takeDirtyRect());
+  mask_dirty_.unite(doc.undo.takeDirtyRect());
+  if (doc.painter->revision() != seen_paint_revision_ || doc.undo.revision() != seen_undo_revision_) {
+    const bool step_done = doc.undo.revision() != seen_undo_revision_;
+    seen_paint_revision_ = doc.painter->revision();
+    seen_undo_revision_ = doc.undo.revision();
+    refreshMaskWeights(doc);
+    markers_dirty_ = true;
+    // Re-solve after a finished step (stroke end, undo, redo), not during a stroke.
+    if (step_done) resolve_pending_ = true;
+  }
+  if (resolve_pending_ && !stroke_) startSolve(true);
+  // A region edit (or its undo) changes the number of planes: reallocate the texture.
+  mask_realloc_ = mask_realloc_ || doc.regionCount() != uploaded_mask_regions_;
+  uploaded_mask_regions_ = doc.regionCount();
+  if (mask_realloc_) {
+    renderer_.updateMask(doc.masks.image, {0, 0, doc.masks.width(), doc.masks.height()});
+    mask_realloc_ = false;
+    mask_dirty_ = {};
+  } else if (!mask_dirty_.empty()) {
+    renderer_.updateMask(doc.masks.image, mask_dirty_);
+    mask_dirty_ = {};
+  }
+  if (uploaded_mask_weights_revision_ != doc.mask_weights_revision) {
+    renderer_.setRegionWeights(doc.vertex_weights);
+    uploaded_mask_weights_revision_ = doc.mask_weights_revision;
+    frame_weights_dirty_ = true;
+  }
+  if (frame_weights_dirty_ || uploaded_frame_ != clock_.frame()) {
+    updateFrameWeights();
+    renderer_.setFrameWeights(frame_weights_);
+    uploaded_frame_ = clock_.frame();
+    frame_weights_dirty_ = false;
+  }
+  if (styles_dirty_) {
+    renderer_.setRegionStyles(regionStyles());
+    styles_dirty_ = false;
+    markers_dirty_ = true;
+  }
+  if (markers_dirty_) {
+    renderer_.setMarkers(markerDots());
+    markers_dirty_ = false;
+  }
+  // Offscreen views at the sizes the layout gave them last frame.
+  if (viewport_rect_.valid()) {
+    render::ViewportRequest request;
+    request.width = std::max(1, static_cast<int>(viewport_rect_.size().x));
+    request.height = std::max(1, static_cast<int>(viewport_rect_.size().y));
+    request.view = camera_.view();
+    request.projection = camera_.projection(static_cast<float>(request.width) / request.height);
+    request.eye = camera_.eye();
+    request.mask_opacity = display_.mask_opacity;
+    request.wireframe = display_.wireframe;
+    request.show_markers = display_.show_markers;
+    request.marker_size_px = 9.0f * options_.ui_scale;
+    viewport_texture_ = renderer_.renderViewport(request);
+  }
+  if (uv_rect_.valid() && uv_zoom_ > 0.0f) {
+    render::UvViewRequest request;
+    const glm::vec2 size = uv_rect_.size();
+    request.width = std::max(1, static_cast<int>(size.x));
+    request.height = std::max(1, static_cast<int>(size.y));
+    // ndc = (uv - centre) * zoom / (size / 2)
+    request.uv_to_ndc_scale = glm::vec2(2.0f * uv_zoom_ / size.x, 2.0f * uv_zoom_ / size.y);
+    request.uv_to_ndc_offset = -uv_centre_ * request.uv_to_ndc_scale;
+    request.mask_opacity = display_.mask_opacity;
+    request.show_wireframe = display_.uv_wireframe;
+    request.show_markers = display_.show_markers;
+    request.marker_size_px = 8.0f * options_.ui_scale;
+    uv_texture_ = renderer_.renderUvView(request);
+  }
+}
+
+std::vector<render::RegionStyle> Studio::regionStyles() const {
+  std::vector<render::RegionStyle> styles;
+  for (size_t k = 0; k < region_colours_.size(); ++k) {
+    render::RegionStyle style;
+    style.colour = region_colours_[k];
+    style.visible = solo_region_ >= 0 ? static_cast<int>(k) == solo_region_ : region_visible_[k];
+    styles.push_back(style);
+  }
+  return styles;
+}
+
+std::vector<render::MarkerDot> Studio::markerDots() const {
+  std::vector<render::MarkerDot> dots;
+  if (!document_) return dots;
+  const Document& doc = *document_;
+  const std::vector<render::RegionStyle> styles = regionStyles();
+  for (size_t q = 0; q < doc.marker_points.size(); ++q) {
+    const MarkerSurfacePoint& point = doc.marker_points[q];
+    if (point.face < 0) continue;
+    render::MarkerDot dot;
+    for (int c = 0; c < 3; ++c)
+      dot.corners[c] = doc.rig.neutral.F(point.face, c);
+    dot.barycentric = glm::vec3(point.barycentric.x(), point.barycentric.y(), point.barycentric.z());
+    dot.uv = glm::vec2(doc.marker_uv(static_cast<Eigen::Index>(q), 0), doc.marker_uv(static_cast<Eigen::Index>(q), 1));
+    // The marker's colour mixes the region colours by its m_k(q): what the localized solve will see.
+    glm::vec3 colour(0.0f);
+    float total = 0.0f;
+    for (int k = 0; k < doc.marker_weights.cols() && k < static_cast<int>(styles.size()); ++k) {
+      const float m = doc.marker_weights(static_cast<Eigen::Index>(q), k) * (styles[k].visible ? 1.0f : 0.0f);
+      colour += m * styles[k].colour;
+      total += m;
+    }
+    dot.colour = total > 0.0f ? colour / total : glm::vec3(0.8f);
+    dot.highlighted = static_cast<int>(q) == selected_marker_;
+    dots.push_back(dot);
+  }
+  return dots;
+}
+
+void Studio::handleShortcuts() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput) return;
+  const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
+  if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) show_help_ = !show_help_;
+  if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
+    if (stroke_)
+      endStroke(true);
+    else
+      show_help_ = false;
+  }
+  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) show_open_ = true;
+  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) requestQuit();
+  if (!document_) return;
+  Document& doc = *document_;
+  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z, true) && !stroke_) {
+    if (shift)
+      doc.undo.redo();
+    else
+      doc.undo.undo();
+  }
+  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y, true) && !stroke_) doc.undo.redo();
+  syncRegionUi(); // undo/redo may have added or removed a region
+  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
+    if (shift) show_open_ = false; // Save As has no file dialog yet: use the menu's path field
+    save();
+  }
+  if (ctrl) return;
+  if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) clock_.togglePlaying();
+  if (ImGui::IsKeyPressed(GLFW_KEY_LEFT, true)) clock_.step(-1);
+  if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT, true)) clock_.step(1);
+  if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) clock_.seek(0);
+  if (ImGui::IsKeyPressed(GLFW_KEY_END, false)) clock_.seek(clock_.frameCount() - 1);
+  if (ImGui::IsKeyPressed(GLFW_KEY_F, false))
+    camera_.frame(glm::vec3(doc.bounds_min.x(), doc.bounds_min.y(), doc.bounds_min.z()),
+                  glm::vec3(doc.bounds_max.x(), doc.bounds_max.y(), doc.bounds_max.z()));
+  if (ImGui::IsKeyPressed(GLFW_KEY_W, false)) display_.wireframe = !display_.wireframe;
+  if (ImGui::IsKeyPressed(GLFW_KEY_B, false)) brush_.mode = engine::BrushMode::kPaint;
+  if (ImGui::IsKeyPressed(GLFW_KEY_E, false)) brush_.mode = engine::BrushMode::kErase;
+  if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) brush_.mode = engine::BrushMode::kSmooth;
+  if (ImGui::IsKeyPressed(GLFW_KEY_G, false)) brush_.mode = engine::BrushMode::kFill;
+  if (ImGui::IsKeyPressed(GLFW_KEY_X, false)) mirror_ = !mirror_;
+  if (ImGui::IsKeyPressed(GLFW_KEY_LEFT_BRACKET, true)) brush_.radius = std::max(0.002f, brush_.radius / 1.15f);
+  if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT_BRACKET, true)) brush_.radius = std::min(0.5f, brush_.radius * 1.15f);
+  if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false) && io.KeyAlt) fitUvView();
+}
+
+void Studio::frameTick(double seconds) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.DeltaTime = seconds > 0.0 ? static_cast<float>(seconds) : 1e-4f;
+  if (pending_open_) {
+    const std::filesystem::path path = *pending_open_;
+    pending_open_.reset();
+    openProject(path);
+  }
+  pollSolve();
+  clock_.advance(seconds);
+  syncRenderer();
+  ImGui::NewFrame();
+  handleShortcuts();
+  drawUi();
+  ImGui::Render();
+}
+
+bool Studio::save() {
+  if (!document_) return false;
+  return saveAs(document_->project.file);
+}
+
+bool Studio::saveAs(const std::filesystem::path& path) {
+  if (!document_) return false;
+  const engine::Status status = saveDocument(*document_, path);
+  if (!status) {
+    setError("could not save: " + status.text());
+    return false;
+  }
+  error_.clear();
+  return true;
+}
+
+void Studio::requestQuit() {
+  if (document_ && document_->undo.isModified() && options_.popups) {
+    confirm_quit_ = true;
+    return;
+  }
+  quit_ = true;
+}
+
+glm::vec2 Studio::uvToScreen(const glm::vec2& uv) const {
+  const glm::vec2 centre = 0.5f * (uv_rect_.min + uv_rect_.max);
+  return centre + glm::vec2(uv.x - uv_centre_.x, -(uv.y - uv_centre_.y)) * uv_zoom_;
+}
+
+glm::vec2 Studio::screenToUv(const glm::vec2& screen) const {
+  const glm::vec2 centre = 0.5f * (uv_rect_.min + uv_rect_.max);
+  const glm::vec2 d = (screen - centre) / std::max(uv_zoom_, 1e-6f);
+  return uv_centre_ + glm::vec2(d.x, -d.y);
+}
+
+void Studio::fitUvView() {
+  uv_centre_ = glm::vec2(0.5f);
+  const glm::vec2 size = uv_rect_.size();
+  uv_zoom_ = uv_rect_.valid() ? 0.96f * std::min(size.x, size.y) : 0.0f;
+}
+
+} // namespace studio

@@ -1,0 +1,40 @@
+#pragma once
+// StudioWindow: the GLFW window with an OpenGL 3.3 core context and the Dear ImGui GLFW + OpenGL3 backends.
+#include <filesystem>
+#include <string>
+
+struct GLFWwindow;
+
+namespace studio {
+
+class StudioWindow {
+public:
+  StudioWindow() = default;
+  ~StudioWindow();
+  StudioWindow(const StudioWindow&) = delete;
+  StudioWindow& operator=(const StudioWindow&) = delete;
+
+  // Opens the window, makes its context current, creates the ImGui context (dark theme, fonts at the monitor's
+  // content scale) and initializes the backends.
+  // @param[in] width, height  window size in screen coordinates
+  // @param[out] error         what failed (GLFW init, no 3.3 core context)
+  bool create(int width, int height, const std::string& title, bool vsync, std::string* error);
+  GLFWwindow* handle() const { return window_; }
+  // The monitor's content scale (1 on a standard display, 2 on HiDPI).
+  float contentScale() const { return scale_; }
+
+  // Polls events and starts the backends' frame (call before Studio::frameTick).
+  void beginFrame();
+  // Draws ImGui's draw data into the default framebuffer (call after Studio::frameTick), without swapping.
+  void renderUi();
+  void swap();
+  // Writes the default framebuffer's back buffer (what renderUi drew) as a PNG, rows flipped to top-down.
+  bool writeScreenshot(const std::filesystem::path& path, std::string* error);
+
+private:
+  GLFWwindow* window_ = nullptr;
+  float scale_ = 1.0f;
+  bool imgui_ = false;
+};
+
+} // namespace studio

@@ -1,0 +1,54 @@
+#pragma once
+// Helpers shared by the studio's UI tests (tests/ui) and GL tests (tests/gl).
+#include <gtest/gtest.h>
+
+#include <GLFW/glfw3.h>
+#include <filesystem>
+#include <imgui.h>
+
+#include "engine/sample_project.h"
+#include "temp_dir.h"
+#include "ui_theme.h"
+
+namespace test_support {
+
+// A Dear ImGui context without platform or renderer backend (Debian's imgui 1.86 has no null backend): display
+// size set, font atlas built, no .ini file. The test drives io.MousePos / MouseDown / KeysDown itself.
+class HeadlessImGui {
+public:
+  explicit HeadlessImGui(float width = 960.0f, float height = 600.0f) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.DisplaySize = ImVec2(width, height);
+    studio::loadFonts(1.0f);
+    studio::applyTheme(1.0f);
+    unsigned char* pixels = nullptr;
+    int w = 0, h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+    io.Fonts->SetTexID(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(1)));
+  }
+  ~HeadlessImGui() { ImGui::DestroyContext(); }
+  HeadlessImGui(const HeadlessImGui&) = delete;
+  HeadlessImGui& operator=(const HeadlessImGui&) = delete;
+
+  // Presses (down = true) or releases a key, by its GLFW code (what the GLFW backend writes into KeysDown).
+  static void key(int glfw_key, bool down) { ImGui::GetIO().KeysDown[glfw_key] = down; }
+  static void mouse(float x, float y, bool left_down) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = ImVec2(x, y);
+    io.MouseDown[0] = left_down;
+  }
+};
+
+// Writes the bundled sample project (engine::writeSampleProject) into `dir`/sample once per test and returns the
+// project file.
+inline std::filesystem::path writeSample(const TempDir& dir) {
+  engine::SampleProjectSummary summary;
+  const engine::Status status = engine::writeSampleProject(dir / "sample", &summary);
+  EXPECT_TRUE(status.ok()) << status.text();
+  return summary.project;
+}
+
+} // namespace test_support
