@@ -2,6 +2,7 @@
 // real files written back, and the values C3D cannot hold.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -107,6 +108,41 @@ TEST(C3dWriter, MoreThan65535FramesUseTrialFields) {
       EXPECT_TRUE(take_test::sameBits(take, back));
     }
   }
+}
+
+// Without TRIAL fields a reader must take the count of a long take from POINT:FRAMES, stored as a float when it
+// exceeds 32767 (the header's last frame is 65535).
+TEST(C3dWriter, LongTakeWithoutTrialFieldsUsesPointFrames) {
+  TempDir dir;
+  const Take take = take_test::syntheticTake(1, 70000, 100.0, 1);
+  const fs::path path = dir / "long.c3d";
+  ASSERT_TRUE(engine::writeC3d(path, take).ok());
+  std::vector<unsigned char> bytes = take_test::readBytes(path);
+  const std::string group = "TRIAL";
+  auto it = std::search(bytes.begin(), bytes.begin() + 4096, group.begin(), group.end());
+  ASSERT_NE(it, bytes.begin() + 4096);
+  *it = 'X';  // the group is now XRIAL: no TRIAL parameters
+  take_test::writeBytes(path, bytes);
+  Take back;
+  const engine::Status status = engine::readC3d(path, back);
+  ASSERT_TRUE(status.ok()) << status.text();
+  EXPECT_EQ(back.frameCount(), 70000);
+  EXPECT_TRUE(take_test::sameBits(take, back));
+}
+
+TEST(C3dWriter, ZeroMarkerTakeRoundTrips) {
+  TempDir dir;
+  Take take;
+  take.rate = 50.0;
+  take.first_frame = 1;
+  take.positions.resize(0, 25);
+  ASSERT_TRUE(engine::writeC3d(dir / "none.c3d", take).ok());
+  Take back;
+  const engine::Status status = engine::readC3d(dir / "none.c3d", back);
+  ASSERT_TRUE(status.ok()) << status.text();
+  EXPECT_EQ(back.markerCount(), 0);
+  EXPECT_EQ(back.frameCount(), 25);
+  EXPECT_EQ(back.rate, 50.0);
 }
 
 TEST(C3dWriter, MoreThan255LabelsSpanLabels2) {
