@@ -106,11 +106,7 @@ fs::path benchProject() {
   project.takes = {take_path};
 
   const engine::SampleMasks sets = engine::makeSampleMasks(1024, 1024, head.nose_base_v);
-  engine::MaskImage quadrants(1024, 1024, kRegions);
-  for (int y = 0; y < 1024; ++y)
-    for (int x = 0; x < 1024; ++x)
-      for (int k = 0; k < kRegions; ++k)
-        quadrants.at(k, x, y) = sets.left_right.at(k % 2, x, y) * sets.upper_lower.at(k / 2, x, y);
+  const engine::MaskImage quadrants = engine::sampleQuadrantMasks(sets);
   for (int k = 0; k < kRegions; ++k) {
     const fs::path path = dir / ("mask" + std::to_string(k) + ".png");
     engine::writeMaskPng16(path, quadrants, k);

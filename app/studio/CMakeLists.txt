@@ -3,16 +3,10 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)
 
-add_library(mocapblend_studio_lib STATIC
-  document.cpp
-  orbit_camera.cpp
-  playback_clock.cpp
-  region_edit_command.cpp
-  solve_job.cpp
-  studio.cpp
-  studio_panels.cpp
-  studio_views.cpp
-  ui_theme.cpp)
+# Every .cpp here except the window's own files (main.cpp, studio_window.cpp) is window-independent logic.
+file(GLOB STUDIO_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM STUDIO_LIB_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio_window.cpp)
+add_library(mocapblend_studio_lib STATIC ${STUDIO_LIB_SOURCES})
 target_include_directories(mocapblend_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${IMGUI_INCLUDEDIR}/backends)
 # Debian's libimgui.a holds the GLFW and OpenGL3 backends: it needs glfw, and dl for its GL loader.
 target_link_libraries(mocapblend_studio_lib PUBLIC mocapblend_render PkgConfig::IMGUI PkgConfig::GLFW3

@@ -5,6 +5,7 @@
 
 #include "engine/atomic_file.h"
 #include "take_text_numbers.h"
+#include "take_text_rows.h"
 
 namespace engine {
 
@@ -29,7 +30,6 @@ Status writeTakeCsv(const std::filesystem::path& path, const Take& take) {
   const std::string file = path.string();
   auto fail = [&](const std::string& message) { return Status::failure(file, message); };
   const int64_t markers = take.markerCount();
-  const int64_t frames = take.frameCount();
   if (take.positions.rows() != 3 * markers)
     return fail("the take has " + std::to_string(markers) + " labels but " + std::to_string(take.positions.rows()) +
                 " position rows (expected 3 per marker)");
@@ -53,31 +53,7 @@ Status writeTakeCsv(const std::filesystem::path& path, const Take& take) {
         text += csvField(take.labels[m] + axis);
       }
     text += '\n';
-    for (int64_t f = 0; f < frames; ++f) {
-      detail::appendInteger(text, int64_t(take.first_frame) + f);
-      text += ',';
-      detail::appendGeneral(text, double(f) / take.rate, 12);
-      const float* column = take.positions.data() + f * 3 * markers;
-      for (int64_t m = 0; m < markers; ++m) {
-        const float* xyz = column + 3 * m;
-        if (std::isnan(xyz[0]) || std::isnan(xyz[1]) || std::isnan(xyz[2])) {
-          text += ",,,";
-          continue;
-        }
-        for (int k = 0; k < 3; ++k) {
-          text += ',';
-          detail::appendFloat9(text, xyz[k]);
-        }
-      }
-      text += '\n';
-      if (text.size() >= (size_t(1) << 20)) {
-        stream.write(text.data(), static_cast<std::streamsize>(text.size()));
-        text.clear();
-        if (!stream) return "write failed at frame " + std::to_string(f);
-      }
-    }
-    stream.write(text.data(), static_cast<std::streamsize>(text.size()));
-    return std::string();
+    return detail::writeTakeRows(stream, text, take, ',', 12);
   });
 }
 

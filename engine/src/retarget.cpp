@@ -204,10 +204,12 @@ Status retargetTake(const RetargetSetup& setup, const Take& take, const std::str
           }
         } else {
           ++totals.unsolved_frames;
+          totals.unsolved_frame_indices.push_back(begin + j);
         }
         ++next;
       } else {
         ++totals.unsolved_frames;
+        totals.unsolved_frame_indices.push_back(begin + j);
       }
       W.col(j) = last;
     }

@@ -6,6 +6,7 @@
 #include <set>
 #include <thread>
 
+#include "engine/paintable_faces.h"
 #include "obj_mesh_parse.h"
 
 namespace engine {
@@ -64,21 +65,10 @@ Status loadRig(const RigDescription& description, Rig& rig) {
 
   // Paintable faces from the mask materials.
   result.mask_materials = description.mask_materials;
-  result.paintable_faces.assign(static_cast<size_t>(neutral.faceCount()), description.mask_materials.empty());
-  for (const std::string& material : description.mask_materials) {
-    const auto it = std::find(neutral.materials.begin(), neutral.materials.end(), material);
-    if (it == neutral.materials.end()) {
-      std::string known;
-      for (const std::string& m : neutral.materials)
-        known += (known.empty() ? "" : ", ") + m;
-      return Status::failure(description.neutral.string(),
-                             "mask material '" + material +
-                                 "' is not used by any face; the materials are: " + (known.empty() ? "(none)" : known));
-    }
-    const int index = static_cast<int>(it - neutral.materials.begin());
-    for (size_t t = 0; t < result.paintable_faces.size(); ++t)
-      if (neutral.face_material[t] == index) result.paintable_faces[t] = true;
-  }
+  if (Status s = paintableFaces(neutral, description.mask_materials, description.neutral.string(),
+                                result.paintable_faces);
+      !s)
+    return s;
 
   // Every distinct shape file once, in order of first mention (so the first error reported is deterministic).
   std::vector<std::filesystem::path> files;

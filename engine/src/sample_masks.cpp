@@ -40,4 +40,20 @@ SampleMasks makeSampleMasks(int width, int height, float upper_lower_v, const Sa
   return masks;
 }
 
+MaskImage sampleQuadrantMasks(const SampleMasks& sets) {
+  const int width = sets.left_right.width, height = sets.left_right.height;
+  MaskImage quadrants(width, height, 4);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      for (int k = 0; k < 4; ++k)
+        quadrants.at(k, x, y) = sets.left_right.at(k % 2, x, y) * sets.upper_lower.at(k / 2, x, y);
+  quadrants.normalize();
+  return quadrants;
+}
+
+const std::vector<std::string>& sampleQuadrantNames() {
+  static const std::vector<std::string> kNames = {"left_upper", "right_upper", "left_lower", "right_lower"};
+  return kNames;
+}
+
 } // namespace engine

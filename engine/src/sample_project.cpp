@@ -145,15 +145,10 @@ Status writeSampleProject(const fs::path& dir, SampleProjectSummary* summary) {
 
   // masks: soft quadrants, the product of the left/right and upper/lower sets
   const SampleMasks sets = makeSampleMasks(kMaskSize, kMaskSize, head.nose_base_v);
-  MaskImage quadrants(kMaskSize, kMaskSize, 4);
-  const char* names[] = {"left_upper", "right_upper", "left_lower", "right_lower"};
-  for (int y = 0; y < kMaskSize; ++y)
-    for (int x = 0; x < kMaskSize; ++x)
-      for (int k = 0; k < 4; ++k)
-        quadrants.at(k, x, y) = sets.left_right.at(k % 2, x, y) * sets.upper_lower.at(k / 2, x, y);
-  quadrants.normalize();
+  const MaskImage quadrants = sampleQuadrantMasks(sets);
+  const auto& names = sampleQuadrantNames();
   for (int k = 0; k < 4; ++k) {
-    const fs::path path = fs::absolute(dir / (std::string("masks/") + names[k] + ".png"));
+    const fs::path path = fs::absolute(dir / ("masks/" + names[k] + ".png"));
     if (Status s = writeMaskPng16(path, quadrants, k); !s) return s;
     project.masks.push_back({names[k], path});
   }

@@ -5,6 +5,7 @@
 
 #include "engine/atomic_file.h"
 #include "take_text_numbers.h"
+#include "take_text_rows.h"
 
 namespace engine {
 
@@ -48,32 +49,7 @@ Status writeTrc(const std::filesystem::path& path, const Take& take) {
     }
     text += "\n\n";
 
-    // [SECTION] Rows, flushed about every megabyte
-    for (int64_t f = 0; f < frames; ++f) {
-      detail::appendInteger(text, int64_t(take.first_frame) + f);
-      text += '\t';
-      detail::appendGeneral(text, double(f) / take.rate, 10);
-      const float* column = take.positions.data() + f * 3 * markers;
-      for (int64_t m = 0; m < markers; ++m) {
-        const float* xyz = column + 3 * m;
-        if (std::isnan(xyz[0]) || std::isnan(xyz[1]) || std::isnan(xyz[2])) {
-          text += "\t\t\t";
-          continue;
-        }
-        for (int k = 0; k < 3; ++k) {
-          text += '\t';
-          detail::appendFloat9(text, xyz[k]);
-        }
-      }
-      text += '\n';
-      if (text.size() >= (size_t(1) << 20)) {
-        stream.write(text.data(), static_cast<std::streamsize>(text.size()));
-        text.clear();
-        if (!stream) return "write failed at frame " + std::to_string(f);
-      }
-    }
-    stream.write(text.data(), static_cast<std::streamsize>(text.size()));
-    return std::string();
+    return detail::writeTakeRows(stream, text, take, '\t', 10);
   });
 }
 

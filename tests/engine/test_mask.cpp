@@ -18,25 +18,13 @@
 #include "engine/mask_png_writer.h"
 #include "engine/mask_set.h"
 
+#include "temp_dir.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-class TempDir {
-public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ =
-        fs::temp_directory_path() / ("mocapblend_mask_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
-private:
-  fs::path path_;
-};
+using test_support::TempDir;
 
 // Writes an 8-bit PNG with stb_image_write (an encoder independent of the reader's decoder path).
 fs::path write8(const fs::path& path, int width, int height, int channels, const std::vector<std::uint8_t>& pixels) {

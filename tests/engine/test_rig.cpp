@@ -16,31 +16,13 @@
 #include "engine/vertex_normals.h"
 #include "shared_data.h"
 
+#include "temp_dir.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh temporary folder per test, removed at the end.
-class TempDir {
-public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ =
-        fs::temp_directory_path() / ("mocapblend_rig_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  fs::path file(const std::string& name, const std::string& text) const {
-    const fs::path p = path_ / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-  const fs::path& path() const { return path_; }
-
-private:
-  fs::path path_;
-};
+using test_support::TempDir;
 
 // A unit square as one quad (v4 -- v3 on top, v1 -- v2 at the bottom), plus a triangle with another material.
 //
@@ -82,7 +64,7 @@ std::string readText(const fs::path& path) {
 TEST(ObjMeshReader, TriangulatesQuadsKeepsUvsAndMaterials) {
   TempDir dir;
   engine::Mesh mesh;
-  ASSERT_TRUE(engine::readObjMesh(dir.file("quad.obj", kQuadObj), mesh).ok());
+  ASSERT_TRUE(engine::readObjMesh(dir.write("quad.obj", kQuadObj), mesh).ok());
   EXPECT_EQ(mesh.vertexCount(), 5);
   EXPECT_EQ(mesh.UV.rows(), 5);
   ASSERT_EQ(mesh.faceCount(), 3);
@@ -102,7 +84,7 @@ TEST(ObjMeshReader, TriangulatesQuadsKeepsUvsAndMaterials) {
 TEST(ObjMeshReader, PositionAndUvIndicesAreSeparateAndNegativeIndicesResolve) {
   TempDir dir;
   // One triangle whose corners use UVs in a different order, given with relative (negative) indices.
-  const fs::path path = dir.file("rel.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 9 9\n"
+  const fs::path path = dir.write("rel.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 9 9\n"
                                             "f -3/-2 -2/-4 -1/-3\n");
   engine::Mesh mesh;
   ASSERT_TRUE(engine::readObjMesh(path, mesh).ok());
@@ -113,7 +95,7 @@ TEST(ObjMeshReader, PositionAndUvIndicesAreSeparateAndNegativeIndicesResolve) {
 
 TEST(ObjMeshReader, MissingUvNamesFileFaceAndLine) {
   TempDir dir;
-  const fs::path path = dir.file("nouv.obj", replaceLine(kQuadObj, "f 2/2 5/5 3/3", "f 2/2 5 3/3"));
+  const fs::path path = dir.write("nouv.obj", replaceLine(kQuadObj, "f 2/2 5/5 3/3", "f 2/2 5 3/3"));
   engine::Mesh mesh;
   const engine::Status status = engine::readObjMesh(path, mesh);
   ASSERT_FALSE(status.ok());
@@ -130,26 +112,26 @@ TEST(ObjMeshReader, RejectsMissingFileGarbageAndBadIndices) {
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.message.find("no such file"), std::string::npos) << s.text();
 
-  s = engine::readObjMesh(dir.file("garbage.obj", "this is not\nan OBJ file at all\n"), mesh);
+  s = engine::readObjMesh(dir.write("garbage.obj", "this is not\nan OBJ file at all\n"), mesh);
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.message.find("no vertices"), std::string::npos) << s.text();
 
   std::string binary = "\x89PNG\r\n\x1a\n";
   binary.push_back('\0');
   binary += "v 1 2 3\n";
-  s = engine::readObjMesh(dir.file("binary.obj", binary), mesh);
+  s = engine::readObjMesh(dir.write("binary.obj", binary), mesh);
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.message.find("binary"), std::string::npos) << s.text();
 
-  s = engine::readObjMesh(dir.file("novert.obj", "v 0 0 0\nv 1 0 0\nvt 0 0\nf 1/1 2/1 3/1\n"), mesh);
+  s = engine::readObjMesh(dir.write("novert.obj", "v 0 0 0\nv 1 0 0\nvt 0 0\nf 1/1 2/1 3/1\n"), mesh);
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.message.find("face 1 corner 3 has position index 3, but 2 positions"), std::string::npos) << s.text();
 
-  s = engine::readObjMesh(dir.file("nofaces.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"), mesh);
+  s = engine::readObjMesh(dir.write("nofaces.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"), mesh);
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.message.find("no faces"), std::string::npos) << s.text();
 
-  s = engine::readObjMesh(dir.file("line.obj", "v 0 0 0\nv 1 0 0\nvt 0 0\nf 1/1 2/1\n"), mesh);
+  s = engine::readObjMesh(dir.write("line.obj", "v 0 0 0\nv 1 0 0\nvt 0 0\nf 1/1 2/1\n"), mesh);
   EXPECT_FALSE(s.ok());
   EXPECT_NE(s.message.find("face 1 has 2 corners"), std::string::npos) << s.text();
 }
@@ -175,9 +157,9 @@ struct SmallRig {
   TempDir dir;
   fs::path neutral, up, right;
   SmallRig() {
-    neutral = dir.file("neutral.obj", kQuadObj);
-    up = dir.file("up.obj", replaceLine(kQuadObj, "v 1 1 0", "v 1 1 0.5"));
-    right = dir.file("right.obj", replaceLine(kQuadObj, "v 2 0.5 0", "v 2.25 0.5 0"));
+    neutral = dir.write("neutral.obj", kQuadObj);
+    up = dir.write("up.obj", replaceLine(kQuadObj, "v 1 1 0", "v 1 1 0.5"));
+    right = dir.write("right.obj", replaceLine(kQuadObj, "v 2 0.5 0", "v 2.25 0.5 0"));
   }
 };
 
@@ -207,7 +189,7 @@ TEST(Rig, MaskMaterialsSelectPaintableFaces) {
   const engine::Status s = engine::loadRig({files.neutral, {}, {"A", "Skin"}}, rig);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.file, files.neutral.string());
-  EXPECT_NE(s.message.find("mask material 'Skin'"), std::string::npos) << s.text();
+  EXPECT_NE(s.message.find("mask material \"Skin\""), std::string::npos) << s.text();
   EXPECT_NE(s.message.find("A, B"), std::string::npos) << s.text();
   EXPECT_EQ(rig.vertexCount(), 0);
 }
@@ -216,14 +198,14 @@ TEST(Rig, TopologyMismatchesNameFileAndDifference) {
   SmallRig files;
   engine::Rig rig;
   // One vertex fewer.
-  const fs::path dropped = files.dir.file("dropped.obj", replaceLine(kQuadObj, "v 2 0.5 0\n", ""));
+  const fs::path dropped = files.dir.write("dropped.obj", replaceLine(kQuadObj, "v 2 0.5 0\n", ""));
   engine::Status s = engine::loadRig({files.neutral, {{"a", {files.up}}, {"b", {dropped}}}, {}}, rig);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.file, dropped.string());
   EXPECT_NE(s.message.find("has 4 vertices, the neutral has 5"), std::string::npos) << s.text();
 
   // Same vertex count, one face corner changed.
-  const fs::path changed = files.dir.file("changed.obj", replaceLine(kQuadObj, "f 2/2 5/5 3/3", "f 2/2 5/5 4/3"));
+  const fs::path changed = files.dir.write("changed.obj", replaceLine(kQuadObj, "f 2/2 5/5 3/3", "f 2/2 5/5 4/3"));
   s = engine::loadRig({files.neutral, {{"c", {changed}}}, {}}, rig);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.file, changed.string());
@@ -232,13 +214,13 @@ TEST(Rig, TopologyMismatchesNameFileAndDifference) {
       << s.text();
 
   // A UV index changed only.
-  const fs::path uv = files.dir.file("uv.obj", replaceLine(kQuadObj, "f 1/1 2/2 3/3 4/4", "f 1/1 2/2 3/3 4/5"));
+  const fs::path uv = files.dir.write("uv.obj", replaceLine(kQuadObj, "f 1/1 2/2 3/3 4/4", "f 1/1 2/2 3/3 4/5"));
   s = engine::loadRig({files.neutral, {{"c", {uv}}}, {}}, rig);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message.find("face 1 (triangle 1, line 13) differs"), std::string::npos) << s.text();
 
   // A quad split differently: one more triangle.
-  const fs::path split = files.dir.file("split.obj", replaceLine(kQuadObj, "f 2/2 5/5 3/3", "f 2/2 5/5 3/3 1/1"));
+  const fs::path split = files.dir.write("split.obj", replaceLine(kQuadObj, "f 2/2 5/5 3/3", "f 2/2 5/5 3/3 1/1"));
   s = engine::loadRig({files.neutral, {{"c", {split}}}, {}}, rig);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message.find("has 4 triangles, the neutral has 3"), std::string::npos) << s.text();
@@ -259,7 +241,7 @@ TEST(Rig, RejectsBadDescriptionsAndFiles) {
   s = engine::loadRig({missing, {}, {}}, rig);
   EXPECT_EQ(s.file, missing.string());
   // The neutral must have UVs.
-  const fs::path no_uv = files.dir.file("nouv.obj", replaceLine(kQuadObj, "f 2/2 5/5 3/3", "f 2 5 3"));
+  const fs::path no_uv = files.dir.write("nouv.obj", replaceLine(kQuadObj, "f 2/2 5/5 3/3", "f 2 5 3"));
   s = engine::loadRig({no_uv, {}, {}}, rig);
   EXPECT_NE(s.message.find("has no UV"), std::string::npos) << s.text();
   // A shape without UVs differs from the neutral's FUV.
@@ -369,7 +351,7 @@ TEST(RigIct, RealTopologyMismatchesAreReported) {
   const size_t last_v = text.rfind("\nv ");
   ASSERT_NE(last_v, std::string::npos);
   const size_t end_v = text.find('\n', last_v + 1);
-  const fs::path dropped = tmp.file("dropped.obj", text.substr(0, last_v) + text.substr(end_v));
+  const fs::path dropped = tmp.write("dropped.obj", text.substr(0, last_v) + text.substr(end_v));
   // Change the 12th face: swap two of its corners.
   size_t face_at = 0;
   for (int i = 0; i < 12; ++i)
@@ -380,7 +362,7 @@ TEST(RigIct, RealTopologyMismatchesAreReported) {
   corners >> a >> b;
   std::getline(corners, rest);
   const fs::path changed =
-      tmp.file("changed.obj", text.substr(0, face_at) + "\nf " + b + " " + a + rest + text.substr(face_end));
+      tmp.write("changed.obj", text.substr(0, face_at) + "\nf " + b + " " + a + rest + text.substr(face_end));
   engine::Rig rig;
   engine::Status s = engine::loadRig({dir / "generic_neutral_mesh.obj", {{"d", {dropped}}}, {"M_Face"}}, rig);
   ASSERT_FALSE(s.ok());

@@ -79,6 +79,7 @@ struct RetargetSummary {
   int collinear_head_frames = 0;  //   of them, frames whose visible head markers are collinear
   int iteration_limit_solves = 0; // region-frames that stopped at the iteration limit
   double mean_fit_rms = 0.0;      // mean over solved region-frames of the weighted marker residual (mm)
+  std::vector<int> unsolved_frame_indices;  // 0-based take frames that were not solved, ascending
 };
 
 // Receives solved frames in order: W is (#shapes*#regions) by count, region-major (rows k*#shapes.. for region k);

@@ -35,4 +35,10 @@ struct SampleMasks {
 // @return both mask sets, each width by height with two planes
 SampleMasks makeSampleMasks(int width, int height, float upper_lower_v, const SampleMaskOptions& options = {});
 
+// The sample project's four regions: the products of the two sets, in the order left_upper, right_upper, left_lower,
+// right_lower (region k = left_right plane k % 2 times upper_lower plane k / 2), normalized.
+MaskImage sampleQuadrantMasks(const SampleMasks& sets);
+// Their names, in that order.
+const std::vector<std::string>& sampleQuadrantNames();
+
 } // namespace engine

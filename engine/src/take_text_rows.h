@@ -1,0 +1,20 @@
+#pragma once
+// Private: the data rows that the CSV and TRC take writers share. Both write `frame<sep>time` and then x, y, z per
+// marker, with an empty field for each axis of a missing marker; only the separator and the time's digits differ.
+#include <ostream>
+#include <string>
+
+#include "engine/take.h"
+
+namespace engine::detail {
+
+// Appends the row of take frame `frame` (0-based; the row is numbered first_frame + frame), ending in '\n'.
+// @param[in] separator    ',' (CSV) or '\t' (TRC)
+// @param[in] time_digits  significant digits of the time column
+void appendTakeRow(std::string& text, const Take& take, int64_t frame, char separator, int time_digits);
+
+// Writes every row to `stream`, flushed about every megabyte after whatever `text` already holds (the header).
+// @return "" or the problem ("write failed at frame N")
+std::string writeTakeRows(std::ostream& stream, std::string& text, const Take& take, char separator, int time_digits);
+
+}  // namespace engine::detail
