@@ -12,7 +12,8 @@ namespace render {
 namespace {
 
 // Texture units, fixed for every program.
-constexpr int kMaskUnit = 0, kNeutralUnit = 1, kDeltasUnit = 2, kRegionsUnit = 3, kWeightsUnit = 4;
+constexpr int kMaskUnit = 0, kNeutralUnit = 1, kDeltasUnit = 2, kRegionsUnit = 3, kWeightsUnit = 4, kCellsUnit = 5,
+              kCellValuesUnit = 6;
 constexpr int kMaxDrawnRegions = 16;
 
 // One GL vertex of the head: a (position, UV) corner pair.
@@ -65,6 +66,7 @@ GlRenderer::~GlRenderer() {
   deleteVertexArray(uv_quad_vao_, uv_quad_vbo_);
   deleteVertexArray(uv_lines_vao_, uv_lines_vbo_);
   deleteVertexArray(uv_points_vao_, uv_points_vbo_);
+  if (cell_texture_ != 0) glDeleteTextures(1, &cell_texture_);
 }
 
 bool GlRenderer::init(const std::filesystem::path& shader_dir, std::string* error) {
@@ -82,6 +84,9 @@ bool GlRenderer::init(const std::filesystem::path& shader_dir, std::string* erro
     glUniform1i(program->uniform("u_regions"), kRegionsUnit);
     glUniform1i(program->uniform("u_weights"), kWeightsUnit);
   }
+  glUseProgram(uv_program_.id());
+  glUniform1i(uv_program_.uniform("u_cells"), kCellsUnit);
+  glUniform1i(uv_program_.uniform("u_cell_values"), kCellValuesUnit);
   glUseProgram(0);
   // The UV square, as two triangles.
   const std::vector<UvVertex> quad{{0, 0, 0, 0, 0}, {1, 0, 0, 0, 0}, {1, 1, 0, 0, 0},
@@ -138,6 +143,9 @@ bool GlRenderer::setRig(const engine::Rig& rig, const engine::Mesh::RowsX3f& nor
   region_count_ = 1;
   std::vector<float> zeros(static_cast<size_t>(std::max(shape_count_, 1)), 0.0f);
   weights_.upload(GL_R32F, zeros.data(), zeros.size());
+  compare_weights_.upload(GL_R32F, zeros.data(), zeros.size());
+  const float no_value = 0.0f;
+  cell_values_.upload(GL_R32F, &no_value, 1);
 
   // [SECTION] Unweld: one GL vertex per distinct (position, UV, paintable) corner, since UV seams split positions.
   std::unordered_map<std::uint64_t, std::uint32_t> corner_vertex;
@@ -215,6 +223,37 @@ void GlRenderer::setFrameWeights(const Eigen::MatrixXf& weights) {
   weights_.upload(GL_R32F, rows.data(), static_cast<size_t>(rows.size()));
 }
 
+void GlRenderer::setCompareFrameWeights(const Eigen::MatrixXf& weights) {
+  assert(weights.rows() == region_count_ && weights.cols() == shape_count_ && "w must be #K by #S");
+  const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = weights; // k * #S + i
+  compare_weights_.upload(GL_R32F, rows.data(), static_cast<size_t>(rows.size()));
+}
+
+void GlRenderer::setCells(const engine::MarkerCells& cells) {
+  if (cell_texture_ == 0) glGenTextures(1, &cell_texture_);
+  glActiveTexture(GL_TEXTURE0 + kCellsUnit);
+  glBindTexture(GL_TEXTURE_2D, cell_texture_);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST); // integer textures cannot be filtered
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  cell_width_ = cells.width, cell_height_ = cells.height;
+  const bool empty = cells.label.empty() || cells.width <= 0 || cells.height <= 0;
+  const int no_cell = -1;
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_R32I, empty ? 1 : cells.width, empty ? 1 : cells.height, 0, GL_RED_INTEGER, GL_INT,
+               empty ? &no_cell : cells.label.data());
+  if (empty) cell_width_ = cell_height_ = 0;
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glActiveTexture(GL_TEXTURE0);
+}
+
+void GlRenderer::setCellValues(const std::vector<float>& values) {
+  const float none = 0.0f;
+  cell_values_.upload(GL_R32F, values.empty() ? &none : values.data(), values.empty() ? 1 : values.size());
+}
+
 void GlRenderer::updateMask(const engine::MaskImage& mask, const engine::TexelRect& rect) {
   mask_.update(mask, rect);
 }
@@ -258,11 +297,11 @@ void GlRenderer::setMarkers(const std::vector<MarkerDot>& markers) {
   uv_point_count_ = static_cast<GLsizei>(points.size());
 }
 
-void GlRenderer::bindBlendInputs(const GlProgram& program) {
+void GlRenderer::bindBlendInputs(const GlProgram& program, const TextureBuffer& weights) {
   neutral_.bind(kNeutralUnit);
   deltas_.bind(kDeltasUnit);
   regions_.bind(kRegionsUnit);
-  weights_.bind(kWeightsUnit);
+  weights.bind(kWeightsUnit);
   glUniform1i(program.uniform("u_shape_count"), shape_count_);
   glUniform1i(program.uniform("u_region_count"), region_count_);
 }
@@ -289,49 +328,63 @@ std::uintptr_t GlRenderer::renderViewport(const ViewportRequest& request) {
   glClearColor(request.background.r, request.background.g, request.background.b, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (mesh_index_count_ > 0) {
-    const glm::mat4 view_projection = request.projection * request.view;
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
-    glDisable(GL_CULL_FACE); // the mouth and eye slits show back faces
-    glDisable(GL_BLEND);
-    glUseProgram(mesh_program_.id());
-    bindBlendInputs(mesh_program_);
-    setRegionUniforms(mesh_program_, request.mask_opacity);
-    glUniformMatrix4fv(mesh_program_.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
-    glUniform3fv(mesh_program_.uniform("u_eye"), 1, glm::value_ptr(request.eye));
-    glUniform3f(mesh_program_.uniform("u_base_colour"), 0.72f, 0.66f, 0.62f);
-    glUniform1i(mesh_program_.uniform("u_flat"), 0);
-    glBindVertexArray(mesh_vao_);
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(1.0f, 1.0f); // keep the wireframe pass in front of the surface
-    glDrawElements(GL_TRIANGLES, mesh_index_count_, GL_UNSIGNED_INT, nullptr);
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    if (request.wireframe) {
-      glEnable(GL_BLEND);
-      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-      glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-      glUniform1i(mesh_program_.uniform("u_flat"), 1);
-      glUniform4f(mesh_program_.uniform("u_flat_colour"), 0.05f, 0.05f, 0.06f, 0.45f);
-      glDrawElements(GL_TRIANGLES, mesh_index_count_, GL_UNSIGNED_INT, nullptr);
-      glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-      glDisable(GL_BLEND);
+    if (request.side_by_side) {
+      // Left pane: the compare (global) weights; right pane: this frame's (localized) weights. Same camera.
+      const int left = request.width / 2;
+      glViewport(0, 0, std::max(left, 1), request.height);
+      drawScene(request, compare_weights_);
+      glViewport(left, 0, std::max(request.width - left, 1), request.height);
+      drawScene(request, weights_);
+      glViewport(0, 0, request.width, request.height);
+    } else {
+      drawScene(request, weights_);
     }
-    if (request.show_markers && marker_count_ > 0) {
-      glEnable(GL_PROGRAM_POINT_SIZE);
-      glUseProgram(marker_program_.id());
-      bindBlendInputs(marker_program_);
-      glUniformMatrix4fv(marker_program_.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
-      glUniform1f(marker_program_.uniform("u_point_size"), request.marker_size_px);
-      glBindVertexArray(marker_vao_);
-      glDrawArrays(GL_POINTS, 0, marker_count_);
-      glDisable(GL_PROGRAM_POINT_SIZE);
-    }
-    glBindVertexArray(0);
-    glDisable(GL_DEPTH_TEST);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glUseProgram(0);
   return viewport_fb_.colorTexture();
+}
+
+void GlRenderer::drawScene(const ViewportRequest& request, const TextureBuffer& weights) {
+  const glm::mat4 view_projection = request.projection * request.view;
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_CULL_FACE); // the mouth and eye slits show back faces
+  glDisable(GL_BLEND);
+  glUseProgram(mesh_program_.id());
+  bindBlendInputs(mesh_program_, weights);
+  setRegionUniforms(mesh_program_, request.mask_opacity);
+  glUniformMatrix4fv(mesh_program_.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniform3fv(mesh_program_.uniform("u_eye"), 1, glm::value_ptr(request.eye));
+  glUniform3f(mesh_program_.uniform("u_base_colour"), 0.72f, 0.66f, 0.62f);
+  glUniform1i(mesh_program_.uniform("u_flat"), 0);
+  glBindVertexArray(mesh_vao_);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.0f, 1.0f); // keep the wireframe pass in front of the surface
+  glDrawElements(GL_TRIANGLES, mesh_index_count_, GL_UNSIGNED_INT, nullptr);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  if (request.wireframe) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glUniform1i(mesh_program_.uniform("u_flat"), 1);
+    glUniform4f(mesh_program_.uniform("u_flat_colour"), 0.05f, 0.05f, 0.06f, 0.45f);
+    glDrawElements(GL_TRIANGLES, mesh_index_count_, GL_UNSIGNED_INT, nullptr);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glDisable(GL_BLEND);
+  }
+  if (request.show_markers && marker_count_ > 0) {
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    glUseProgram(marker_program_.id());
+    bindBlendInputs(marker_program_, weights);
+    glUniformMatrix4fv(marker_program_.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+    glUniform1f(marker_program_.uniform("u_point_size"), request.marker_size_px);
+    glBindVertexArray(marker_vao_);
+    glDrawArrays(GL_POINTS, 0, marker_count_);
+    glDisable(GL_PROGRAM_POINT_SIZE);
+  }
+  glBindVertexArray(0);
+  glDisable(GL_DEPTH_TEST);
 }
 
 std::uintptr_t GlRenderer::renderUvView(const UvViewRequest& request) {
@@ -345,6 +398,16 @@ std::uintptr_t GlRenderer::renderUvView(const UvViewRequest& request) {
   glUseProgram(uv_program_.id());
   setRegionUniforms(uv_program_, request.mask_opacity);
   glUniform4fv(uv_program_.uniform("u_uv_to_ndc"), 1, to_ndc);
+  const bool cells = request.show_cells && cell_width_ > 0;
+  glUniform1i(uv_program_.uniform("u_show_cells"), cells ? 1 : 0);
+  glUniform3fv(uv_program_.uniform("u_cell_colour"), 1, glm::value_ptr(request.cell_colour));
+  glUniform1f(uv_program_.uniform("u_cell_opacity"), request.cell_opacity);
+  if (cells) {
+    glActiveTexture(GL_TEXTURE0 + kCellsUnit);
+    glBindTexture(GL_TEXTURE_2D, cell_texture_);
+    glActiveTexture(GL_TEXTURE0);
+    cell_values_.bind(kCellValuesUnit);
+  }
   glBindVertexArray(uv_quad_vao_);
   glDrawArrays(GL_TRIANGLES, 0, 6);
   glUseProgram(uv_lines_program_.id());
@@ -384,7 +447,7 @@ bool GlRenderer::captureBlendedPositions(engine::Mesh::RowsX3f& out) {
   glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, feedback);
   glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffer);
   glUseProgram(mesh_program_.id());
-  bindBlendInputs(mesh_program_);
+  bindBlendInputs(mesh_program_, weights_);
   const glm::mat4 identity(1.0f);
   glUniformMatrix4fv(mesh_program_.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(identity));
   glEnable(GL_RASTERIZER_DISCARD);

@@ -29,9 +29,12 @@ public:
               const std::vector<engine::Mesh::RowsX3f>& shape_normals, std::string* error) override;
   void setRegionWeights(const Eigen::MatrixXf& region_weights) override;
   void setFrameWeights(const Eigen::MatrixXf& weights) override;
+  void setCompareFrameWeights(const Eigen::MatrixXf& weights) override;
   void updateMask(const engine::MaskImage& mask, const engine::TexelRect& rect) override;
   void setRegionStyles(const std::vector<RegionStyle>& styles) override;
   void setMarkers(const std::vector<MarkerDot>& markers) override;
+  void setCells(const engine::MarkerCells& cells) override;
+  void setCellValues(const std::vector<float>& values) override;
   std::uintptr_t renderViewport(const ViewportRequest& request) override;
   std::uintptr_t renderUvView(const UvViewRequest& request) override;
 
@@ -45,13 +48,19 @@ public:
   void readUvView(std::vector<std::uint8_t>& out, int& width, int& height);
 
 private:
-  void bindBlendInputs(const GlProgram& program);
+  void bindBlendInputs(const GlProgram& program, const TextureBuffer& weights);
+  // The head (and markers, wireframe) into the bound framebuffer's current glViewport.
+  void drawScene(const ViewportRequest& request, const TextureBuffer& weights);
   void setRegionUniforms(const GlProgram& program, float mask_opacity);
 
   GlProgram mesh_program_, marker_program_, uv_program_, uv_lines_program_;
   Framebuffer viewport_fb_, uv_fb_;
   MaskTexture mask_;
-  TextureBuffer neutral_, deltas_, regions_, weights_;
+  TextureBuffer neutral_, deltas_, regions_, weights_, compare_weights_;
+  // [SECTION] Cell overlay: marker labels (R32I, row 0 = the top row, -1 = no cell) and one value per marker.
+  GLuint cell_texture_ = 0;
+  int cell_width_ = 0, cell_height_ = 0;
+  TextureBuffer cell_values_;
   int vertex_count_ = 0, shape_count_ = 0, region_count_ = 0;
 
   // [SECTION] Geometry

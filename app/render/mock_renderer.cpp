@@ -21,6 +21,21 @@ void MockRenderer::setFrameWeights(const Eigen::MatrixXf& weights) {
   last_frame_weights = weights;
 }
 
+void MockRenderer::setCompareFrameWeights(const Eigen::MatrixXf& weights) {
+  ++compare_weight_calls;
+  last_compare_weights = weights;
+}
+
+void MockRenderer::setCells(const engine::MarkerCells& cells) {
+  ++cell_calls;
+  cells_width = cells.width, cells_height = cells.height, cells_markers = cells.marker_count;
+}
+
+void MockRenderer::setCellValues(const std::vector<float>& values) {
+  ++cell_value_calls;
+  last_cell_values = values;
+}
+
 void MockRenderer::updateMask(const engine::MaskImage& mask, const engine::TexelRect& rect) {
   ++mask_calls;
   if (mask.width != mask_width || mask.height != mask_height || mask.regions != mask_regions) {
@@ -42,6 +57,7 @@ void MockRenderer::setRegionStyles(const std::vector<RegionStyle>& styles) {
 void MockRenderer::setMarkers(const std::vector<MarkerDot>& markers) {
   ++marker_calls;
   marker_count = markers.size();
+  last_markers = markers;
 }
 
 std::uintptr_t MockRenderer::renderViewport(const ViewportRequest& request) {

@@ -13,9 +13,12 @@ public:
               const std::vector<engine::Mesh::RowsX3f>& shape_normals, std::string* error) override;
   void setRegionWeights(const Eigen::MatrixXf& region_weights) override;
   void setFrameWeights(const Eigen::MatrixXf& weights) override;
+  void setCompareFrameWeights(const Eigen::MatrixXf& weights) override;
   void updateMask(const engine::MaskImage& mask, const engine::TexelRect& rect) override;
   void setRegionStyles(const std::vector<RegionStyle>& styles) override;
   void setMarkers(const std::vector<MarkerDot>& markers) override;
+  void setCells(const engine::MarkerCells& cells) override;
+  void setCellValues(const std::vector<float>& values) override;
   std::uintptr_t renderViewport(const ViewportRequest& request) override;
   std::uintptr_t renderUvView(const UvViewRequest& request) override;
 
@@ -30,6 +33,11 @@ public:
   int mask_width = 0, mask_height = 0, mask_regions = 0;
   std::vector<RegionStyle> last_styles;
   std::size_t marker_count = 0;
+  std::vector<MarkerDot> last_markers;
+  int compare_weight_calls = 0, cell_calls = 0, cell_value_calls = 0;
+  Eigen::MatrixXf last_compare_weights; // #K by #S
+  int cells_width = 0, cells_height = 0, cells_markers = 0;
+  std::vector<float> last_cell_values;
   ViewportRequest last_viewport;
   UvViewRequest last_uv_view;
 };

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/marker_cells.h"
 #include "engine/mask_image.h"
 #include "engine/rig.h"
 #include "engine/texel_rect.h"
@@ -41,6 +42,10 @@ struct ViewportRequest {
   bool show_markers = true;
   float marker_size_px = 9.0f; // point-sprite diameter
   glm::vec3 background{0.13f, 0.135f, 0.145f};
+  // Two panes sharing the camera (the paper's Figure 2): the left half blends with the compare weights
+  // (setCompareFrameWeights, the global solve), the right half with the frame weights. `projection` is then the
+  // projection of one pane (aspect = (width / 2) / height).
+  bool side_by_side = false;
 };
 
 // One UV-view image: the unit square [0,1]^2 mapped to pixels by ndc = uv * scale + offset.
@@ -52,6 +57,11 @@ struct UvViewRequest {
   bool show_wireframe = true;
   bool show_markers = true;
   float marker_size_px = 8.0f;
+  // Voronoi cell view: each marker's cell (setCells) filled by its value (setCellValues) from dark to cell_colour,
+  // with the cell borders drawn, over the masks.
+  bool show_cells = false;
+  glm::vec3 cell_colour{1.0f, 0.6f, 0.2f};
+  float cell_opacity = 0.85f; // [0, 1]
 };
 
 class Renderer {
@@ -70,6 +80,8 @@ public:
   virtual void setRegionWeights(const Eigen::MatrixXf& region_weights) = 0;
   // This frame's shape weights: #K by #S, w(k, i) = weight of shape i in region k.
   virtual void setFrameWeights(const Eigen::MatrixXf& weights) = 0;
+  // The weights of the left pane in side-by-side views (the global solve, the same row in every region): #K by #S.
+  virtual void setCompareFrameWeights(const Eigen::MatrixXf& weights) = 0;
   // Re-uploads texels of the mask texture. When the mask's size or #regions changed since the last call the whole
   // texture is reallocated and `rect` is ignored.
   // @param[in] mask  normalized masks
@@ -79,6 +91,10 @@ public:
   virtual void setRegionStyles(const std::vector<RegionStyle>& styles) = 0;
   // The markers to draw in both views.
   virtual void setMarkers(const std::vector<MarkerDot>& markers) = 0;
+  // The marker cells for the UV view's cell overlay (uploaded when the markers moved or the resolution changed).
+  virtual void setCells(const engine::MarkerCells& cells) = 0;
+  // One value in [0, 1] per marker of the cells: what the cell overlay shows (m_k(q) of the selected region).
+  virtual void setCellValues(const std::vector<float>& values) = 0;
 
   // Renders the 3D view offscreen. @return the colour texture's GL name (0 if nothing could be drawn)
   virtual std::uintptr_t renderViewport(const ViewportRequest& request) = 0;

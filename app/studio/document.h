@@ -51,6 +51,10 @@ struct Document {
   Eigen::MatrixXf marker_weights;          // #face markers by #K, m_k(q)
   std::uint64_t mask_weights_revision = 0; // bumped whenever the two above change
 
+  // Bumped when the project's basis poses or marker UVs change (ProjectEditCommand and its undo/redo): the studio
+  // then rebuilds the marker cells and the retarget setup.
+  std::uint64_t project_revision = 0;
+
   int regionCount() const { return masks.regionCount(); }
   // Diagonal of the neutral's bounding box (model units).
   float headSize() const { return (bounds_max - bounds_min).norm(); }

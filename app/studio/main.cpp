@@ -14,6 +14,7 @@
 #include "render/shader_directory.h"
 #include "studio.h"
 #include "studio_window.h"
+#include "window_callbacks.h"
 
 namespace {
 
@@ -69,18 +70,6 @@ std::string parse(int argc, char** argv, Arguments& out) {
   return {};
 }
 
-studio::Studio* g_studio = nullptr;
-
-void onDrop(GLFWwindow*, int count, const char** paths) {
-  if (count > 0 && g_studio != nullptr) g_studio->requestOpen(paths[0]);
-}
-
-void onClose(GLFWwindow* window) {
-  // The studio decides (unsaved changes guard).
-  glfwSetWindowShouldClose(window, GLFW_FALSE);
-  if (g_studio != nullptr) g_studio->requestQuit();
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
@@ -101,10 +90,10 @@ int main(int argc, char** argv) {
   studio::StudioOptions options;
   options.ui_scale = window.contentScale();
   options.popups = !args.screenshot;
+  options.keep_user_state = !args.screenshot; // a scripted screenshot leaves no recent entry or recovery file
   studio::Studio app(renderer, options);
-  g_studio = &app;
-  glfwSetDropCallback(window.handle(), onDrop);
-  glfwSetWindowCloseCallback(window.handle(), onClose);
+  // Drops open projects, closing asks about unsaved changes (both through the studio, at its next frame).
+  studio::installWindowCallbacks(window.handle(), &app);
 
   if (args.project && !app.openProject(*args.project)) {
     // openProject printed "mocapblend-studio: error: <file>: <problem>"; the UI shows it too.
@@ -135,5 +124,6 @@ int main(int argc, char** argv) {
     window.renderUi();
     window.swap();
   }
+  studio::installWindowCallbacks(window.handle(), nullptr);
   return 0;
 }

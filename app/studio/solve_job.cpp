@@ -63,7 +63,8 @@ void SolveJob::run(engine::Project project, int take_index, Eigen::MatrixXf mark
   // The basis and stabilizer depend only on the project; reuse them when only the masks changed.
   if (!reuse_setup || !setup_) {
     auto setup = std::make_unique<engine::RetargetSetup>();
-    result.status = engine::prepareRetarget(project, {}, cache_, *setup);
+    result.status = engine::prepareRetarget(project, overrides_, cache_, *setup);
+    targets_.reset();
     if (!result.status) {
       setup_.reset();
       return finish();
@@ -93,6 +94,18 @@ void SolveJob::run(engine::Project project, int take_index, Eigen::MatrixXf mark
   };
   const engine::Progress progress = [this](double fraction) { progress_ = fraction; };
   result.status = engine::retargetTake(setup, *take, result.take_file.string(), sink, &result.summary, progress);
+  // The stabilized targets depend on the setup and the take only: computed once, shared by later results.
+  if (result.status && !cancel_ && (!targets_ || targets_file_ != result.take_file)) {
+    auto targets = std::make_shared<engine::FrameTargets>();
+    if (engine::frameTargets(setup, *take, result.take_file.string(), *targets)) {
+      targets_ = std::move(targets);
+      targets_file_ = result.take_file;
+    }
+  }
+  if (result.status) {
+    result.setup = std::make_shared<engine::RetargetSetup>(setup);
+    result.targets = targets_;
+  }
   progress_ = 1.0;
   finish();
 }

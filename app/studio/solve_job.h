@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "engine/frame_targets.h"
 #include "engine/project.h"
 #include "engine/retarget.h"
 #include "engine/status.h"
@@ -30,6 +31,10 @@ struct SolveResult {
   Eigen::MatrixXf weights;
   std::uint64_t mask_revision = 0; // the Document::mask_weights_revision the solve used
   double seconds = 0.0;            // wall time
+  // What a single frame needs to be re-solved or scored on the UI thread (live feedback, residual heat): the setup
+  // the solve used (basis S, marker weights A, settings) and the take's stabilized targets. Shared, read-only.
+  std::shared_ptr<const engine::RetargetSetup> setup;
+  std::shared_ptr<const engine::FrameTargets> targets;
 };
 
 class SolveJob {
@@ -48,6 +53,8 @@ public:
   // @param[in] reuse_setup     keep the previous prepareRetarget() result (same project, only the masks changed)
   void start(const engine::Project& project, int take_index, const Eigen::MatrixXf& marker_weights,
              const std::vector<std::string>& region_names, std::uint64_t mask_revision, bool reuse_setup);
+  // Solver overrides for the next start() (e.g. {.mode = global} for the side-by-side comparison).
+  void setOverrides(const engine::RetargetOverrides& overrides) { overrides_ = overrides; }
   // Stops a running solve (its result is dropped) and waits for the worker.
   void cancel();
   bool running() const { return running_.load(); }
@@ -71,6 +78,9 @@ private:
   // Worker-only state (the worker is joined before start() touches it).
   engine::TakeCache cache_;
   std::unique_ptr<engine::RetargetSetup> setup_;
+  engine::RetargetOverrides overrides_;
+  std::shared_ptr<const engine::FrameTargets> targets_; // of targets_file_, valid while setup_ is reused
+  std::filesystem::path targets_file_;
 };
 
 } // namespace studio

@@ -43,6 +43,8 @@ void Studio::setError(const std::string& text) {
 void Studio::closeDocument() {
   endStroke(true);
   solve_job_.cancel();
+  stopProjectJobs();
+  resetViewState();
   solve_.reset();
   document_.reset();
   rig_uploaded_ = false;
@@ -81,6 +83,7 @@ bool Studio::openProject(const std::filesystem::path& path) {
   take_index_ = 0;
   clock_ = PlaybackClock{};
   if (!document_->project.takes.empty()) startSolve(false);
+  afterOpen();
   return true;
 }
 
@@ -94,8 +97,10 @@ void Studio::selectTake(int index) {
 
 void Studio::startSolve(bool reuse_setup) {
   if (!document_ || document_->project.takes.empty()) return;
+  // A basis edit invalidates the setup (the basis matrix S), not just the marker weights.
   solve_job_.start(document_->project, take_index_, document_->marker_weights, document_->masks.region_names,
-                   document_->mask_weights_revision, reuse_setup);
+                   document_->mask_weights_revision, reuse_setup && !project_ui_.setup_stale);
+  project_ui_.setup_stale = false;
   resolve_pending_ = false;
 }
 
@@ -126,6 +131,10 @@ void Studio::updateFrameWeights() {
     for (int i = 0; i < shapes; ++i)
       frame_weights_(k, i) = solve_->weights(solved * shapes + i, frame);
   }
+  // While painting, the current frame shows its live re-solve until a take solve with those masks lands.
+  if (views_.live_frame == frame && views_.live_mask_revision > solved_mask_revision_ &&
+      views_.live_weights_frame.rows() == regions && views_.live_weights_frame.cols() == shapes)
+    frame_weights_ = views_.live_weights_frame;
 }
 
 void Studio::syncRegionUi() {
@@ -226,7 +235,7 @@ void Studio::syncRenderer() {
     const bool step_done = doc.undo.revision() != seen_undo_revision_;
     seen_paint_revision_ = doc.painter->revision();
     seen_undo_revision_ = doc.undo.revision();
-    refreshMaskWeights(doc);
+    refreshMaskWeightsLive(); // incremental over the painted texels during a stroke, then the current frame re-solved
     markers_dirty_ = true;
     // Re-solve after a finished step (stroke end, undo, redo), not during a stroke.
     if (step_done) resolve_pending_ = true;
@@ -254,6 +263,7 @@ void Studio::syncRenderer() {
     uploaded_frame_ = clock_.frame();
     frame_weights_dirty_ = false;
   }
+  syncViewCaches(); // cells, cell values, compare weights, residual heat (may dirty the markers)
   if (styles_dirty_) {
     renderer_.setRegionStyles(regionStyles());
     styles_dirty_ = false;
@@ -269,7 +279,10 @@ void Studio::syncRenderer() {
     request.width = std::max(1, static_cast<int>(viewport_rect_.size().x));
     request.height = std::max(1, static_cast<int>(viewport_rect_.size().y));
     request.view = camera_.view();
-    request.projection = camera_.projection(static_cast<float>(request.width) / request.height);
+    // Side by side: two panes of half the width share the camera.
+    request.side_by_side = display_.side_by_side;
+    const float pane_width = static_cast<float>(display_.side_by_side ? std::max(request.width / 2, 1) : request.width);
+    request.projection = camera_.projection(pane_width / static_cast<float>(request.height));
     request.eye = camera_.eye();
     request.mask_opacity = display_.mask_opacity;
     request.wireframe = display_.wireframe;
@@ -289,6 +302,8 @@ void Studio::syncRenderer() {
     request.show_wireframe = display_.uv_wireframe;
     request.show_markers = display_.show_markers;
     request.marker_size_px = 8.0f * options_.ui_scale;
+    request.show_cells = display_.marker_cells && doc.markers_complete;
+    request.cell_colour = region_colours_[std::clamp(brush_.region, 0, doc.regionCount() - 1)];
     uv_texture_ = renderer_.renderUvView(request);
   }
 }
@@ -326,6 +341,8 @@ std::vector<render::MarkerDot> Studio::markerDots() const {
       total += m;
     }
     dot.colour = total > 0.0f ? colour / total : glm::vec3(0.8f);
+    if (display_.residual_heat && views_.residuals.size() == static_cast<Eigen::Index>(doc.marker_points.size()))
+      dot.colour = heatColour(views_.residuals[static_cast<Eigen::Index>(q)]); // how well this frame fits it
     dot.highlighted = static_cast<int>(q) == selected_marker_;
     dots.push_back(dot);
   }
@@ -343,7 +360,7 @@ void Studio::handleShortcuts() {
     else
       show_help_ = false;
   }
-  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) show_open_ = true;
+  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) showOpenDialog();
   if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) requestQuit();
   if (!document_) return;
   Document& doc = *document_;
@@ -356,8 +373,10 @@ void Studio::handleShortcuts() {
   if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y, true) && !stroke_) doc.undo.redo();
   syncRegionUi(); // undo/redo may have added or removed a region
   if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
-    if (shift) show_open_ = false; // Save As has no file dialog yet: use the menu's path field
-    save();
+    if (shift)
+      showSaveAsDialog();
+    else
+      save();
   }
   if (ctrl) return;
   if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) clock_.togglePlaying();
@@ -382,12 +401,10 @@ void Studio::handleShortcuts() {
 void Studio::frameTick(double seconds) {
   ImGuiIO& io = ImGui::GetIO();
   io.DeltaTime = seconds > 0.0 ? static_cast<float>(seconds) : 1e-4f;
-  if (pending_open_) {
-    const std::filesystem::path path = *pending_open_;
-    pending_open_.reset();
-    openProject(path);
-  }
+  handlePendingOpen(); // opens a requested project, or asks first when there are unsaved changes
   pollSolve();
+  pollCompareSolve();
+  tickProjectHandling(seconds);
   clock_.advance(seconds);
   syncRenderer();
   ImGui::NewFrame();
@@ -403,18 +420,22 @@ bool Studio::save() {
 
 bool Studio::saveAs(const std::filesystem::path& path) {
   if (!document_) return false;
+  const std::filesystem::path old_file = document_->project.file;
   const engine::Status status = saveDocument(*document_, path);
   if (!status) {
     setError("could not save: " + status.text());
     return false;
   }
   error_.clear();
+  afterSave(old_file);
   return true;
 }
 
 void Studio::requestQuit() {
-  if (document_ && document_->undo.isModified() && options_.popups) {
-    confirm_quit_ = true;
+  // With popups off (tests) the guard still waits; the test answers with resolveGuard().
+  if (document_ && document_->undo.isModified()) {
+    project_ui_.guard = GuardAction::kQuit;
+    project_ui_.guard_popup = true;
     return;
   }
   quit_ = true;

@@ -22,13 +22,18 @@
 #include "engine/stroke_undo_scope.h"
 #include "orbit_camera.h"
 #include "playback_clock.h"
+#include "project_ui_state.h"
 #include "render/renderer.h"
 #include "solve_job.h"
+#include "view_state.h"
 
 namespace studio {
 
 struct StudioOptions {
-  bool popups = true;    // modal dialogs (quit guard, open); tests turn them off
+  bool popups = true;    // modal dialogs (unsaved-changes guard, recovery offer); tests turn them off and answer
+                         // through the API (resolveGuard, recoverMasks, discardRecovery)
+  double autosave_seconds = 30.0; // unsaved mask edits are autosaved to a recovery file this long after them; <= 0 off
+  bool keep_user_state = true;    // recent projects and recovery files in the config folder; off for --screenshot
   float ui_scale = 1.0f; // HiDPI content scale: sizes in the layout are multiplied by it
 };
 
@@ -38,6 +43,11 @@ struct DisplaySettings {
   bool wireframe = false;     // triangle edges in the 3D view
   bool show_markers = true;   // marker dots in both views
   bool uv_wireframe = true;   // UV layout edges in the UV view
+  bool marker_cells = false;  // the markers' Voronoi cells in the UV view, coloured by m_k(q) of the brush region
+  bool residual_heat = false; // marker dots coloured by |S w - t| of the current frame instead of their regions
+  float heat_max_mm = 0.0f;   // residual shown at full heat (mm); 0 = automatic (the frame's 95th percentile)
+  bool side_by_side = false;  // the 3D view split: global solve (left) | localized solve (right), one camera
+  bool drag_markers = true;   // click-drag a marker dot in the UV view moves its UV (else it paints)
 };
 
 // A screen rectangle in ImGui pixels (origin top-left).
@@ -95,6 +105,48 @@ public:
   void requestQuit();
   bool helpVisible() const { return show_help_; }
 
+  // [SECTION] Project handling (studio_project.cpp)
+  // The unsaved-changes guard: requestQuit() and requestOpen() with unsaved changes wait for an answer.
+  GuardAction pendingGuard() const { return project_ui_.guard; }
+  // Save (then go on, unless saving fails), Discard (drop the changes and their recovery file, go on) or Cancel.
+  void resolveGuard(GuardChoice choice);
+  // The Open and Save As file dialogs (also File menu, Ctrl+O, Ctrl+Shift+S).
+  void showOpenDialog();
+  void showSaveAsDialog();
+  FileBrowser& fileBrowser() { return project_ui_.browser; }
+  // File > Open Recent, most recent first (kept in <config>/recent.json).
+  const engine::RecentProjects& recentProjects() const { return project_ui_.recent; }
+  // Mask recovery: at open, a recovery file newer than the project is offered.
+  bool recoveryOffered() const { return project_ui_.recovery_offered; }
+  const std::filesystem::path& recoveryFile() const { return project_ui_.recovery_file; }
+  // Replaces the masks with the recovered ones (one undo step; the document stays unsaved). @return false on error
+  bool recoverMasks();
+  // Deletes the recovery file and keeps the masks as saved.
+  void discardRecovery();
+  // Waits for a running autosave write. @return true when none runs
+  bool waitForAutosave(double seconds);
+  // Basis poses: kNeutralPose, or the index of a rig shape.
+  static constexpr int kNeutralPose = -1;
+  // @return the pose's take and frames (an empty take if the project has none for it)
+  engine::BasisFrames basisPose(int pose) const;
+  // Maps a pose to a take frame range (one undo step; re-solves). @return false (error() says why) for a bad pose,
+  // first > last, or a frame beyond the take's length when the take's length is known
+  bool setBasisPose(int pose, const engine::BasisFrames& frames);
+  // Assigns the current timeline frame of the current take to the pose. @return false without a playing take
+  bool useCurrentFrame(int pose);
+  // Selects a pose in the Basis panel; if its take is the timeline's take the timeline seeks to its first frame,
+  // otherwise the panel previews that frame's markers.
+  void selectBasisPose(int pose);
+  int selectedBasisPose() const { return project_ui_.selected_pose; }
+  // True while the Basis panel reads a take for its preview and frame checks.
+  bool readingBasisTake() const { return project_ui_.takes.loading(); }
+  // Starts "Place markers" in the background (the result is one undo step and re-solves). @return false if it
+  // cannot start (no project, already running)
+  bool placeMarkers();
+  bool placingMarkers() const { return project_ui_.placement.running(); }
+  // Waits for the placement (the next frameTick applies it). @return true if it finished in time
+  bool waitForPlacement(double seconds) { return project_ui_.placement.wait(seconds); }
+
   // Where the views were drawn in the last frame.
   const ScreenRect& viewportRect() const { return viewport_rect_; }
   const ScreenRect& uvViewRect() const { return uv_rect_; }
@@ -103,6 +155,31 @@ public:
   glm::vec2 screenToUv(const glm::vec2& screen) const;
   // Fits the unit UV square into the UV view.
   void fitUvView();
+
+  // [SECTION] Views: 3D painting, cells, marker drag, residual heat, side by side (studio_views.cpp, studio_live.cpp)
+  // The pane of the 3D view under a screen point: the whole view, or with side_by_side the left (0, global) or right
+  // (1, localized) half. @return -1 outside the view
+  int viewportPaneAt(const glm::vec2& screen) const;
+  ScreenRect viewportPane(int pane) const;
+  // The paintable-layout UV of the surface under a screen point of the 3D view (the surface as that pane shows it:
+  // the current frame's blend). @return nullopt off the head or on a face that is not paintable
+  std::optional<glm::vec2> viewportSurfaceUv(const glm::vec2& screen);
+  // The cell under the mouse in the UV view in the last frame (cell view on): marker -1 when none.
+  const CellHover& cellHover() const { return views_.cell_hover; }
+  // The marker being dragged in the UV view (-1 when none).
+  int draggedMarker() const { return views_.drag_marker; }
+  // |fit - target| per face marker for the current frame, mm (NaN: not seen); empty before a solve.
+  const Eigen::VectorXf& markerResiduals() const { return views_.residuals; }
+  // The residual drawn at full heat (mm).
+  float heatScale() const { return views_.heat_scale; }
+  // The global solve of the take, for the side-by-side view (started when side_by_side is first shown).
+  bool hasCompareSolve() const { return views_.compare.has_value() && views_.compare->status.ok(); }
+  bool waitForCompareSolve(double seconds) { return views_.compare_job.wait(seconds); }
+  // #K by #S: the global weights of the current frame as sent to the renderer's left pane.
+  const Eigen::MatrixXf& compareFrameWeights() const { return views_.compare_weights; }
+  // Single-frame re-solves done while painting (live feedback), and the last one's wall time in ms.
+  int liveSolveCount() const { return views_.live_solves; }
+  double liveSolveMs() const { return views_.live_ms; }
 
   // [SECTION] Region edits, each one undo step (the masks and the names together)
   // Appends an empty region named `name` (or "region N"). @return false if 16 regions exist or a stroke is open
@@ -122,6 +199,20 @@ private:
   void closeDocument();
   void setError(const std::string& text);
   void syncRegionUi();
+  // [SECTION] Project handling steps (studio_project.cpp)
+  void handlePendingOpen();
+  void tickProjectHandling(double seconds);
+  void afterOpen();
+  void afterSave(const std::filesystem::path& old_file);
+  void stopProjectJobs();
+  void tickAutosave(double seconds);
+  void removeRecoveryFile();
+  void rememberRecent(const std::filesystem::path& path);
+  void drawFileMenuItems();
+  void drawBasis();
+  void drawBasisPreview(const engine::BasisFrames& frames);
+  void drawMarkers();
+  void drawProjectDialogs();
 
   // [SECTION] Panels (studio_panels.cpp)
   void drawUi();
@@ -137,8 +228,23 @@ private:
   // [SECTION] Views and their input (studio_views.cpp)
   void drawViewport(const ScreenRect& rect);
   void drawUvView(const ScreenRect& rect);
-  void paintInput(bool active, const glm::vec2& mouse);
+  // Feeds the open stroke (opening it on the first call while down); `uv` null = the pointer is off the layout.
+  void paintInput(bool down, const std::optional<glm::vec2>& uv);
   void endStroke(bool cancel);
+  void viewportInput();
+  void markerDragInput(bool hovered, bool active, const glm::vec2& mouse);
+  void drawUvOverlays(bool hovered, const glm::vec2& mouse);
+  void drawViewSettings();
+  int markerAt(const glm::vec2& screen) const;
+  void prepareRayCast(int pane);
+  // [SECTION] Live feedback and comparison (studio_live.cpp)
+  void resetViewState();
+  void pollCompareSolve();
+  void refreshMaskWeightsLive();
+  void liveResolve();
+  void updateResiduals();
+  void syncViewCaches();
+  glm::vec3 heatColour(float residual_mm) const;
 
   std::vector<render::RegionStyle> regionStyles() const;
   std::vector<render::MarkerDot> markerDots() const;
@@ -148,8 +254,8 @@ private:
   std::unique_ptr<Document> document_;
   std::string error_;
   std::optional<std::filesystem::path> pending_open_;
-  bool quit_ = false, confirm_quit_ = false, show_help_ = false, show_open_ = false;
-  char open_path_[1024] = {};
+  bool quit_ = false, show_help_ = false;
+  ProjectUiState project_ui_; // studio_project.cpp
 
   // [SECTION] Playback and solve
   PlaybackClock clock_;
@@ -182,6 +288,7 @@ private:
   float uv_zoom_ = 0.0f; // pixels per UV unit; 0 = fit at the next frame
   DisplaySettings display_;
   std::uintptr_t viewport_texture_ = 0, uv_texture_ = 0;
+  ViewState views_; // studio_views.cpp, studio_live.cpp
 
   // [SECTION] Renderer sync (dirty flags)
   bool rig_uploaded_ = false, styles_dirty_ = true, markers_dirty_ = true, frame_weights_dirty_ = true;

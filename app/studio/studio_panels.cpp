@@ -65,8 +65,7 @@ void Studio::drawUi() {
 void Studio::drawMenuBar() {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) show_open_ = true;
-    if (ImGui::MenuItem("Save", "Ctrl+S", false, document_ != nullptr)) save();
+    drawFileMenuItems();
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestQuit();
     ImGui::EndMenu();
@@ -117,8 +116,12 @@ void Studio::drawSidebar(const ScreenRect& rect) {
                         doc.masks.height());
     ImGui::TextDisabled("solve: %s", engine::solveModeName(doc.project.mode));
     if (ImGui::Button(doc.undo.isModified() ? "Save *" : "Save")) save();
+    ImGui::SameLine();
+    if (ImGui::Button("Save As...")) showSaveAsDialog();
   }
   if (ImGui::CollapsingHeader("Regions", ImGuiTreeNodeFlags_DefaultOpen)) drawRegions();
+  if (ImGui::CollapsingHeader("Basis")) drawBasis();
+  if (ImGui::CollapsingHeader("Markers")) drawMarkers();
   if (ImGui::CollapsingHeader("Brush", ImGuiTreeNodeFlags_DefaultOpen)) drawBrush();
   if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::SliderFloat("Mask opacity", &display_.mask_opacity, 0.0f, 1.0f, "%.2f");
@@ -126,6 +129,7 @@ void Studio::drawSidebar(const ScreenRect& rect) {
     ImGui::SameLine();
     ImGui::Checkbox("Markers", &display_.show_markers);
     ImGui::Checkbox("UV layout", &display_.uv_wireframe);
+    drawViewSettings(); // cells, residual heat, side by side, marker drag (studio_views.cpp)
   }
   ImGui::End();
 }
@@ -348,8 +352,8 @@ void Studio::drawHelp() {
       {"Left / Right", "step one frame"},
       {"Home / End", "first / last frame"},
       {"W", "wireframe"},
-      {"Ctrl+S", "save"},
-      {"Ctrl+O", "open"},
+      {"Ctrl+S / Ctrl+Shift+S", "save / save as"},
+      {"Ctrl+O", "open (or drop a project on the window)"},
       {"Esc", "cancel the stroke / close help"},
       {"F1", "this help"},
   };
@@ -367,38 +371,7 @@ void Studio::drawHelp() {
 }
 
 void Studio::drawDialogs() {
-  if (show_open_) {
-    const ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.3f), ImGuiCond_Always,
-                            ImVec2(0.5f, 0.5f));
-    ImGui::Begin("Open project", &show_open_, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize);
-    ImGui::SetNextItemWidth(480.0f * options_.ui_scale);
-    const bool enter = ImGui::InputText("##path", open_path_, sizeof open_path_, ImGuiInputTextFlags_EnterReturnsTrue);
-    if (enter || ImGui::Button("Open")) {
-      requestOpen(open_path_);
-      show_open_ = false;
-    }
-    ImGui::End();
-  }
-  if (confirm_quit_ && options_.popups) {
-    ImGui::OpenPopup("Unsaved changes");
-    confirm_quit_ = false;
-  }
-  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::TextUnformatted("The masks have unsaved changes.");
-    if (ImGui::Button("Save and quit")) {
-      if (save()) quit_ = true;
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Quit without saving")) {
-      quit_ = true;
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
+  drawProjectDialogs();
 }
 
 } // namespace studio

@@ -1,0 +1,59 @@
+#pragma once
+// ProjectUiState: the studio's project-handling state (studio_project.cpp): the file dialog, recent projects, the
+// unsaved-changes guard, mask autosave and recovery, the Basis panel and the Place markers job. Kept in one member
+// of Studio so that studio.h stays small.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "engine/recent_projects.h"
+#include "file_browser.h"
+#include "marker_placement_job.h"
+#include "mask_autosave.h"
+#include "take_preview.h"
+
+namespace studio {
+
+// What waits for the user's answer to "unsaved changes".
+enum class GuardAction { kNone, kQuit, kOpen };
+enum class GuardChoice { kSave, kDiscard, kCancel };
+
+struct ProjectUiState {
+  FileBrowser browser;
+  engine::RecentProjects recent;
+  std::filesystem::path config_dir; // engine::configDirectory(), read once; empty = no recent list, no recovery
+  bool config_loaded = false;
+  // Reads the config folder and the recent list, once. @return a problem to show ("" if none)
+  std::string loadConfig();
+
+  // [SECTION] Unsaved-changes guard
+  GuardAction guard = GuardAction::kNone;
+  std::filesystem::path guard_open; // the project to open after kOpen is answered
+  bool guard_popup = false;         // open the modal at the next frame
+  bool open_unguarded = false;      // the guard was answered: the pending open goes ahead
+
+  // [SECTION] Autosave and recovery
+  MaskAutosave autosave;
+  std::filesystem::path recovery_file; // of the open project
+  bool recovery_offered = false;       // a recovery file newer than the project was found at open
+  bool recovery_popup = false;
+  bool recovery_written = false;        // this session wrote recovery_file
+  double dirty_seconds = 0.0;           // unsaved, not yet autosaved time
+  std::uint64_t autosaved_revision = 0; // undo revision of the last autosave (0 = none)
+
+  // [SECTION] Basis panel
+  int selected_pose = -2; // -1 the neutral, 0.. rig shapes, -2 none
+  int edit_first = 0, edit_last = 0, edit_take = 0;
+  std::string basis_error; // shown in the panel
+  TakePreview takes;
+
+  // [SECTION] Rebuilding after project edits
+  std::uint64_t seen_project_revision = 0;
+  bool setup_stale = false; // the next solve must rebuild the retarget setup (the basis changed)
+
+  // [SECTION] Place markers
+  MarkerPlacementJob placement;
+  std::string placement_summary; // the last placement's result, for the Markers panel
+};
+
+} // namespace studio

@@ -1,0 +1,240 @@
+// Studio live feedback and comparison: the per-marker weights and the current frame's solve while a stroke is open
+// (incremental r_k(v) / m_k(q) over the dirty texels, then a single-frame re-solve), the residual heat of the current
+// frame, the global solve for the side-by-side view, and the renderer caches these views need (cells, cell values,
+// compare weights).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "engine/marker_residuals.h"
+#include "studio.h"
+
+namespace studio {
+
+void Studio::resetViewState() {
+  views_.ray_cast = engine::MeshRayCast{};
+  views_.ray_cast_built = false;
+  views_.ray_surface_key.clear();
+  views_.cpu_blend.reset();
+  views_.stroke_pane = -1;
+  views_.orbiting = false;
+  views_.live_weights = engine::LiveMaskWeights{};
+  views_.live_weights_valid = false;
+  views_.frame_resolve = engine::FrameResolve{};
+  views_.frame_resolve_setup.reset();
+  views_.live_frame = -1;
+  views_.residuals.resize(0);
+  views_.residuals_dirty = true;
+  views_.drag_marker = -1;
+  views_.drag_before.reset();
+  views_.cell_hover = CellHover{};
+  views_.cells_uploaded = false;
+  views_.compare_job.cancel();
+  views_.compare.reset();
+  views_.compare_started = false;
+  views_.compare_weights.resize(0, 0);
+  views_.compare_dirty = true;
+}
+
+// [SECTION] Global solve (side by side)
+
+void Studio::pollCompareSolve() {
+  if (!document_) return;
+  Document& doc = *document_;
+  SolveResult result;
+  if (views_.compare_job.takeResult(result)) {
+    if (!result.status) setError("global solve: " + result.status.text());
+    views_.compare = std::move(result);
+    views_.compare_dirty = true;
+  }
+  // The comparison follows the take and the basis (not the masks: the global solve does not use them).
+  const bool stale = views_.compare_started &&
+                     (views_.compare_take != take_index_ || views_.compare_project_revision != doc.project_revision);
+  if (stale) {
+    views_.compare_job.cancel();
+    views_.compare.reset();
+    views_.compare_started = false;
+    views_.compare_dirty = true;
+  }
+  if (!display_.side_by_side || views_.compare_started || doc.project.takes.empty()) return;
+  engine::RetargetOverrides global;
+  global.mode = engine::SolveMode::global;
+  views_.compare_job.setOverrides(global);
+  views_.compare_job.start(doc.project, take_index_, doc.marker_weights, doc.masks.region_names, 0, false);
+  views_.compare_started = true;
+  views_.compare_take = take_index_;
+  views_.compare_project_revision = doc.project_revision;
+}
+
+// [SECTION] Live feedback while painting
+
+void Studio::refreshMaskWeightsLive() {
+  Document& doc = *document_;
+  const bool incremental = stroke_ && views_.live_weights_valid &&
+                           views_.live_weights.vertexWeights().cols() == doc.regionCount() &&
+                           views_.live_weights.markerWeights().rows() == doc.marker_uv.rows();
+  if (incremental) {
+    // Only the texels painted since the last frame: the vertices sampling them and the cell runs crossing them.
+    views_.live_weights.update(doc.masks.image, mask_dirty_);
+    doc.vertex_weights = views_.live_weights.vertexWeights();
+    doc.marker_weights = views_.live_weights.markerWeights();
+    ++doc.mask_weights_revision;
+  } else {
+    refreshMaskWeights(doc);
+    const bool cells_match = doc.markers_complete && doc.cells.width == doc.masks.width() &&
+                             doc.cells.height == doc.masks.height() && doc.cells.marker_count == doc.marker_uv.rows();
+    if (stroke_ && cells_match) {
+      views_.live_weights.reset(doc.sampling, doc.cells, doc.masks.image, doc.marker_uv);
+      views_.live_weights_valid = true;
+    }
+  }
+  views_.residuals_dirty = true;
+  if (stroke_) liveResolve();
+}
+
+void Studio::liveResolve() {
+  Document& doc = *document_;
+  if (!hasSolve() || !solve_->setup || !solve_->targets) return;
+  const engine::RetargetSetup& setup = *solve_->setup;
+  const engine::FrameTargets& targets = *solve_->targets;
+  // The global mode ignores the masks: nothing to re-solve.
+  if (setup.mode != engine::SolveMode::localized || doc.marker_weights.rows() != setup.markerCount()) return;
+  const int frame = clock_.frame();
+  if (frame < 0 || frame >= targets.frameCount()) return;
+  const auto started = std::chrono::steady_clock::now();
+  const Eigen::MatrixXd A = doc.marker_weights.cast<double>();
+  std::string problem;
+  if (views_.frame_resolve_setup != solve_->setup) {
+    problem = views_.frame_resolve.setup(setup.S, A, setup.settings);
+    views_.frame_resolve_setup = problem.empty() ? solve_->setup : nullptr;
+  } else {
+    problem = views_.frame_resolve.setMarkerWeights(A);
+  }
+  if (!problem.empty()) return; // e.g. a region painted away entirely; the background solve reports it
+  Eigen::VectorXd t;
+  std::vector<std::uint8_t> present;
+  if (!targets.frame(frame, t, present)) return;
+  const int shapes = setup.shapeCount(), regions = doc.regionCount();
+  // Warm start and smoothing anchor: the previous frame of the take solve, when it has the same regions.
+  Eigen::VectorXd previous;
+  const bool has_previous = frame > 0 && solve_->region_count == regions && solve_->shape_count == shapes;
+  if (has_previous) previous = solve_->weights.col(frame - 1).cast<double>();
+  Eigen::MatrixXd W;
+  if (views_.frame_resolve.solve(t, present.data(), has_previous ? &previous : nullptr, W) != solver::SolveError::none)
+    return;
+  views_.live_weights_frame = W.transpose().cast<float>(); // #K by #S
+  views_.live_frame = frame;
+  views_.live_mask_revision = doc.mask_weights_revision;
+  ++views_.live_solves;
+  views_.live_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  frame_weights_dirty_ = true;
+}
+
+// [SECTION] Residual heat
+
+glm::vec3 Studio::heatColour(float residual_mm) const {
+  if (std::isnan(residual_mm)) return glm::vec3(0.45f); // not seen this frame
+  // Blue (fits) - cyan - green - yellow - red (at heat_scale and beyond).
+  static const glm::vec3 kRamp[] = {{0.15f, 0.35f, 0.95f},
+                                    {0.10f, 0.80f, 0.90f},
+                                    {0.25f, 0.85f, 0.30f},
+                                    {0.98f, 0.85f, 0.15f},
+                                    {0.95f, 0.20f, 0.12f}};
+  const float t = std::clamp(residual_mm / std::max(views_.heat_scale, 1e-6f), 0.0f, 1.0f) * 4.0f;
+  const int i = std::min(static_cast<int>(t), 3);
+  return glm::mix(kRamp[i], kRamp[i + 1], t - static_cast<float>(i));
+}
+
+void Studio::updateResiduals() {
+  if (!display_.residual_heat || !views_.residuals_dirty || !document_) return;
+  views_.residuals_dirty = false;
+  Document& doc = *document_;
+  const int frame = clock_.frame();
+  const bool ready = hasSolve() && solve_->setup && solve_->targets && frame >= 0 &&
+                     frame < solve_->targets->frameCount() && frame_weights_.rows() == doc.marker_weights.cols() &&
+                     doc.marker_weights.rows() == solve_->setup->markerCount() &&
+                     frame_weights_.cols() == solve_->setup->shapeCount();
+  if (!ready) {
+    views_.residuals.resize(0);
+    markers_dirty_ = true;
+    return;
+  }
+  Eigen::VectorXd t;
+  std::vector<std::uint8_t> present;
+  solve_->targets->frame(frame, t, present);
+  // The weights on screen (the take solve, or the live re-solve), each region blended by the marker's m_k(q).
+  const Eigen::MatrixXd W = frame_weights_.transpose().cast<double>();
+  views_.residuals = engine::markerResiduals(solve_->setup->S, W, doc.marker_weights.cast<double>(), t, present.data());
+  if (display_.heat_max_mm > 0.0f) {
+    views_.heat_scale = display_.heat_max_mm;
+  } else {
+    // Automatic: the frame's 95th percentile, at least 0.5 mm so a well-fitting frame is not all red.
+    std::vector<float> seen;
+    for (Eigen::Index q = 0; q < views_.residuals.size(); ++q)
+      if (!std::isnan(views_.residuals[q])) seen.push_back(views_.residuals[q]);
+    float scale = 0.5f;
+    if (!seen.empty()) {
+      const size_t k = std::min(seen.size() - 1, static_cast<size_t>(0.95 * static_cast<double>(seen.size())));
+      std::nth_element(seen.begin(), seen.begin() + static_cast<std::ptrdiff_t>(k), seen.end());
+      scale = std::max(scale, seen[k]);
+    }
+    views_.heat_scale = scale;
+  }
+  markers_dirty_ = true;
+}
+
+// [SECTION] Renderer caches of the views
+
+void Studio::syncViewCaches() {
+  Document& doc = *document_;
+  // Cells: when the markers moved (a project edit) or at the first frame.
+  if (!views_.cells_uploaded || views_.cells_project_revision != doc.project_revision) {
+    renderer_.setCells(doc.markers_complete ? doc.cells : engine::MarkerCells{});
+    views_.cells_uploaded = true;
+    views_.cells_project_revision = doc.project_revision;
+    views_.cell_values.clear();
+  }
+  if (display_.marker_cells && doc.marker_weights.cols() > 0) {
+    const int region = std::clamp(brush_.region, 0, static_cast<int>(doc.marker_weights.cols()) - 1);
+    std::vector<float> values(static_cast<size_t>(doc.marker_weights.rows()));
+    for (Eigen::Index q = 0; q < doc.marker_weights.rows(); ++q)
+      values[static_cast<size_t>(q)] = doc.marker_weights(q, region);
+    if (values != views_.cell_values) {
+      renderer_.setCellValues(values);
+      views_.cell_values = std::move(values);
+    }
+  }
+  // Compare weights: the global solve's frame in every region row (r_k(v) sums to 1, so the blend is global).
+  if (display_.side_by_side) {
+    const int regions = doc.regionCount(), shapes = doc.rig.shapeCount(), frame = clock_.frame();
+    if (views_.compare_dirty || views_.compare_uploaded_frame != frame || views_.compare_weights.rows() != regions) {
+      views_.compare_weights.setZero(regions, shapes);
+      if (hasCompareSolve() && views_.compare->shape_count == shapes && views_.compare->frame_count > 0) {
+        const int f = std::clamp(frame, 0, views_.compare->frame_count - 1);
+        for (int k = 0; k < regions; ++k)
+          for (int i = 0; i < shapes; ++i)
+            views_.compare_weights(k, i) = views_.compare->weights(i, f);
+      }
+      renderer_.setCompareFrameWeights(views_.compare_weights);
+      views_.compare_uploaded_frame = frame;
+      views_.compare_dirty = false;
+    }
+  }
+  // Residuals follow the frame and the weights on screen.
+  if (views_.heat_shown != display_.residual_heat) {
+    views_.heat_shown = display_.residual_heat;
+    views_.residuals_dirty = markers_dirty_ = true;
+  }
+  if (views_.residual_frame != clock_.frame() || views_.residual_solves != views_.live_solves ||
+      views_.residual_solve != (solve_ ? solve_->mask_revision + 1 : 0)) {
+    views_.residual_frame = clock_.frame();
+    views_.residual_solves = views_.live_solves;
+    views_.residual_solve = solve_ ? solve_->mask_revision + 1 : 0;
+    views_.residuals_dirty = true;
+  }
+  updateResiduals();
+}
+
+} // namespace studio

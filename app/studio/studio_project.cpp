@@ -1,0 +1,370 @@
+// Studio project handling: the unsaved-changes guard, recent projects, mask autosave and recovery, basis edits and
+// Place markers. The panels and dialogs for them are in studio_project_panels.cpp.
+#include <chrono>
+#include <cstdio>
+#include <system_error>
+#include <thread>
+
+#include "engine/config_directory.h"
+#include "engine/mask_recovery.h"
+#include "project_edit_command.h"
+#include "region_edit_command.h"
+#include "studio.h"
+
+namespace studio {
+
+std::string ProjectUiState::loadConfig() {
+  if (config_loaded) return {};
+  config_loaded = true;
+  config_dir = engine::configDirectory();
+  if (config_dir.empty()) return {}; // no HOME: nothing is remembered, nothing to complain about
+  recent = engine::RecentProjects(config_dir / "recent.json");
+  const engine::Status status = recent.load();
+  return status ? std::string() : "the recent projects list is ignored: " + status.text();
+}
+
+// [SECTION] Open, save, guard
+
+void Studio::handlePendingOpen() {
+  if (!pending_open_) return;
+  const std::filesystem::path path = *pending_open_;
+  pending_open_.reset();
+  const bool unguarded = project_ui_.open_unguarded;
+  project_ui_.open_unguarded = false;
+  if (!unguarded && document_ && document_->undo.isModified()) {
+    project_ui_.guard = GuardAction::kOpen;
+    project_ui_.guard_open = path;
+    project_ui_.guard_popup = true;
+    return;
+  }
+  openProject(path);
+}
+
+void Studio::resolveGuard(GuardChoice choice) {
+  ProjectUiState& ui = project_ui_;
+  const GuardAction action = ui.guard;
+  if (action == GuardAction::kNone) return;
+  ui.guard = GuardAction::kNone;
+  if (choice == GuardChoice::kCancel) {
+    ui.guard_open.clear();
+    return;
+  }
+  if (choice == GuardChoice::kSave && !save()) {
+    ui.guard_open.clear(); // the save error is shown; the user decides again
+    return;
+  }
+  // Discarding on purpose: the autosaved masks must not be offered again.
+  if (choice == GuardChoice::kDiscard) removeRecoveryFile();
+  if (action == GuardAction::kQuit) {
+    quit_ = true;
+  } else {
+    pending_open_ = ui.guard_open;
+    ui.open_unguarded = true;
+    ui.guard_open.clear();
+  }
+}
+
+void Studio::showOpenDialog() {
+  project_ui_.browser.open(FileBrowser::Mode::kOpen,
+                           document_ ? document_->project.file.parent_path() : std::filesystem::path());
+}
+
+void Studio::showSaveAsDialog() {
+  if (!document_) return;
+  project_ui_.browser.open(FileBrowser::Mode::kSave, document_->project.file);
+}
+
+void Studio::rememberRecent(const std::filesystem::path& path) {
+  ProjectUiState& ui = project_ui_;
+  if (!options_.keep_user_state) ui.config_loaded = true; // leaves config_dir empty: nothing is kept
+  if (const std::string problem = ui.loadConfig(); !problem.empty()) setError(problem);
+  if (ui.config_dir.empty()) return;
+  ui.recent.add(path);
+  if (const engine::Status status = ui.recent.save(); !status)
+    setError("could not update the recent projects list: " + status.text());
+}
+
+void Studio::afterOpen() {
+  ProjectUiState& ui = project_ui_;
+  const Document& doc = *document_;
+  rememberRecent(doc.project.file);
+  ui.selected_pose = -2;
+  ui.basis_error.clear();
+  ui.placement_summary.clear();
+  ui.seen_project_revision = doc.project_revision;
+  ui.setup_stale = false;
+  ui.dirty_seconds = 0.0;
+  ui.autosaved_revision = 0;
+  ui.recovery_written = false;
+  ui.recovery_offered = false;
+  ui.recovery_file = engine::maskRecoveryPath(ui.config_dir, doc.project.file);
+  // A recovery file newer than the project holds mask edits that were never saved (a crash, a killed session).
+  std::error_code ec, project_ec;
+  if (!ui.recovery_file.empty() && std::filesystem::is_regular_file(ui.recovery_file, ec)) {
+    const auto recovery_time = std::filesystem::last_write_time(ui.recovery_file, ec);
+    const auto project_time = std::filesystem::last_write_time(doc.project.file, project_ec);
+    if (!ec && !project_ec && recovery_time > project_time) {
+      ui.recovery_offered = true;
+      ui.recovery_popup = true;
+    }
+  }
+}
+
+void Studio::afterSave(const std::filesystem::path& old_file) {
+  ProjectUiState& ui = project_ui_;
+  // The saved masks supersede the autosaved ones, under the old name and under the new one.
+  removeRecoveryFile();
+  const std::filesystem::path new_file = document_->project.file;
+  if (new_file != old_file) {
+    ui.recovery_file = engine::maskRecoveryPath(ui.config_dir, new_file);
+    removeRecoveryFile();
+  }
+  rememberRecent(new_file);
+}
+
+void Studio::stopProjectJobs() {
+  ProjectUiState& ui = project_ui_;
+  // The placement cannot be interrupted (engine::placeMarkers has no cancel); its result belongs to the old project.
+  ui.placement.wait();
+  MarkerPlacementResult dropped;
+  ui.placement.takeResult(dropped);
+  ui.autosave.wait();
+  ui.autosave.takeResult();
+  ui.takes.clear();
+  ui.guard = GuardAction::kNone;
+  ui.guard_open.clear();
+  ui.recovery_offered = false;
+  ui.recovery_file.clear();
+}
+
+// [SECTION] Autosave and recovery
+
+void Studio::removeRecoveryFile() {
+  ProjectUiState& ui = project_ui_;
+  ui.autosave.wait(); // a write in flight would bring the file back
+  ui.autosave.takeResult();
+  std::error_code ec;
+  if (!ui.recovery_file.empty()) std::filesystem::remove(ui.recovery_file, ec);
+  ui.recovery_written = false;
+  ui.recovery_offered = false;
+  ui.autosaved_revision = 0;
+  ui.dirty_seconds = 0.0;
+}
+
+void Studio::tickAutosave(double seconds) {
+  ProjectUiState& ui = project_ui_;
+  if (std::optional<engine::Status> result = ui.autosave.takeResult(); result && !*result)
+    setError("autosave failed: " + result->text());
+  // While a recovery is offered, autosaving would overwrite the masks the user may still want back.
+  if (!document_ || ui.recovery_file.empty() || options_.autosave_seconds <= 0.0 || ui.recovery_offered) return;
+  const Document& doc = *document_;
+  if (!doc.undo.isModified()) {
+    // Undone back to the saved state: nothing left to recover.
+    if (ui.recovery_written && !ui.autosave.running()) removeRecoveryFile();
+    ui.dirty_seconds = 0.0;
+    return;
+  }
+  if (doc.undo.revision() == ui.autosaved_revision) {
+    ui.dirty_seconds = 0.0;
+    return;
+  }
+  ui.dirty_seconds += seconds;
+  // Only between strokes, a consistent state; the timer keeps running until the stroke ends.
+  if (ui.dirty_seconds < options_.autosave_seconds || stroke_ || ui.autosave.running()) return;
+  if (ui.autosave.start(ui.recovery_file, doc.project.file, doc.masks)) {
+    ui.autosaved_revision = doc.undo.revision();
+    ui.recovery_written = true;
+    ui.dirty_seconds = 0.0;
+  }
+}
+
+bool Studio::waitForAutosave(double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (project_ui_.autosave.running() && std::chrono::steady_clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  return !project_ui_.autosave.running();
+}
+
+bool Studio::recoverMasks() {
+  ProjectUiState& ui = project_ui_;
+  if (!document_ || !ui.recovery_offered || stroke_) return false;
+  Document& doc = *document_;
+  std::filesystem::path project;
+  engine::MaskSet masks;
+  // A recovery that fails is not offered again (the file stays for inspection until the next save).
+  if (const engine::Status status = engine::readMaskRecovery(ui.recovery_file, project, masks); !status) {
+    ui.recovery_offered = false;
+    setError("could not recover the masks: " + status.text());
+    return false;
+  }
+  std::error_code ec;
+  const std::filesystem::path ours = std::filesystem::absolute(doc.project.file, ec).lexically_normal();
+  if (project != ours) {
+    ui.recovery_offered = false;
+    setError(ui.recovery_file.string() + ": holds the masks of " + project.string() + ", not of " + ours.string());
+    return false;
+  }
+  if (masks.width() != doc.masks.width() || masks.height() != doc.masks.height()) {
+    ui.recovery_offered = false;
+    setError(ui.recovery_file.string() + ": the recovered masks are " + std::to_string(masks.width()) + "x" +
+             std::to_string(masks.height()) + " but the project's are " + std::to_string(doc.masks.width()) + "x" +
+             std::to_string(doc.masks.height()));
+    return false;
+  }
+  // One undo step back to the masks as saved; the document stays unsaved and the file stays until a save.
+  engine::MaskImage before = doc.masks.image;
+  std::vector<std::string> names_before = doc.masks.region_names;
+  doc.masks.image = std::move(masks.image);
+  doc.masks.region_names = std::move(masks.region_names);
+  doc.undo.pushCommand(std::make_unique<RegionEditCommand>(&doc.masks.image, std::move(before), &doc.masks.region_names,
+                                                           std::move(names_before), "Recover masks"));
+  mask_realloc_ = true;
+  syncRegionUi();
+  ui.recovery_offered = false;
+  ui.recovery_written = true;
+  ui.autosaved_revision = doc.undo.revision(); // the file already holds exactly these masks
+  return true;
+}
+
+void Studio::discardRecovery() {
+  removeRecoveryFile();
+}
+
+// [SECTION] Per frame
+
+void Studio::tickProjectHandling(double seconds) {
+  if (!options_.keep_user_state) project_ui_.config_loaded = true; // leaves config_dir empty: nothing is kept
+  if (const std::string problem = project_ui_.loadConfig(); !problem.empty()) setError(problem);
+  if (!document_) return;
+  ProjectUiState& ui = project_ui_;
+  Document& doc = *document_;
+  MarkerPlacementResult placed;
+  if (ui.placement.takeResult(placed)) {
+    if (!placed.status) {
+      setError("place markers: " + placed.status.text());
+      ui.placement_summary = "placement failed";
+    } else if (placed.face_markers != doc.project.face_markers ||
+               placed.placement.uv.size() != placed.face_markers.size()) {
+      setError(doc.project.file.string() + ": the face markers changed while placing them; place them again");
+    } else {
+      const ProjectPoses before = ProjectPoses::of(doc.project);
+      for (size_t q = 0; q < placed.face_markers.size(); ++q)
+        doc.project.marker_uv[placed.face_markers[q]] = placed.placement.uv[q];
+      doc.undo.pushCommand(std::make_unique<ProjectEditCommand>(&doc, before, "Place markers"));
+      char text[160];
+      std::snprintf(text, sizeof text, "placed %zu markers: RMS %.3g to the surface, %d ICP iterations",
+                    placed.face_markers.size(), placed.placement.rms, placed.placement.iterations);
+      ui.placement_summary = text;
+    }
+  }
+  // A basis or marker edit (or its undo): rebuild the marker cells and the retarget setup, then re-solve. The mask
+  // weights follow in syncRenderer, which sees the undo revision change.
+  if (doc.project_revision != ui.seen_project_revision) {
+    ui.seen_project_revision = doc.project_revision;
+    refreshMarkers(doc);
+    markers_dirty_ = true;
+    ui.setup_stale = true;
+    resolve_pending_ = true;
+  }
+  tickAutosave(seconds);
+}
+
+// [SECTION] Basis
+
+engine::BasisFrames Studio::basisPose(int pose) const {
+  if (!document_) return {};
+  const engine::Project& project = document_->project;
+  if (pose == kNeutralPose) return project.basis_neutral;
+  if (pose < 0 || pose >= static_cast<int>(project.rig.shapes.size())) return {};
+  const auto it = project.basis_shapes.find(project.rig.shapes[pose].name);
+  return it == project.basis_shapes.end() ? engine::BasisFrames{} : it->second;
+}
+
+bool Studio::setBasisPose(int pose, const engine::BasisFrames& frames) {
+  if (!document_) return false;
+  Document& doc = *document_;
+  ProjectUiState& ui = project_ui_;
+  const int shapes = static_cast<int>(doc.project.rig.shapes.size());
+  auto fail = [&](const std::string& text) {
+    ui.basis_error = text;
+    setError(text);
+    return false;
+  };
+  if (pose != kNeutralPose && (pose < 0 || pose >= shapes))
+    return fail("basis pose " + std::to_string(pose) + " does not exist (the rig has " + std::to_string(shapes) +
+                " shapes)");
+  const std::string name = pose == kNeutralPose ? "neutral" : doc.project.rig.shapes[pose].name;
+  if (frames.take.empty()) return fail("basis pose \"" + name + "\": choose a take");
+  if (frames.first < 0 || frames.last < frames.first)
+    return fail("basis pose \"" + name + "\": frames " + std::to_string(frames.first) + ".." +
+                std::to_string(frames.last) + " are not a range (need 0 <= first <= last)");
+  // The take's length, when known: the timeline's solved take or a take the panel has read.
+  int frame_count = -1;
+  if (solve_ && solve_->status.ok() && solve_->take_file == frames.take) frame_count = solve_->frame_count;
+  if (const engine::Take* take = ui.takes.get(frames.take)) frame_count = take->frameCount();
+  if (frame_count >= 0 && frames.last >= frame_count)
+    return fail(frames.take.string() + ": basis pose \"" + name + "\" frame " + std::to_string(frames.last) +
+                " is out of range (the take has " + std::to_string(frame_count) + " frames)");
+  const engine::BasisFrames current = basisPose(pose);
+  ui.basis_error.clear();
+  if (current.take == frames.take && current.first == frames.first && current.last == frames.last) return true;
+  const ProjectPoses before = ProjectPoses::of(doc.project);
+  if (pose == kNeutralPose)
+    doc.project.basis_neutral = frames;
+  else
+    doc.project.basis_shapes[name] = frames;
+  doc.undo.pushCommand(std::make_unique<ProjectEditCommand>(&doc, before, "Basis " + name));
+  if (ui.selected_pose == pose) {
+    ui.edit_first = frames.first;
+    ui.edit_last = frames.last;
+  }
+  return true;
+}
+
+bool Studio::useCurrentFrame(int pose) {
+  if (!document_) return false;
+  const auto& takes = document_->project.takes;
+  if (takes.empty() || take_index_ >= static_cast<int>(takes.size())) {
+    project_ui_.basis_error = "the project has no take on the timeline";
+    setError(project_ui_.basis_error);
+    return false;
+  }
+  if (clock_.frameCount() == 0) {
+    project_ui_.basis_error = takes[take_index_].string() + ": the take is not loaded yet (wait for the solve)";
+    setError(project_ui_.basis_error);
+    return false;
+  }
+  const int frame = clock_.frame();
+  return setBasisPose(pose, {takes[take_index_], frame, frame});
+}
+
+void Studio::selectBasisPose(int pose) {
+  ProjectUiState& ui = project_ui_;
+  ui.selected_pose = pose;
+  ui.basis_error.clear();
+  const engine::BasisFrames frames = basisPose(pose);
+  ui.edit_first = frames.first;
+  ui.edit_last = frames.last;
+  if (!document_ || frames.take.empty()) return;
+  const auto& takes = document_->project.takes;
+  if (take_index_ < static_cast<int>(takes.size()) && takes[take_index_] == frames.take)
+    clock_.seek(frames.first);
+  else
+    ui.takes.request(frames.take); // the panel previews the frame's markers
+}
+
+// [SECTION] Place markers
+
+bool Studio::placeMarkers() {
+  if (!document_ || project_ui_.placement.running()) return false;
+  const Document& doc = *document_;
+  if (doc.project.face_markers.size() < 3) {
+    setError(doc.project.file.string() + ": place markers needs at least 3 face markers, the project has " +
+             std::to_string(doc.project.face_markers.size()));
+    return false;
+  }
+  project_ui_.placement_summary.clear();
+  return project_ui_.placement.start(doc.project, doc.rig.neutral, doc.rig.paintable_faces);
+}
+
+} // namespace studio

@@ -1,0 +1,83 @@
+#pragma once
+// ViewState: the studio's state for its views beyond painting in the UV view - the ray cast for painting on the 3D
+// mesh, the live single-frame re-solve while painting, residual heat, marker dragging, the cell view's hover and the
+// global solve for the side-by-side comparison. Caches of engine data; the Document stays the source of truth.
+#include <Eigen/Core>
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/frame_resolve.h"
+#include "engine/live_mask_weights.h"
+#include "engine/localized_blend.h"
+#include "engine/mesh_ray_cast.h"
+#include "project_edit_command.h"
+#include "solve_job.h"
+
+namespace studio {
+
+// The Voronoi cell under the mouse in the UV view.
+struct CellHover {
+  int marker = -1;    // the cell's marker, -1 = no cell (off the layout, or the cell view is off)
+  int region = 0;     // the region the cells are coloured by (the brush region)
+  float value = 0.0f; // m_region(marker)
+};
+
+struct ViewState {
+  // [SECTION] Painting on the 3D mesh
+  engine::MeshRayCast ray_cast;
+  bool ray_cast_built = false;
+  // What the ray cast's positions are: pane, frame, mask-weights revision and the weights' source; rebuilt on change.
+  std::string ray_surface_key;
+  std::unique_ptr<engine::LocalizedBlend> cpu_blend; // the blended surface on the CPU (the GPU draws it)
+  std::uint64_t cpu_blend_revision = 0;
+  engine::Mesh::RowsX3f blended;
+  int stroke_pane = -1; // the 3D pane a stroke started in (-1: the stroke is in the UV view)
+  bool orbiting = false;
+
+  // [SECTION] Live feedback while painting
+  engine::LiveMaskWeights live_weights;
+  bool live_weights_valid = false; // reset() ran for the open stroke
+  engine::FrameResolve frame_resolve;
+  // The setup frame_resolve was built from (held, so a later setup can never reuse its address).
+  std::shared_ptr<const engine::RetargetSetup> frame_resolve_setup;
+  Eigen::MatrixXf live_weights_frame; // #K by #S for live_frame
+  int live_frame = -1;
+  std::uint64_t live_mask_revision = 0; // the mask weights the live solve used
+  int live_solves = 0;
+  double live_ms = 0.0;
+
+  // [SECTION] Residual heat
+  Eigen::VectorXf residuals; // #face markers, mm
+  float heat_scale = 1.0f;
+  bool residuals_dirty = true;
+  bool heat_shown = false;                       // the marker colours show the heat
+  int residual_frame = -1, residual_solves = -1; // what the residuals were computed for
+  std::uint64_t residual_solve = 0;
+
+  // [SECTION] Marker drag (UV view)
+  int drag_marker = -1;
+  std::optional<ProjectPoses> drag_before;
+  glm::vec2 drag_offset{0.0f}; // marker UV minus the UV under the mouse at the grab
+
+  // [SECTION] Cell view
+  CellHover cell_hover;
+  bool cells_uploaded = false;
+  std::uint64_t cells_project_revision = 0;
+  std::vector<float> cell_values;
+
+  // [SECTION] Global solve for the side-by-side view
+  SolveJob compare_job;
+  std::optional<SolveResult> compare;
+  bool compare_started = false;
+  int compare_take = -1;
+  std::uint64_t compare_project_revision = 0;
+  Eigen::MatrixXf compare_weights; // #K by #S
+  int compare_uploaded_frame = -1;
+  bool compare_dirty = true;
+};
+
+} // namespace studio
