@@ -338,11 +338,12 @@ void Studio::drawHelp() {
   ImGui::Begin("Shortcuts (F1)", &show_help_,
                ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
   static const char* kRows[][2] = {
-      {"Alt + LMB drag", "orbit (viewport)"},
+      {"Alt + LMB / RMB drag", "orbit (viewport)"},
+      {"LMB drag (viewport)", "paint on the head"},
       {"MMB / Alt + MMB drag", "pan"},
       {"Wheel / Alt + RMB drag", "zoom"},
       {"F", "frame the head"},
-      {"LMB drag (UV view)", "paint"},
+      {"LMB drag (UV view)", "paint; on a marker dot: move the marker"},
       {"MMB drag / wheel (UV view)", "pan / zoom"},
       {"B / E / S / G", "paint / erase / smooth / fill"},
       {"[  ]", "brush radius"},
