@@ -21,7 +21,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // A variable the step moves to within this of a bound is put on the bound (weights live in [0, 1]).
 constexpr double kBoundSnap = 1e-14;
 // Factor updates between factorizations from scratch (each update adds rounding of order eps * cond).
-constexpr int kMaxFactorUpdates = 16;
+constexpr int kMaxFactorUpdates = 48;
 
 // g += a Q.col(i) + b Q.col(j) in one pass over g (the step's gradient update is a few such column pairs).
 void addTwoColumns(const Eigen::Ref<const Eigen::MatrixXd>& Q, int i, double a, int j, double b, double* g) {
@@ -38,21 +38,22 @@ void addColumn(const Eigen::Ref<const Eigen::MatrixXd>& Q, int i, double a, doub
 }
 
 // g = Q x - c, summing only the columns of Q where x is nonzero: most weights sit at their lower bound 0, so this is
-// a few columns instead of a full n by n product.
+// a few columns instead of a full n by n product. (The nonzeros are listed first, without branching on x: which
+// weights are zero is data, not a pattern the branch predictor could learn.)
 void exactGradient(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& c,
-                   const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& g) {
-  g = -c;
-  int pending = -1;
-  for (int j = 0; j < static_cast<int>(x.size()); ++j) {
-    if (x[j] == 0.0) continue;
-    if (pending < 0) {
-      pending = j;
-      continue;
-    }
-    addTwoColumns(Q, pending, x[pending], j, x[j], g.data());
-    pending = -1;
+                   const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& g, std::vector<int>& nonzero) {
+  const int n = static_cast<int>(x.size());
+  nonzero.resize(n);
+  int count = 0;
+  for (int j = 0; j < n; ++j) {
+    nonzero[count] = j;
+    count += x[j] != 0.0;
   }
-  if (pending >= 0) addColumn(Q, pending, x[pending], g.data());
+  g = -c;
+  int k = 0;
+  for (; k + 1 < count; k += 2)
+    addTwoColumns(Q, nonzero[k], x[nonzero[k]], nonzero[k + 1], x[nonzero[k + 1]], g.data());
+  if (k < count) addColumn(Q, nonzero[k], x[nonzero[k]], g.data());
 }
 
 }  // namespace
@@ -79,36 +80,28 @@ void ActiveSetQp::resize(int n) {
   perm_.resize(n);
   factor_vars_.resize(n);
   factor_slot_.assign(n, -1);
+  nonzero_.resize(n);
+  x_last_.resize(n);
+  c_last_.resize(n);
+  last_valid_ = false;
   factor_valid_ = false;
-  free_current_ = false;
 }
 
 bool ActiveSetQp::subproblemStep(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& x,
                                  const WorkingSet& ws, double gradient_scale, bool& zero_curvature) {
   zero_curvature = false;
-  p_.setZero();
-  if (!free_current_) {
-    // branch-free compaction: which variables are free is data, not a pattern the branch predictor could learn
-    free_.resize(n_);
-    int count = 0;
-    for (int i = 0; i < n_; ++i) {
-      free_[count] = i;
-      count += ws.bounds[i] == Bound::free;
-    }
-    free_.resize(count);
-    free_current_ = true;
-  }
+  // (p_ is set on every free variable below and read nowhere else)
   const int m = static_cast<int>(free_.size());
   if (m == 0) return false;
 
-  // stationary on the free variables already? (projected onto sum(p) = 0 when the sum constraint is held)
-  double mean = 0.0;
-  if (ws.sum_active) {
-    for (int i : free_) mean += g_[i];
-    mean /= m;
+  // stationary on the free variables already? With the sum held, the spread max g_F - min g_F bounds the projected
+  // gradient max |g_i - mean g_F| (and is at most twice it), so testing it is safe and takes one pass.
+  double g_max = -kInfinity, g_min = kInfinity;
+  for (int i : free_) {
+    g_max = std::max(g_max, g_[i]);
+    g_min = std::min(g_min, g_[i]);
   }
-  double projected = 0.0;
-  for (int i : free_) projected = std::max(projected, std::abs(g_[i] - mean));
+  const double projected = ws.sum_active ? g_max - g_min : std::max(g_max, -g_min);
   if (projected <= kStationaryTolerance * gradient_scale) return false;
 
   // With sum(x) = 1 held, one free variable depends on the others: p_l = -sum(p_a), so the reduced Hessian is
@@ -161,6 +154,8 @@ bool ActiveSetQp::subproblemStep(const Eigen::Ref<const Eigen::MatrixXd>& Q, con
     }
   }
   const double g_dependent = dependent >= 0 ? g_[dependent] : 0.0;
+  step_dependent_ = dependent;
+  step_newton_ = rank == r;
 
   if (rank == r) {
     // Full rank: the Newton step H y = -(g_a - g_l), by a forward and a back substitution with L (factor order).
@@ -341,7 +336,8 @@ double ActiveSetQp::kktResidual(const Eigen::Ref<const Eigen::VectorXd>& x, cons
 }
 
 QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& c,
-                            Constraint mode, Eigen::Ref<Eigen::VectorXd> x, WorkingSet& ws, int max_iterations) {
+                            Constraint mode, Eigen::Ref<Eigen::VectorXd> x, WorkingSet& ws, int max_iterations,
+                            bool same_hessian) {
   assert(Q.rows() == n_ && Q.cols() == n_ && "Q must be n by n (call resize first)");
   assert(c.size() == n_ && x.size() == n_ && "c and x must have n entries");
   assert(static_cast<int>(ws.bounds.size()) == n_ && "working set must cover every variable");
@@ -349,20 +345,37 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
   assert((mode == Constraint::simplex || !ws.sum_active) && "the sum constraint exists only in simplex mode");
 
   QpResult result;
-  factor_valid_ = false;  // Q may differ from the last call's
-  free_current_ = false;  // and so may the working set
+  // The factor left by the last solve belongs to its final free set; the warm start usually begins there, so with the
+  // same Q it is updated instead of recomputed (updateFactor checks which variables it covers).
+  if (!same_hessian) factor_valid_ = false;
   // The gradient scale: the size of Q's entries (for PSD Q, |Q_ij| <= max diag) and of c.
   double gradient_scale = std::numeric_limits<double>::min();
   for (int i = 0; i < n_; ++i) gradient_scale = std::max({gradient_scale, Q(i, i), std::abs(c[i])});
-  exactGradient(Q, c, x, g_);
-  bool g_exact = true;  // g_ was just computed from scratch (not updated step by step)
+  // the free list, kept in increasing order from here on
+  free_.resize(n_);
+  int free_count = 0;
+  for (int i = 0; i < n_; ++i) {
+    free_[free_count] = i;
+    free_count += ws.bounds[i] == Bound::free;
+  }
+  free_.resize(free_count);
+  // g_ is exact on every variable at the start and after each refresh. A step updates only its free entries (the
+  // next step needs only those, at O(r^2) instead of O(n r)); the bounds' entries, which the multipliers need, are
+  // refreshed exactly at each stationary point, which also keeps rounding in the step-by-step updates from building up.
+  // (warm-started at the last solve's answer with the same Q, the gradient there is the last one shifted by the change
+  // in c: O(n) instead of a product with Q)
+  if (same_hessian && last_valid_ && x == x_last_) {
+    g_ += c_last_ - c;
+  } else {
+    exactGradient(Q, c, x, g_, nonzero_);
+  }
+  bool g_exact = true;
 
   // The constraint with the most negative multiplier (lowest index on ties; the sum wins ties, which arise when a
   // variable's column of Q and its c are zero and its multiplier is exactly the sum's), or none.
   int release = -1;
   bool release_sum = false;
   auto chooseRelease = [&] {
-    // (subproblemStep has just brought free_ up to date with the working set)
     double mu = 0.0;
     for (int i : free_) mu -= g_[i];
     mu = (ws.sum_active && !free_.empty()) ? mu / static_cast<double>(free_.size()) : 0.0;
@@ -370,8 +383,10 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
     release_sum = false;
     double most_negative = -kMultiplierTolerance * gradient_scale;
     for (int i = 0; i < n_; ++i) {
+      // (selects rather than branches: the bounds' pattern is data)
       const Bound bound = ws.bounds[i];
-      const double lambda = bound == Bound::lower ? g_[i] + mu : (bound == Bound::upper ? -g_[i] : kInfinity);
+      const double at_bound = bound == Bound::lower ? g_[i] + mu : -g_[i];
+      const double lambda = bound == Bound::free ? kInfinity : at_bound;
       if (lambda < most_negative) {
         most_negative = lambda;
         release = i;
@@ -382,20 +397,20 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
       release_sum = true;
     }
   };
+  auto removeFree = [&](int variable) { free_.erase(std::find(free_.begin(), free_.end(), variable)); };
 
   while (result.iterations < max_iterations) {
     bool zero_curvature = false;
-    if (!subproblemStep(Q, x, ws, gradient_scale, zero_curvature)) {
-      // Stationary on the working set. The step-by-step g_ is accurate to far below the multiplier tolerance,
-      // enough to choose a constraint to release; before declaring convergence, g_ is refreshed exactly and the
-      // point checked again.
+    bool step = subproblemStep(Q, x, ws, gradient_scale, zero_curvature);
+    if (!step && !g_exact) {
+      // Stationary by the step-by-step gradient: refresh it exactly (the multipliers need the bounds' entries) and
+      // check again; a step here corrects drift.
+      exactGradient(Q, c, x, g_, nonzero_);
+      g_exact = true;
+      step = subproblemStep(Q, x, ws, gradient_scale, zero_curvature);
+    }
+    if (!step) {
       chooseRelease();
-      if (release < 0 && !release_sum && !g_exact) {
-        exactGradient(Q, c, x, g_);
-        g_exact = true;
-        if (subproblemStep(Q, x, ws, gradient_scale, zero_curvature)) continue;  // drift: take the step
-        chooseRelease();
-      }
       if (release < 0 && !release_sum) {
         result.converged = true;
         break;
@@ -404,7 +419,7 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
         ws.sum_active = false;
       } else {
         ws.bounds[release] = Bound::free;
-        free_current_ = false;
+        free_.insert(std::upper_bound(free_.begin(), free_.end(), release), release);
       }
       ++result.iterations;
       continue;
@@ -427,77 +442,88 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
     Bound blocking_bound = Bound::free;
     bool blocking_sum = false;
     double x_sum = 0.0, p_sum = 0.0;
+    const double upper = mode == Constraint::box ? 1.0 : kInfinity;
     for (int i : free_) {
-      if (p_[i] < 0.0) {
-        const double a = x[i] / -p_[i];
-        if (a < alpha) {
-          alpha = a;
-          blocking = i;
-          blocking_bound = Bound::lower;
-        }
-      } else if (mode == Constraint::box && p_[i] > 0.0) {
-        const double a = (1.0 - x[i]) / p_[i];
-        if (a < alpha) {
-          alpha = a;
-          blocking = i;
-          blocking_bound = Bound::upper;
-        }
+      // the distance to the bound p_i points at, over |p_i| (selects: the signs of p are data)
+      const double pi = p_[i];
+      const double room = pi < 0.0 ? x[i] : upper - x[i];
+      const double a = pi == 0.0 ? kInfinity : room / std::abs(pi);
+      if (a < alpha) {
+        alpha = a;
+        blocking = i;
       }
-      p_sum += p_[i];
+      x_sum += x[i];
+      p_sum += pi;
     }
-    if (mode == Constraint::simplex && !ws.sum_active) {
-      for (int i = 0; i < n_; ++i) x_sum += x[i];
-      if (p_sum > 0.0) {
-        const double a = std::max(0.0, 1.0 - x_sum) / p_sum;
-        if (a < alpha) {
-          alpha = a;
-          blocking = -1;
-          blocking_sum = true;
-        }
+    if (blocking >= 0) blocking_bound = p_[blocking] < 0.0 ? Bound::lower : Bound::upper;
+    if (mode == Constraint::simplex && !ws.sum_active && p_sum > 0.0) {
+      // (the simplex has no upper bounds and its lower bounds sit at 0, so sum(x) is the free variables' sum)
+      const double a = std::max(0.0, 1.0 - x_sum) / p_sum;
+      if (a < alpha) {
+        alpha = a;
+        blocking = -1;
+        blocking_sum = true;
       }
     }
     if (!std::isfinite(alpha)) alpha = 0.0;  // no curvature and no constraint ahead: only possible for p ~ 0
     alpha = std::max(alpha, 0.0);
-    for (int i : free_) x[i] += alpha * p_[i];
-    // g += Q (x_new - x_old), two columns per pass
-    int pending = -1;
-    for (int j : free_) {
-      if (alpha * p_[j] == 0.0) continue;
+    // x += alpha p, and the free gradient along: a Newton step removes the fraction alpha of the reduced gradient
+    // Z^T g_F (Z^T Q_FF Z y = -Z^T g_F), so g_F needs no product with Q. g_F is then exact only up to a multiple of
+    // 1 when the sum is held, which nothing reads before the next refresh (steps see Z^T g_F, the multipliers are
+    // taken after a refresh). Other steps update g_F += alpha Q_FF p_F.
+    if (alpha != 0.0) {
       g_exact = false;
-      if (pending < 0) {
-        pending = j;
-        continue;
+      for (int j : free_) x[j] += alpha * p_[j];
+      if (step_newton_) {
+        const double g_dependent = step_dependent_ >= 0 ? g_[step_dependent_] : 0.0, keep = 1.0 - alpha;
+        for (int i : free_) g_[i] = g_dependent + keep * (g_[i] - g_dependent);
+      } else {
+        for (int j : free_) {
+          const double* qj = Q.data() + j * Q.outerStride();
+          const double dj = alpha * p_[j];
+          for (int i : free_) g_[i] += dj * qj[i];
+        }
       }
-      addTwoColumns(Q, pending, alpha * p_[pending], j, alpha * p_[j], g_.data());
-      pending = -1;
-    }
-    if (pending >= 0) addColumn(Q, pending, alpha * p_[pending], g_.data());
-    if (blocking >= 0) {
-      x[blocking] = blocking_bound == Bound::lower ? 0.0 : 1.0;
-      ws.bounds[blocking] = blocking_bound;
-      free_current_ = false;
-    } else if (blocking_sum) {
-      ws.sum_active = true;
     }
     // A variable the step drove to within kBoundSnap of a bound (but not past the blocking one) joins the working
     // set there too: a Newton step whose minimizer lies on a bound lands on it only up to rounding, and a weight
     // left free at 1e-17 would stay in every later factorization (and frame, through the warm start).
+    // (the blocking variable goes onto its bound the same way, exactly)
+    int removed = 0;
     for (int i : free_) {
-      if (ws.bounds[i] != Bound::free) continue;
       Bound snap = Bound::free;
-      if (p_[i] < 0.0 && x[i] < kBoundSnap) snap = Bound::lower;
-      if (mode == Constraint::box && p_[i] > 0.0 && x[i] > 1.0 - kBoundSnap) snap = Bound::upper;
+      if (i == blocking) {
+        snap = blocking_bound;
+      } else {
+        if (p_[i] < 0.0 && x[i] < kBoundSnap) snap = Bound::lower;
+        if (mode == Constraint::box && p_[i] > 0.0 && x[i] > 1.0 - kBoundSnap) snap = Bound::upper;
+      }
       if (snap == Bound::free) continue;
       const double target = snap == Bound::lower ? 0.0 : 1.0;
-      addColumn(Q, i, target - x[i], g_.data());
-      g_exact = false;
+      const double delta = target - x[i];
+      if (delta != 0.0) {
+        const double* qi = Q.data() + i * Q.outerStride();
+        for (int j : free_) g_[j] += delta * qi[j];
+        g_exact = false;
+      }
       x[i] = target;
       ws.bounds[i] = snap;
-      free_current_ = false;
+      ++removed;
     }
+    if (removed == 1 && blocking >= 0) {
+      removeFree(blocking);
+    } else if (removed > 0) {
+      free_.erase(std::remove_if(free_.begin(), free_.end(), [&](int i) { return ws.bounds[i] != Bound::free; }),
+                  free_.end());
+    }
+    if (blocking_sum) ws.sum_active = true;
     ++result.iterations;
   }
+  if (!g_exact) exactGradient(Q, c, x, g_, nonzero_);  // (iteration limit) the reported residual and gradient are exact
   result.kkt_residual = kktResidual(x, ws, mode, gradient_scale);
+  x_last_ = x;
+  c_last_ = c;
+  last_valid_ = true;
   return result;
 }
 

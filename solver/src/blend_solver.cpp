@@ -8,7 +8,7 @@
 namespace solver {
 namespace {
 
-constexpr int kChunkFrames = 256;  // frames projected together in solveFrames (~9 MB of P for 53 shapes, 85 markers)
+constexpr int kChunkFrames = 256;  // frames whose residuals solveFrames computes together (0.5 MB for 85 markers)
 
 // Runs body(i) for i in [0, count) on up to `threads` threads, each taking a contiguous range.
 template <class Body>
@@ -77,17 +77,37 @@ std::string BlendSolver::setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const
     RegionState& region = regions_[k];
     region.a2 = A.col(k).array().square();
     Eigen::VectorXd coordinate_weight(3 * markers);
-    for (int q = 0; q < markers; ++q) coordinate_weight.segment<3>(3 * q).setConstant(region.a2[q]);
-    region.G.noalias() = deltas_ * coordinate_weight.asDiagonal() * deltas_.transpose();
+    for (int q = 0; q < markers; ++q) {
+      coordinate_weight.segment<3>(3 * q).setConstant(region.a2[q]);
+      if (region.a2[q] != 0.0) region.weighted.push_back(q);
+    }
+    const Eigen::MatrixXd G = deltas_ * coordinate_weight.asDiagonal() * deltas_.transpose();
+    // G_ii = sum_q a_q^2 ||D_qi||^2 is exactly 0 when shape i moves none of the weighted markers
+    for (int i = 0; i < shape_count_; ++i)
+      if (settings.smoothing > 0.0 || G(i, i) != 0.0) region.shapes.push_back(i);
+    const int s = static_cast<int>(region.shapes.size());
+    region.deltas.resize(s, 3 * markers);
+    region.G.resize(s, s);
+    for (int a = 0; a < s; ++a) {
+      region.deltas.row(a) = deltas_.row(region.shapes[a]);
+      for (int b = 0; b < s; ++b) region.G(a, b) = G(region.shapes[a], region.shapes[b]);
+    }
     region.G.diagonal().array() += regularisation;
-    region.Q.resize(shape_count_, shape_count_);
+    const int w = static_cast<int>(region.weighted.size());
+    region.E.resize(s, 3 * w);
+    for (int j = 0; j < w; ++j) {
+      const int q = region.weighted[j];
+      region.E.middleCols<3>(3 * j) = region.a2[q] * region.deltas.middleCols<3>(3 * q);
+    }
+    region.rw.resize(3 * w);
+    region.Q.resize(s, s);
     region.q_missing.assign(markers, 0);
     region.q_valid = false;
-    region.c.resize(shape_count_);
-    region.qp.resize(shape_count_);
+    region.c.resize(s);
+    region.xs.resize(s);
+    region.qp.resize(s);
   }
-  frame_.P.resize(shape_count_, marker_count_);
-  frame_.rr.resize(marker_count_);
+  frame_.r.resize(3 * marker_count_);
   chunk_.clear();
   reset();
   return {};
@@ -96,7 +116,8 @@ std::string BlendSolver::setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const
 void BlendSolver::reset() {
   for (auto& region : regions_) {
     region.x = Eigen::VectorXd::Zero(shape_count_);
-    region.ws = WorkingSet::coldStart(shape_count_);
+    region.xs.setZero();
+    region.ws = WorkingSet::coldStart(static_cast<int>(region.shapes.size()));
   }
 }
 
@@ -109,25 +130,30 @@ void BlendSolver::setPrevious(int region, const Eigen::Ref<const Eigen::VectorXd
   if (settings_.constraint == Constraint::box) state.x = state.x.cwiseMin(1.0);
   const double sum = state.x.sum();
   if (settings_.constraint == Constraint::simplex && sum > 1.0) state.x /= sum;
-  state.ws.bounds.assign(shape_count_, Bound::free);
-  for (int i = 0; i < shape_count_; ++i) {
-    if (state.x[i] == 0.0) state.ws.bounds[i] = Bound::lower;
-    if (settings_.constraint == Constraint::box && state.x[i] == 1.0) state.ws.bounds[i] = Bound::upper;
+  // the shapes outside the region's QP are fixed at 0 (dropping them keeps sum x <= 1)
+  const Eigen::VectorXd clamped = state.x;
+  state.x.setZero();
+  const int s = static_cast<int>(state.shapes.size());
+  state.ws.bounds.assign(s, Bound::free);
+  for (int a = 0; a < s; ++a) {
+    const double value = clamped[state.shapes[a]];
+    state.x[state.shapes[a]] = value;
+    state.xs[a] = value;
+    if (value == 0.0) state.ws.bounds[a] = Bound::lower;
+    if (settings_.constraint == Constraint::box && value == 1.0) state.ws.bounds[a] = Bound::upper;
   }
   state.ws.sum_active = false;  // the method adds it back when a step reaches it
 }
 
 bool BlendSolver::project(const double* t, const std::uint8_t* present, FrameProjection& out) const {
   for (int q = 0; q < marker_count_; ++q) {
+    auto r = out.r.segment<3>(3 * q);
     if (present && !present[q]) {
-      out.P.col(q).setZero();
-      out.rr[q] = 0.0;
+      r.setZero();
       continue;
     }
-    const Eigen::Vector3d r = Eigen::Map<const Eigen::Vector3d>(t + 3 * q) - neutral_.segment<3>(3 * q);
+    r = Eigen::Map<const Eigen::Vector3d>(t + 3 * q) - neutral_.segment<3>(3 * q);
     if (!r.allFinite()) return false;
-    out.P.col(q).noalias() = deltas_.middleCols<3>(3 * q) * r;
-    out.rr[q] = r.squaredNorm();
   }
   return true;
 }
@@ -148,49 +174,57 @@ void BlendSolver::solveRegion(int k, const FrameProjection& frame, const std::ui
     same_missing = same_missing && (region.q_missing[q] != 0) == drops;
   }
   const Eigen::MatrixXd* Q = &region.G;
+  bool same_hessian = region.last_q == (any_missing ? 1 : 0);
   if (any_missing) {
     if (!same_missing) {
+      same_hessian = false;
       region.Q = region.G;
       for (int q = 0; q < marker_count_; ++q) {
         const double a2 = region.a2[q];
         region.q_missing[q] = present && !present[q] && a2 != 0.0;
         if (!region.q_missing[q]) continue;
         for (int d = 0; d < 3; ++d)
-          region.Q.noalias() -= a2 * deltas_.col(3 * q + d) * deltas_.col(3 * q + d).transpose();
+          region.Q.noalias() -= a2 * region.deltas.col(3 * q + d) * region.deltas.col(3 * q + d).transpose();
       }
       region.q_valid = true;
     }
     Q = &region.Q;
   }
 
-  // c = P a^2 + smoothing * x_prev; the constant term makes the reported objective the true one
+  // c = P_s a^2 + smoothing * x_prev; the constant term makes the reported objective the true one
   // (only the markers this region weighs: a soft mask covers a fraction of the face)
-  region.c.setZero();
+  const int s = static_cast<int>(region.shapes.size());
+  const int* shapes = region.shapes.data();
   double constant = 0.0;
-  for (int q = 0; q < marker_count_; ++q) {
-    const double a2 = region.a2[q];
-    if (a2 == 0.0) continue;
-    region.c.noalias() += a2 * frame.P.col(q);
-    constant += a2 * frame.rr[q];
+  const int weighted = static_cast<int>(region.weighted.size());
+  for (int j = 0; j < weighted; ++j) {
+    const int q = region.weighted[j];
+    const auto r = frame.r.segment<3>(3 * q);
+    region.rw.segment<3>(3 * j) = r;
+    constant += region.a2[q] * r.squaredNorm();
   }
-  const double anchor_norm2 = region.x.squaredNorm();
+  region.c.noalias() = region.E * region.rw;
   if (settings_.smoothing > 0.0) {
-    region.c += settings_.smoothing * region.x;
-    constant += settings_.smoothing * anchor_norm2;
+    // (with smoothing the QP has every shape, so xs is x)
+    region.c += settings_.smoothing * region.xs;
+    constant += settings_.smoothing * region.xs.squaredNorm();
+  }
+  Eigen::Map<Eigen::VectorXd> w(w_out, shape_count_);
+  if (!warm) {
+    region.xs.setZero();
+    region.ws = WorkingSet::coldStart(s);
   }
   // smoothing needs the anchor after the solve; keep it in the caller's output slot until then
-  Eigen::Map<Eigen::VectorXd> w(w_out, shape_count_);
-  w = region.x;
-  if (!warm) {
-    region.x.setZero();
-    region.ws = WorkingSet::coldStart(shape_count_);
-  }
-  const QpResult result = region.qp.solve(*Q, region.c, settings_.constraint, region.x, region.ws, max_iterations_);
+  if (settings_.smoothing > 0.0) w = region.x;
+  const QpResult result =
+      region.qp.solve(*Q, region.c, settings_.constraint, region.xs, region.ws, max_iterations_, same_hessian);
+  region.last_q = any_missing ? 1 : 0;
   const Eigen::VectorXd& g = region.qp.gradient();
-  const double objective = region.x.dot(g) - region.x.dot(region.c) + constant;
+  const Eigen::VectorXd& xs = region.xs;
+  const double objective = xs.dot(g) - xs.dot(region.c) + constant;
   if (info) {
-    double fit = objective - settings_.damping * region.x.squaredNorm();
-    if (settings_.smoothing > 0.0) fit -= settings_.smoothing * (region.x - w).squaredNorm();
+    double fit = objective - settings_.damping * xs.squaredNorm();
+    if (settings_.smoothing > 0.0) fit -= settings_.smoothing * (xs - w).squaredNorm();
     info->error = SolveError::none;
     info->status = result.converged ? SolveStatus::converged : SolveStatus::iteration_limit;
     info->iterations = result.iterations;
@@ -200,6 +234,12 @@ void BlendSolver::solveRegion(int k, const FrameProjection& frame, const std::ui
     int count = marker_count_;
     if (present) count = static_cast<int>(std::count_if(present, present + marker_count_, [](auto p) { return p; }));
     info->present_markers = count;
+  }
+  // scatter: the shapes outside the QP stay at 0
+  if (s == shape_count_) {
+    region.x = xs;
+  } else {
+    for (int a = 0; a < s; ++a) region.x[shapes[a]] = xs[a];
   }
   w = region.x;
 }
@@ -227,8 +267,7 @@ SolveError BlendSolver::solveFrames(
   if (static_cast<int>(chunk_.size()) < std::min(frames, kChunkFrames)) {
     chunk_.resize(std::min(frames, kChunkFrames));
     for (auto& f : chunk_) {
-      f.P.resize(shape_count_, marker_count_);
-      f.rr.resize(marker_count_);
+      f.r.resize(3 * marker_count_);
     }
   }
   std::vector<std::uint8_t> valid(std::min(frames, kChunkFrames));

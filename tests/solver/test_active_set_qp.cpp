@@ -161,3 +161,67 @@ TEST(ActiveSetQp, IterationLimitIsReportedAndLeavesAFeasiblePoint) {
 }
 
 }  // namespace
+
+namespace {
+
+// A chain of solves on one Q with changing c, each warm-started from the last answer and told that Q is unchanged
+// (so the cached factorization and the last gradient are reused), must give the cold answer every time: full rank
+// and singular (duplicated columns), both constraint sets.
+TEST(ActiveSetQp, ReusingTheFactorAcrossSolvesGivesTheColdAnswer) {
+  std::mt19937_64 rng(21);
+  std::normal_distribution<double> normal;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 30;
+    test::LsqProblem p = test::randomProblem(rng, n, 60);
+    if (trial % 2) {
+      p.D.col(7) = p.D.col(3);
+      p.D.col(12) = 0.5 * (p.D.col(3) + p.D.col(5));
+      p.Q = p.D.transpose() * p.D;
+    }
+    for (Constraint mode : {Constraint::simplex, Constraint::box}) {
+      ActiveSetQp qp(n);
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+      WorkingSet ws = WorkingSet::coldStart(n);
+      Eigen::VectorXd r = p.r;
+      for (int frame = 0; frame < 25; ++frame) {
+        for (int i = 0; i < r.size(); ++i) r[i] += 0.05 * normal(rng);  // a smoothly drifting target
+        const Eigen::VectorXd c = p.D.transpose() * r;
+        // the same warm start without the reuse: the same path (iterations) to the same point
+        Eigen::VectorXd x_fresh = x;
+        WorkingSet ws_fresh = ws;
+        const auto fresh = ActiveSetQp(n).solve(p.Q, c, mode, x_fresh, ws_fresh, 10000);
+        const auto warm = qp.solve(p.Q, c, mode, x, ws, 10000, frame > 0);
+        ASSERT_TRUE(warm.converged) << "trial " << trial << " frame " << frame;
+        EXPECT_EQ(warm.iterations, fresh.iterations) << "trial " << trial << " frame " << frame;
+        EXPECT_LE((x - x_fresh).cwiseAbs().maxCoeff(), 1e-12) << "trial " << trial << " frame " << frame;
+        EXPECT_LE(test::kktResidual(p.Q, c, x, mode), 1e-10) << "trial " << trial << " frame " << frame;
+        // the gradient the solver reports is Q x - c at the answer (the objective is computed from it)
+        EXPECT_LE((qp.gradient() - (p.Q * x - c)).cwiseAbs().maxCoeff(), 1e-10 * test::gradientScale(p.Q, c));
+        const Solved cold = solveCold(p.Q, c, mode);
+        const double f_warm = x.dot(p.Q * x) - 2.0 * c.dot(x), f_cold = cold.x.dot(p.Q * cold.x) - 2.0 * c.dot(cold.x);
+        EXPECT_LE(std::abs(f_warm - f_cold), 1e-10 * (std::abs(f_cold) + r.squaredNorm()));
+        if (trial % 2 == 0) {
+          EXPECT_LE((x - cold.x).cwiseAbs().maxCoeff(), 1e-8);  // unique minimizer
+        }
+      }
+    }
+  }
+}
+
+// Stopped by the iteration limit in the middle of a solve, the reported gradient and KKT residual are still those of
+// the returned point.
+TEST(ActiveSetQp, IterationLimitReportsTheGradientOfTheReturnedPoint) {
+  std::mt19937_64 rng(22);
+  const test::LsqProblem p = test::randomProblem(rng, 40, 150);
+  for (int limit : {3, 6, 9}) {
+    ActiveSetQp qp(40);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(40);
+    WorkingSet ws = WorkingSet::coldStart(40);
+    const auto result = qp.solve(p.Q, p.c, Constraint::simplex, x, ws, limit);
+    EXPECT_FALSE(result.converged);
+    EXPECT_LE((qp.gradient() - (p.Q * x - p.c)).cwiseAbs().maxCoeff(), 1e-12 * test::gradientScale(p.Q, p.c));
+    EXPECT_GT(result.kkt_residual, 1e-10);  // not optimal yet, and the residual says so
+  }
+}
+
+}  // namespace

@@ -290,3 +290,64 @@ TEST(BlendSolver, WarmAndColdAgreeOnASmoothTake) {
 }
 
 }  // namespace
+
+// Localized shapes and region masks with zeros: every region's QP leaves out the shapes that move none of its
+// weighted markers. The answer must still satisfy the KKT conditions of the full problem over all shapes (checked
+// on the dense problem written out independently), with those shapes at 0; with smoothing the QP keeps every shape.
+//
+//   markers 0..11 | 12..23        region 0 weighs markers 0..13, region 1 markers 10..23
+//   shapes  0..2 move markers 0..9 only, shapes 3..5 markers 14..23 only, shape 6 moves all of them
+TEST(BlendSolver, ShapesOutsideARegionStayAtZeroAndTheFullProblemIsSolved) {
+  std::mt19937_64 rng(12);
+  const int markers = 24, shapes = 7;
+  Rig rig = randomRig(rng, markers, shapes, 2);
+  for (int q = 0; q < markers; ++q)
+    for (int i = 0; i < shapes; ++i) {
+      const bool moves = i == 6 || (i < 3 && q < 10) || (i >= 3 && i < 6 && q >= 14);
+      if (!moves) rig.S.block<3, 1>(3 * q, i + 1) = rig.S.block<3, 1>(3 * q, 0);
+    }
+  for (int q = 0; q < markers; ++q) {
+    rig.A(q, 0) = q < 14 ? 0.5 + 0.5 * rig.A(q, 0) : 0.0;
+    rig.A(q, 1) = q >= 10 ? 0.5 + 0.5 * rig.A(q, 1) : 0.0;
+  }
+  const Eigen::VectorXd truth = (Eigen::VectorXd(shapes) << 0.2, 0.0, 0.1, 0.15, 0.05, 0.0, 0.2).finished();
+  for (Constraint mode : {Constraint::simplex, Constraint::box}) {
+    for (int variant = 0; variant < 3; ++variant) {
+      solver::Settings settings;
+      settings.constraint = mode;
+      settings.damping = variant == 1 ? 0.5 : 0.0;
+      settings.smoothing = variant == 2 ? 2.0 : 0.0;
+      BlendSolver solver;
+      ASSERT_EQ(solver.setup(rig.S, rig.A, settings), "");
+      // a warm start with weight on shapes the regions cannot see
+      solver.setPrevious(0, Eigen::VectorXd::Constant(shapes, 0.1));
+      solver.setPrevious(1, Eigen::VectorXd::Constant(shapes, 0.1));
+      if (variant != 2) {
+        EXPECT_EQ(solver.previous(0).segment(3, 3), Eigen::VectorXd::Zero(3));  // region 0 cannot see shapes 3..5
+        EXPECT_EQ(solver.previous(1).head(3), Eigen::VectorXd::Zero(3));
+      }
+      for (int frame = 0; frame < 6; ++frame) {
+        const Eigen::VectorXd anchor0 = solver.previous(0), anchor1 = solver.previous(1);
+        const Eigen::VectorXd t = blendOf(rig, truth) + 0.5 * Eigen::VectorXd::Random(3 * markers);
+        Eigen::MatrixXd W(shapes, 2);
+        SolveInfo info[2];
+        ASSERT_EQ(solver.solveFrame(t, nullptr, W, info), SolveError::none);
+        for (int k = 0; k < 2; ++k) {
+          test::LsqProblem p = regionProblem(rig, k, t, {});
+          p.Q.diagonal().array() += settings.damping + settings.smoothing;
+          p.c += settings.smoothing * (k == 0 ? anchor0 : anchor1);
+          p.constant += settings.smoothing * (k == 0 ? anchor0 : anchor1).squaredNorm();
+          const std::string what = std::string(solver::constraintName(mode)) + " variant " + std::to_string(variant) +
+                                   " frame " + std::to_string(frame) + " region " + std::to_string(k);
+          EXPECT_EQ(info[k].status, SolveStatus::converged) << what;
+          EXPECT_LE(test::kktResidual(p.Q, p.c, W.col(k), mode), 1e-10) << what;
+          EXPECT_NEAR(info[k].objective, p.objective(W.col(k)), 1e-9 * p.constant) << what;
+          if (variant != 2) {
+            const Eigen::VectorXd unseen = k == 0 ? W.col(k).segment(3, 3) : W.col(k).head(3);
+            EXPECT_EQ(unseen, Eigen::VectorXd::Zero(3)) << what;
+          }
+        }
+      }
+    }
+  }
+}

@@ -10,7 +10,9 @@
 // one deterministically. Each iteration solves the equality-constrained subproblem on the free variables with a
 // Cholesky factorization of the reduced Hessian: updated in O(r^2) when one variable joins or leaves the free set,
 // recomputed with diagonal pivoting (which detects rank) otherwise; directions of zero curvature are followed to the
-// next constraint. A variable that a step leaves within 1e-14 of a bound is put on that bound.
+// next constraint. A variable that a step leaves within 1e-14 of a bound is put on that bound. Between stationary
+// points only the free part of the gradient is kept (rescaled after each Newton step); it is recomputed exactly over
+// x's nonzeros wherever multipliers are read, and when `solve` returns.
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>
@@ -53,10 +55,13 @@ class ActiveSetQp {
   // @param[in,out] x     n; in: a feasible point consistent with `ws` (the warm start), out: the minimizer
   // @param[in,out] ws    the working set at x; out: the working set at the minimizer
   // @param[in]     max_iterations  > 0
+  // @param[in]     same_hessian  true promises that Q holds the same values as in the previous solve (of this object,
+  //                since the last resize): its cached factorization is then reused
   // @return convergence flag, iterations and the relative KKT residual at the returned x.
   // Preconditions: x feasible; variables marked lower are 0, upper are 1; sum_active implies sum(x) = 1.
   QpResult solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& c,
-                 Constraint mode, Eigen::Ref<Eigen::VectorXd> x, WorkingSet& ws, int max_iterations);
+                 Constraint mode, Eigen::Ref<Eigen::VectorXd> x, WorkingSet& ws, int max_iterations,
+                 bool same_hessian = false);
 
  private:
   // Computes the step p on the free variables; returns false when x is already stationary on them.
@@ -73,15 +78,20 @@ class ActiveSetQp {
   void removeFromFactor(int row);
 
   int n_ = 0;
-  Eigen::VectorXd g_;        // Q x - c, kept up to date incrementally
-  Eigen::VectorXd p_;        // step, full length (zero on fixed variables)
+  Eigen::VectorXd g_;        // Q x - c: exact at the end of a solve; during one, current on the free variables
+  Eigen::VectorXd p_;        // step, full length (set on the free variables only)
   Eigen::MatrixXd H_;        // reduced Hessian workspace, factorized in place
   Eigen::VectorXd rhs_;      // workspace (reciprocal pivots of the factor)
   Eigen::VectorXd tmp_;
-  std::vector<int> free_;    // indices of free variables
-  bool free_current_ = false;  // free_ matches the working set (solve clears it whenever a bound changes)
+  std::vector<int> free_;    // indices of free variables, increasing (kept in step with the working set by solve)
   std::vector<int> reduced_; // free variables that stay independent in the reduced problem
+  bool step_newton_ = false; // the last step is the reduced problem's Newton step (full rank)
+  int step_dependent_ = -1;  // the variable the last step eliminated through sum(p) = 0, or -1
   std::vector<int> perm_;    // pivot order of the pivoted Cholesky
+  std::vector<int> nonzero_; // workspace: the indices of x's nonzeros
+  // the last solve's answer and linear term (g_ is exact there), for a warm start with the same Q
+  Eigen::VectorXd x_last_, c_last_;
+  bool last_valid_ = false;
   // The full-rank Cholesky factor of the last reduced Hessian, kept in H_ (lower triangle, rows in factor order)
   // between the iterations of one solve, so that adding or dropping one variable costs O(r^2) instead of O(r^3).
   bool factor_valid_ = false;

@@ -10,9 +10,13 @@
 // where D = [S_1 - S_0, ..., S_nb - S_0] are the pose deltas, q runs over the frame's present markers and x_prev
 // is the previous frame's solution. (For the simplex this is exactly min ||S w - t||^2 over the simplex.)
 //
-// Set-up (once per rig and mask set) validates, then precomputes G_k = D^T A_k^2 D (+ regularisation) per region.
-// Per frame: one projection P = [D_q^T (t - S_0)_q]_q shared by all regions, c_k = P a_k^2, then an active-set solve
-// warm-started from the last frame's weights and working set. Missing markers downdate G_k by their rank-3 terms.
+// Set-up (once per rig and mask set) validates, then precomputes G_k = D^T A_k^2 D (+ regularisation) per region,
+// restricted to the shapes that move at least one of the region's weighted markers. Without smoothing, the weight of a
+// shape that touches no weighted marker changes nothing but sum x (and damping), so 0 is optimal for it (the only
+// optimum with damping, the sparsest one otherwise): it is fixed at 0 and left out of the region's QP.
+// Per frame: the residuals r_q = (t - S_0)_q shared by all regions, c_k = sum_q a_kq^2 D_q,s^T r_q over the region's
+// weighted markers (one product with a matrix precomputed per region), then an active-set solve warm-started from the
+// last frame's weights and working set. Missing markers downdate G_k by their rank-3 terms.
 // Nothing allocates per frame.
 #include <Eigen/Core>
 #include <cstdint>
@@ -73,21 +77,28 @@ class BlendSolver {
                          Eigen::Ref<Eigen::MatrixXd> W, SolveInfo* info, int threads = 0);
 
  private:
+  // Region k's QP lives on its #s shapes (all #shapes with smoothing): x_s = x(shapes).
   struct RegionState {
-    Eigen::MatrixXd G;  // D^T A^2 D + (damping + smoothing) I, #shapes by #shapes
+    std::vector<int> shapes;  // #s: the shapes in the QP, increasing
+    Eigen::MatrixXd deltas;   // #s by 3*#markers: the rows of D^T for those shapes (for the downdates)
+    Eigen::MatrixXd G;  // D_s^T A^2 D_s + (damping + smoothing) I, #s by #s
     Eigen::MatrixXd Q;  // G downdated for the missing markers flagged in q_missing
     std::vector<std::uint8_t> q_missing;  // #markers: the weighted markers Q leaves out (valid when q_valid)
     bool q_valid = false;
+    int last_q = -1;    // the matrix of the last solve: 0 = G, 1 = Q (as it is now), -1 = none yet
     Eigen::VectorXd a2; // #markers squared marker weights
-    Eigen::VectorXd c;  // linear term of the current frame
-    Eigen::VectorXd x;  // the last solution: warm start and smoothing anchor
-    WorkingSet ws;
+    std::vector<int> weighted;  // #w: the markers with a2 > 0, increasing
+    Eigen::MatrixXd E;  // #s by 3*#w: column block j = a_q^2 D_q,s^T for q = weighted[j], so c = E r_w
+    Eigen::VectorXd rw; // 3*#w: the weighted markers' residuals of the current frame
+    Eigen::VectorXd c;  // #s linear term of the current frame
+    Eigen::VectorXd x;  // #shapes: the last solution (zero outside shapes), the smoothing anchor
+    Eigen::VectorXd xs; // #s: x(shapes), the warm start
+    WorkingSet ws;      // over the #s shapes
     ActiveSetQp qp;
   };
   // The per-frame quantities shared by every region.
   struct FrameProjection {
-    Eigen::MatrixXd P;   // #shapes by #markers, column q = D_q^T r_q (zero for missing markers)
-    Eigen::VectorXd rr;  // #markers, ||r_q||^2 (zero for missing markers)
+    Eigen::VectorXd r;   // 3*#markers: r_q = (t - S_0)_q, zero for missing markers
   };
 
   bool project(const double* t, const std::uint8_t* present, FrameProjection& out) const;
