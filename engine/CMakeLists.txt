@@ -4,6 +4,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(PNG REQUIRED)  # libpng-dev: 16-bit mask PNG export (stb_image_write only writes 8-bit)
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
 find_library(STB_LIBRARY stb REQUIRED)
+# libtinygltf-dev: header-only here, compiled once in src/gltf_tinygltf.cpp (include engine/gltf_tinygltf.h)
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 
 file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(mocapblend_engine STATIC ${ENGINE_SOURCES})

@@ -33,3 +33,20 @@ configure_and_build() {
   cmake -S "$ROOT_DIR" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DWERROR=$werror "$@" >/dev/null
   cmake --build "$BUILD_DIR" --parallel "$(nproc)"
 }
+
+# The JS checks of the glTF export (tests/js: the Khronos glTF-Validator and three.js) need their npm packages,
+# pinned by tests/js/package-lock.json. Node.js and npm are not in debian-packages.txt (Debian's npm conflicts with
+# the NodeSource nodejs that bundles it): without npm this step says so and those checks skip (they fail under CI).
+install_js_packages() {
+  local js="$ROOT_DIR/tests/js"
+  if ! command -v npm >/dev/null 2>&1; then
+    echo "mocapblend: npm not found: the glTF checks in tests/js will skip (install Node.js >= 18 with npm)"
+    return 0
+  fi
+  # npm ci wipes and reinstalls node_modules: skip it when the lock file is unchanged since the last install
+  if [[ -f "$js/node_modules/.package-lock.json" && "$js/node_modules/.package-lock.json" -nt "$js/package-lock.json" ]]; then
+    return 0
+  fi
+  echo "mocapblend: installing the JS test packages (npm ci in tests/js)"
+  (cd "$js" && npm ci --no-audit --no-fund --loglevel=error)
+}

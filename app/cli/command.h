@@ -16,6 +16,10 @@ int runConvert(const Words& args);
 int runPlaceMarkers(const Words& args);
 int runInfo(const Words& args);
 int runMakeSample(const Words& args);
+int runExportRig(const Words& args);
+int runExportMasks(const Words& args);
+int runImportMasks(const Words& args);
+int runBatch(const Words& args);
 
 // Prints `mocapblend: error: <text>` and returns 1.
 int fail(const std::string& text);

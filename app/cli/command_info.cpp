@@ -10,6 +10,7 @@
 #include "engine/retarget.h"
 #include "engine/rig.h"
 #include "engine/take_io.h"
+#include "take_output.h"
 
 namespace cli {
 namespace {
@@ -128,9 +129,7 @@ int runInfo(const Words& words) {
   }
   if (args.positionals().size() != 1) return fail("info: expected one PROJECT or TAKE");
   const std::string path = args.positionals()[0];
-  std::string ext = fs::path(path).extension().string();
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".json" ? projectInfo(path) : takeInfo(path);
+  return lowerExtension(path) == ".json" ? projectInfo(path) : takeInfo(path);
 }
 
 }  // namespace cli

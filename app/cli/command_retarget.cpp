@@ -1,19 +1,23 @@
-// mocapblend retarget PROJECT [--take PATH] [--mode ...] [--constraint ...] [--damping X] [--smoothing X] --out FILE
+// mocapblend retarget PROJECT [--take PATH] [--mode ...] [--constraint ...] [--damping X] [--smoothing X]
+//                    [--tolerance X] [--livelink] --out FILE
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "arguments.h"
 #include "command.h"
 #include "engine/project.h"
 #include "engine/retarget.h"
 #include "progress_bar.h"
+#include "take_output.h"
 
 namespace cli {
 namespace {
 
 constexpr const char* kHelp =
     "usage: mocapblend retarget PROJECT [--take PATH] [--mode localized|global] [--constraint simplex|box]\n"
-    "                           [--damping X] [--smoothing X] --out FILE.csv\n"
+    "                           [--damping X] [--smoothing X] [--tolerance X] [--livelink] --out FILE\n"
     "\n"
     "Solves the take's blendshape weights, per region (localized) or for the whole face (global).\n"
     "  --take PATH         the take to solve (default: the project's first take)\n"
@@ -21,20 +25,24 @@ constexpr const char* kHelp =
     "  --constraint C      simplex (w >= 0, sum w = 1, the paper) or box (0 <= w <= 1 on deltas)\n"
     "  --damping X         penalty on the weights' size (>= 0)\n"
     "  --smoothing X       penalty on the change from the previous frame (>= 0)\n"
-    "  --out FILE.csv      frame,time,<region>/<shape>,... one row per take frame\n"
+    "  --out FILE          the format follows the extension:\n"
+    "      .csv            frame,time,<region>/<shape>,... one row per take frame\n"
+    "      .csv --livelink the Live Link Face layout: Timecode,BlendShapeCount,<52 ARKit names>,<9 rotations>;\n"
+    "                      rig shapes are matched to ARKit names without regard to case, Left/Right columns of a\n"
+    "                      side-less shape come from the regions whose names say left/right\n"
+    "      .anim           Maya animation (animImportExport), one curve per region/shape on blendShape1.weight,\n"
+    "                      named <shape>_<region> like the OBJ targets of `mocapblend export-rig`\n"
+    "      .json           the weights with their metadata (docs/EXPORT_FORMATS.md)\n"
+    "  --tolerance X       .anim and .json: drop keys that linear interpolation between the kept ones\n"
+    "                      reproduces to within X (weight units); prints the kept/total ratio\n"
     "Options override the project's solver block.\n";
-
-std::string lowerExtension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 
 }  // namespace
 
 int runRetarget(const Words& words) {
   Arguments args;
-  if (!args.parse(words, {"--take", "--mode", "--constraint", "--damping", "--smoothing", "--out"}, {}))
+  if (!args.parse(words, {"--take", "--mode", "--constraint", "--damping", "--smoothing", "--out", "--tolerance"},
+                  {"--livelink"}))
     return fail("retarget: " + args.error());
   if (args.help()) {
     std::fputs(kHelp, stdout);
@@ -60,9 +68,12 @@ int runRetarget(const Words& words) {
       return fail("retarget: --constraint expects simplex or box, got \"" + *constraint + "\"");
     overrides.constraint = parsed;
   }
+  TakeOutputOptions output;
+  output.livelink = args.flag("--livelink");
+  if (!args.number("--tolerance", output.tolerance, problem)) return fail("retarget: " + problem);
+  if (output.tolerance && *output.tolerance < 0.0) return fail("retarget: --tolerance must be >= 0");
   const std::filesystem::path out_path(*out);
-  const std::string ext = lowerExtension(out_path);
-  if (ext != ".csv") return fail(out_path.string() + ": unsupported output format \"" + ext + "\" (expected .csv)");
+  if (const std::string bad = checkOutput(out_path, output); !bad.empty()) return fail(out_path.string() + ": " + bad);
 
   engine::Project project;
   if (auto s = engine::readProject(args.positionals()[0], project); !s) return fail(s);
@@ -84,9 +95,13 @@ int runRetarget(const Words& words) {
 
   engine::RetargetSummary summary;
   ProgressBar bar("retarget");
-  status = engine::retargetToCsv(setup, *take, take_path.string(), out_path, &summary,
-                                 [&](double f) { bar.update(f); });
+  std::string report;
+  std::vector<std::string> warnings;
+  status = writeTakeOutput(project, setup, *take, take_path.string(), out_path, output, summary, report,
+                           [&](double f) { bar.update(f); }, &warnings);
   if (!status) return fail(status);
+  for (const auto& w : warnings) warn(w);
+  if (!report.empty()) std::printf("%s\n", report.c_str());
   const std::string of_frames = " of " + std::to_string(summary.frames) + " frames ";
   if (summary.too_few_head_frames > 0)
     warn(take_path.string() + ": " + std::to_string(summary.too_few_head_frames) + of_frames +

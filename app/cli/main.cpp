@@ -24,7 +24,11 @@ constexpr const char* kUsage =
     "Turns facial mocap takes into localized blendshape weights.\n"
     "\n"
     "commands:\n"
-    "  retarget PROJECT --out FILE.csv     solve a take's blendshape weights per region\n"
+    "  retarget PROJECT --out FILE         solve a take's blendshape weights per region (.csv .anim .json)\n"
+    "  batch PROJECT [TAKE...] --out DIR   retarget many takes in parallel, in several formats\n"
+    "  export-rig PROJECT --out DIR        the region-split shapes as OBJ targets for a blendShape node\n"
+    "  export-masks PROJECT --out DIR      the region masks as 16-bit PNGs plus masks.json\n"
+    "  import-masks PROJECT DIR            replace the project's masks with an exported mask set\n"
     "  marker-weights PROJECT --out FILE   per-marker region weights m_k(q) from the masks\n"
     "  convert TAKE --out FILE.csv|.trc    marker trajectories of a C3D/TRC/CSV take\n"
     "  place-markers PROJECT               project marker positions onto the mesh and write their UVs\n"
@@ -57,6 +61,10 @@ int main(int argc, char** argv) {
   if (command == "place-markers") return cli::runPlaceMarkers(args);
   if (command == "info") return cli::runInfo(args);
   if (command == "make-sample") return cli::runMakeSample(args);
+  if (command == "export-rig") return cli::runExportRig(args);
+  if (command == "export-masks") return cli::runExportMasks(args);
+  if (command == "import-masks") return cli::runImportMasks(args);
+  if (command == "batch") return cli::runBatch(args);
 
   return cli::fail("unknown command \"" + command + "\" (see mocapblend --help)");
 }

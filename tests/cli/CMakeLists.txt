@@ -3,7 +3,8 @@ file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(test_cli ${sources})
 target_link_libraries(test_cli PRIVATE GTest::gtest GTest::gtest_main)
 target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
-target_compile_options(test_cli PRIVATE ${PROJECT_WARNINGS})
+# -Wno-restrict: GCC 12's false -Wrestrict in std::string concatenation at -O3 (GCC bug 105329), as in ../CMakeLists.txt
+target_compile_options(test_cli PRIVATE ${PROJECT_WARNINGS} -Wno-restrict)
 target_compile_definitions(test_cli PRIVATE
   MOCAPBLEND_CLI="$<TARGET_FILE:mocapblend>"
   MOCAPBLEND_SHARED_DATA="${MOCAPBLEND_SHARED_DATA}"

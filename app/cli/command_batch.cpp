@@ -1,0 +1,260 @@
+// mocapblend batch PROJECT [TAKE...] --out DIR [-j N] [--format csv,anim,json,...] [solver options]
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "arguments.h"
+#include "command.h"
+#include "engine/project.h"
+#include "engine/retarget.h"
+#include "engine/take_io.h"
+#include "engine/take_weights.h"
+#include "progress_bar.h"
+#include "region_rig_cache.h"
+#include "take_output.h"
+
+namespace cli {
+namespace {
+
+constexpr const char* kHelp =
+    "usage: mocapblend batch PROJECT [TAKE...] --out DIR [-j N] [--format F,F,...] [--mode localized|global]\n"
+    "                        [--constraint simplex|box] [--damping X] [--smoothing X] [--tolerance X]\n"
+    "\n"
+    "Retargets many takes in parallel (the project's basis and masks are set up once) and writes each take's\n"
+    "result to DIR/<take name>.<format>, one file per format. Without TAKE, every take the project lists.\n"
+    "  --out DIR       the output folder (created if needed)\n"
+    "  -j N            takes solved at the same time (default: the number of cores)\n"
+    "  --format F,...  csv (default), anim, json, livelink (a Live Link Face CSV, <take>.livelink.csv), and any\n"
+    "                  other extension `retarget --out` accepts (glb, gltf)\n"
+    "  --tolerance X   key reduction for anim and json (see mocapblend retarget --help)\n"
+    "Solver options are those of `retarget`. A take that cannot be read or solved is reported and skipped (its\n"
+    "files from this run are removed); the others go on. A table of frames, unsolved frames and mean marker\n"
+    "residual per take ends the run. Exits 1 if any take failed. Takes whose file names share a stem\n"
+    "(performance.c3d, performance.trc) are written as <stem>_<ext> (performance_c3d.csv, ...).\n";
+
+struct Format {
+  std::string name;      // as given: csv, anim, livelink, ...
+  std::string extension; // of the output file: .csv, .anim, .livelink.csv
+  bool livelink = false;
+};
+
+struct TakeResult {
+  std::filesystem::path take;
+  std::string base; // output file name without the extension
+  bool ok = false;
+  std::string error;
+  engine::RetargetSummary summary;
+  std::vector<std::string> reports, warnings;
+};
+
+// Output base names: the take's stem, or <stem>_<ext> for takes whose stems collide.
+std::vector<std::string> outputBases(const std::vector<std::filesystem::path>& takes) {
+  std::map<std::string, int> stems;
+  for (const auto& t : takes)
+    ++stems[t.stem().string()];
+  std::vector<std::string> bases;
+  std::set<std::string> used;
+  for (const auto& t : takes) {
+    std::string base = t.stem().string();
+    if (stems[base] > 1) {
+      std::string ext = t.extension().string();
+      if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
+      base += "_" + ext;
+    }
+    // the same file listed twice (or stems that still collide) keeps apart by a counter
+    std::string unique = base;
+    for (int n = 2; !used.insert(unique).second; ++n)
+      unique = base + "_" + std::to_string(n);
+    bases.push_back(unique);
+  }
+  return bases;
+}
+
+} // namespace
+
+int runBatch(const Words& words) {
+  Arguments args;
+  if (!args.parse(words,
+                  {"--out", "-j", "--format", "--mode", "--constraint", "--damping", "--smoothing", "--tolerance"}, {}))
+    return fail("batch: " + args.error());
+  if (args.help()) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (args.positionals().empty()) return fail("batch: expected a PROJECT (see mocapblend batch --help)");
+  const auto out = args.value("--out");
+  if (!out) return fail("batch: --out DIR is required");
+
+  // formats
+  std::vector<Format> formats;
+  {
+    std::stringstream list(args.value("--format").value_or("csv"));
+    std::string name;
+    std::set<std::string> seen;
+    while (std::getline(list, name, ',')) {
+      for (auto& c : name)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (name.empty() || !seen.insert(name).second) continue;
+      Format f{name, "." + name, false};
+      if (name == "livelink") f = {name, ".livelink.csv", true};
+      TakeOutputOptions check;
+      check.livelink = f.livelink;
+      if (const std::string bad = checkOutput("take" + f.extension, check); !bad.empty())
+        return fail("batch: --format: \"" + name + "\": " + bad);
+      formats.push_back(f);
+    }
+    if (formats.empty()) return fail("batch: --format lists no format");
+  }
+
+  // solver options, as retarget takes them
+  engine::RetargetOverrides overrides;
+  std::string problem;
+  std::optional<double> tolerance, jobs_value;
+  if (!args.number("--damping", overrides.damping, problem) ||
+      !args.number("--smoothing", overrides.smoothing, problem) || !args.number("--tolerance", tolerance, problem) ||
+      !args.number("-j", jobs_value, problem))
+    return fail("batch: " + problem);
+  if (tolerance && *tolerance < 0.0) return fail("batch: --tolerance must be >= 0");
+  if (jobs_value && (*jobs_value < 1.0 || *jobs_value != static_cast<int>(*jobs_value)))
+    return fail("batch: -j expects a whole number >= 1");
+  if (const auto mode = args.value("--mode")) {
+    engine::SolveMode parsed;
+    if (!engine::parseSolveMode(*mode, parsed))
+      return fail("batch: --mode expects localized or global, got \"" + *mode + "\"");
+    overrides.mode = parsed;
+  }
+  if (const auto constraint = args.value("--constraint")) {
+    solver::Constraint parsed;
+    if (!solver::parseConstraint(*constraint, parsed))
+      return fail("batch: --constraint expects simplex or box, got \"" + *constraint + "\"");
+    overrides.constraint = parsed;
+  }
+
+  engine::Project project;
+  if (auto s = engine::readProject(args.positionals()[0], project); !s) return fail(s);
+  std::vector<std::filesystem::path> takes(args.positionals().begin() + 1, args.positionals().end());
+  if (takes.empty()) takes = project.takes;
+  if (takes.empty()) return fail(project.file.string() + ": takes: the project lists no takes; pass TAKE files");
+  const std::filesystem::path out_dir(*out);
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (!std::filesystem::is_directory(out_dir))
+    return fail(out_dir.string() + ": cannot create the output folder" + (ec ? ": " + ec.message() : std::string()));
+
+  engine::TakeCache cache;
+  engine::RetargetSetup setup;
+  if (auto s = engine::prepareRetarget(project, overrides, cache, setup); !s) return fail(s);
+
+  const int take_count = static_cast<int>(takes.size());
+  const int hardware = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int jobs = std::min(take_count, jobs_value ? static_cast<int>(*jobs_value) : hardware);
+  // each job's solve gets its share of the cores, so -j does not oversubscribe them
+  const int solve_threads = std::max(1, hardware / jobs);
+  const std::vector<std::string> bases = outputBases(takes);
+  std::vector<TakeResult> results(static_cast<size_t>(take_count));
+  RegionRigCache rigs;
+  std::mutex progress_mutex;
+  std::vector<double> done(static_cast<size_t>(take_count), 0.0);
+  std::optional<ProgressBar> bar(std::in_place, "batch");
+  const auto report = [&](int t, double fraction) {
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    done[static_cast<size_t>(t)] = fraction;
+    double sum = 0.0;
+    for (double d : done)
+      sum += d;
+    bar->update(sum / take_count);
+  };
+
+  const auto runTake = [&](int t) {
+    TakeResult& r = results[static_cast<size_t>(t)];
+    r.take = takes[static_cast<size_t>(t)];
+    r.base = bases[static_cast<size_t>(t)];
+    engine::Take take;
+    if (auto s = engine::readTake(r.take, take); !s) {
+      r.error = s.text();
+      return;
+    }
+    engine::TakeWeights weights;
+    // the solve is most of the work: it reports 0..0.9, the writers the rest
+    if (auto s = engine::solveTakeWeights(
+            setup, project, take, r.take.string(), weights, [&](double f) { report(t, 0.9 * f); }, solve_threads);
+        !s) {
+      r.error = s.text();
+      return;
+    }
+    r.summary = weights.summary;
+    std::vector<std::filesystem::path> written;
+    for (const Format& f : formats) {
+      TakeOutputOptions options;
+      options.livelink = f.livelink;
+      options.rigs = &rigs;
+      if (f.name == "anim" || f.name == "json") options.tolerance = tolerance;
+      const std::filesystem::path file = out_dir / (r.base + f.extension);
+      std::string line;
+      if (auto s = writeWeightsOutput(project, weights, file, options, line, &r.warnings); !s) {
+        r.error = s.text();
+        for (const auto& w : written)
+          std::filesystem::remove(w, ec); // no half-exported take
+        return;
+      }
+      written.push_back(file);
+      if (!line.empty()) r.reports.push_back(file.filename().string() + ": " + line);
+    }
+    r.ok = true;
+    report(t, 1.0);
+  };
+
+  std::atomic<int> next{0};
+  const auto worker = [&] {
+    for (int t = next++; t < take_count; t = next++)
+      runTake(t);
+  };
+  {
+    std::vector<std::thread> threads;
+    for (int j = 1; j < jobs; ++j)
+      threads.emplace_back(worker);
+    worker();
+    for (auto& th : threads)
+      th.join();
+  }
+  bar.reset(); // ends the bar's line before the table
+
+  int failed = 0;
+  for (const auto& r : results) {
+    for (const auto& w : r.warnings)
+      warn(w);
+    if (!r.ok) {
+      ++failed;
+      std::fprintf(stderr, "mocapblend: error: %s (skipped)\n", r.error.c_str());
+    }
+  }
+  for (const auto& r : results)
+    for (const auto& line : r.reports)
+      std::printf("%s\n", line.c_str());
+  size_t width = 4;
+  for (const auto& r : results)
+    width = std::max(width, r.take.filename().string().size());
+  std::printf("%-*s  %8s  %8s  %13s  %s\n", static_cast<int>(width), "take", "frames", "unsolved", "residual (mm)",
+              "result");
+  for (const auto& r : results) {
+    const std::string name = r.take.filename().string();
+    if (r.ok)
+      std::printf("%-*s  %8d  %8d  %13.4f  ok: %s.*\n", static_cast<int>(width), name.c_str(), r.summary.frames,
+                  r.summary.unsolved_frames, r.summary.mean_fit_rms, (out_dir / r.base).string().c_str());
+    else
+      std::printf("%-*s  %8s  %8s  %13s  FAILED\n", static_cast<int>(width), name.c_str(), "-", "-", "-");
+  }
+  std::printf("%d of %d takes written to %s\n", take_count - failed, take_count, out_dir.string().c_str());
+  return failed > 0 ? 1 : 0;
+}
+
+} // namespace cli

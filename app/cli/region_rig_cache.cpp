@@ -1,0 +1,23 @@
+#include "region_rig_cache.h"
+
+namespace cli {
+
+const engine::RegionRig* RegionRigCache::get(const engine::Project& project, engine::SolveMode mode,
+                                             engine::Status& status) {
+  // one lock for the load too: a second take waits for the first load instead of loading the rig again
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (auto it = rigs_.find(mode); it != rigs_.end()) return it->second.get();
+  if (auto it = failures_.find(mode); it != failures_.end()) {
+    status = it->second;
+    return nullptr;
+  }
+  auto rig = std::make_unique<engine::RegionRig>();
+  if (engine::Status s = engine::loadRegionRig(project, mode, *rig); !s) {
+    failures_[mode] = s;
+    status = s;
+    return nullptr;
+  }
+  return rigs_.emplace(mode, std::move(rig)).first->second.get();
+}
+
+} // namespace cli

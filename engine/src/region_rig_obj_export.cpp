@@ -1,0 +1,31 @@
+#include "engine/region_rig_obj_export.h"
+
+#include "engine/obj_mesh_writer.h"
+#include "engine/staged_directory.h"
+
+namespace engine {
+
+Status exportRegionRigObj(const RegionRig& rig, bool global, const std::filesystem::path& dir,
+                          std::vector<RegionShapeTarget>* written) {
+  const std::vector<RegionShapeTarget> targets = nonZeroRegionShapeTargets(rig, global);
+  StagedDirectory staged;
+  if (Status s = staged.begin(dir); !s) return s;
+  const Mesh& neutral = rig.rig.neutral;
+  // messages name the final file, not the staging folder
+  const auto write = [&](const std::string& name, const Mesh::RowsX3f* positions) {
+    Status s = writeObjMesh(staged.stage(name), neutral, positions);
+    if (!s) s.file = (dir / name).string();
+    return s;
+  };
+  if (Status s = write("neutral.obj", nullptr); !s) return s;
+  Mesh::RowsX3f positions;
+  for (const auto& target : targets) {
+    positions = neutral.V + regionShapeDelta(rig, target.region, target.shape);
+    if (Status s = write(target.name + ".obj", &positions); !s) return s;
+  }
+  if (Status s = staged.commit(); !s) return s;
+  if (written) *written = targets;
+  return Status::success();
+}
+
+} // namespace engine

@@ -1,0 +1,86 @@
+#include "engine/weights_json_writer.h"
+
+#include <cassert>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "engine/atomic_file.h"
+#include "engine/region_shape_targets.h"
+
+namespace engine {
+
+Status writeWeightsJson(const std::filesystem::path& path, const TakeWeights& weights, std::optional<double> tolerance,
+                        KeyCount* keys) {
+  assert(!(tolerance && *tolerance < 0.0) && "tolerance must be >= 0");
+  using nlohmann::json;
+  const int frames = weights.frameCount();
+  const bool global = weights.mode == SolveMode::global;
+  json doc;
+  doc["format"] = "mocapblend-weights";
+  doc["version"] = 1;
+  doc["project"] = weights.project_file;
+  doc["take"] = weights.take_file;
+  doc["rate"] = weights.rate;
+  doc["first_frame"] = weights.first_frame;
+  doc["frame_count"] = frames;
+  doc["mode"] = solveModeName(weights.mode);
+  doc["solver"] = {{"constraint", solver::constraintName(weights.settings.constraint)},
+                   {"damping", weights.settings.damping},
+                   {"smoothing", weights.settings.smoothing},
+                   {"max_iterations", weights.settings.max_iterations}};
+  doc["regions"] = weights.region_names;
+  doc["shapes"] = weights.shape_names;
+  doc["unsolved_frames"] = weights.summary.unsolved_frame_indices;
+  const RetargetSummary& s = weights.summary;
+  doc["summary"] = {{"frames", s.frames},
+                    {"unsolved_frames", s.unsolved_frames},
+                    {"too_few_head_marker_frames", s.too_few_head_frames},
+                    {"collinear_head_marker_frames", s.collinear_head_frames},
+                    {"iteration_limit_solves", s.iteration_limit_solves},
+                    {"mean_fit_rms_mm", s.mean_fit_rms}};
+  doc["key_reduction"] = nullptr;
+
+  KeyCount count;
+  json curves = json::array();
+  std::vector<double> curve(static_cast<size_t>(frames));
+  for (const auto& t : allRegionShapeTargets(weights.region_names, weights.shape_names, global)) {
+    const Eigen::Index row = static_cast<Eigen::Index>(t.region) * weights.shapeCount() + t.shape;
+    for (int j = 0; j < frames; ++j) {
+      curve[static_cast<size_t>(j)] = weights.W(row, j);
+      if (!std::isfinite(curve[static_cast<size_t>(j)]))
+        return Status::failure(path.string(),
+                               "curve \"" + t.name + "\" has a non-finite weight at frame " + std::to_string(j));
+    }
+    json entry = {{"region", weights.region_names[static_cast<size_t>(t.region)]},
+                  {"shape", weights.shape_names[static_cast<size_t>(t.shape)]},
+                  {"name", t.name}};
+    count.total += frames;
+    if (tolerance) {
+      const std::vector<int> kept = reduceKeys(curve, *tolerance);
+      json values = json::array();
+      for (int j : kept)
+        values.push_back(curve[static_cast<size_t>(j)]);
+      entry["frames"] = kept;
+      entry["values"] = std::move(values);
+      count.kept += static_cast<long>(kept.size());
+    } else {
+      entry["values"] = curve;
+      count.kept += frames;
+    }
+    curves.push_back(std::move(entry));
+  }
+  if (tolerance)
+    doc["key_reduction"] = {{"tolerance", *tolerance}, {"kept_keys", count.kept}, {"total_keys", count.total}};
+  doc["curves"] = std::move(curves);
+
+  const Status status = writeFileAtomically(path, [&](std::ostream& stream) -> std::string {
+    // replace, not throw, on names that are not UTF-8 (the engine never throws)
+    stream << doc.dump(-1, ' ', false, json::error_handler_t::replace) << '\n';
+    return stream ? "" : "write failed (disk full?)";
+  });
+  if (!status) return status;
+  if (keys) *keys = count;
+  return Status::success();
+}
+
+} // namespace engine
