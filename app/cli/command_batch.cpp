@@ -19,8 +19,8 @@
 #include "engine/take_io.h"
 #include "engine/take_weights.h"
 #include "progress_bar.h"
-#include "region_rig_cache.h"
-#include "take_output.h"
+#include "engine/region_rig_cache.h"
+#include "engine/take_output.h"
 
 namespace cli {
 namespace {
@@ -106,9 +106,9 @@ int runBatch(const Words& words) {
       if (name.empty() || !seen.insert(name).second) continue;
       Format f{name, "." + name, false};
       if (name == "livelink") f = {name, ".livelink.csv", true};
-      TakeOutputOptions check;
+      engine::TakeOutputOptions check;
       check.livelink = f.livelink;
-      if (const std::string bad = checkOutput("take" + f.extension, check); !bad.empty())
+      if (const std::string bad = engine::checkOutput("take" + f.extension, check); !bad.empty())
         return fail("batch: --format: \"" + name + "\": " + bad);
       formats.push_back(f);
     }
@@ -161,7 +161,7 @@ int runBatch(const Words& words) {
   const int solve_threads = std::max(1, hardware / jobs);
   const std::vector<std::string> bases = outputBases(takes);
   std::vector<TakeResult> results(static_cast<size_t>(take_count));
-  RegionRigCache rigs;
+  engine::RegionRigCache rigs;
   std::mutex progress_mutex;
   std::vector<double> done(static_cast<size_t>(take_count), 0.0);
   std::optional<ProgressBar> bar(std::in_place, "batch");
@@ -194,13 +194,13 @@ int runBatch(const Words& words) {
     r.summary = weights.summary;
     std::vector<std::filesystem::path> written;
     for (const Format& f : formats) {
-      TakeOutputOptions options;
+      engine::TakeOutputOptions options;
       options.livelink = f.livelink;
       options.rigs = &rigs;
       if (f.name == "anim" || f.name == "json") options.tolerance = tolerance;
       const std::filesystem::path file = out_dir / (r.base + f.extension);
       std::string line;
-      if (auto s = writeWeightsOutput(project, weights, file, options, line, &r.warnings); !s) {
+      if (auto s = engine::writeWeightsOutput(project, weights, file, options, line, &r.warnings); !s) {
         r.error = s.text();
         for (const auto& w : written)
           std::filesystem::remove(w, ec); // no half-exported take

@@ -4,7 +4,7 @@
 #include "arguments.h"
 #include "command.h"
 #include "engine/take_io.h"
-#include "take_output.h"
+#include "engine/take_output.h"
 
 namespace cli {
 
@@ -23,7 +23,7 @@ int runConvert(const Words& words) {
   if (args.positionals().size() != 1) return fail("convert: expected one TAKE");
   const auto out = args.value("--out");
   if (!out) return fail("convert: --out FILE.csv|FILE.trc is required");
-  const std::string ext = lowerExtension(*out);
+  const std::string ext = engine::lowerExtension(*out);
   if (ext != ".csv" && ext != ".trc")
     return fail(*out + ": unsupported output format \"" + ext + "\" (expected .csv or .trc)");
   engine::Take take;

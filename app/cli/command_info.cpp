@@ -10,7 +10,7 @@
 #include "engine/retarget.h"
 #include "engine/rig.h"
 #include "engine/take_io.h"
-#include "take_output.h"
+#include "engine/take_output.h"
 
 namespace cli {
 namespace {
@@ -129,7 +129,7 @@ int runInfo(const Words& words) {
   }
   if (args.positionals().size() != 1) return fail("info: expected one PROJECT or TAKE");
   const std::string path = args.positionals()[0];
-  return lowerExtension(path) == ".json" ? projectInfo(path) : takeInfo(path);
+  return engine::lowerExtension(path) == ".json" ? projectInfo(path) : takeInfo(path);
 }
 
 }  // namespace cli

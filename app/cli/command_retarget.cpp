@@ -10,7 +10,7 @@
 #include "engine/project.h"
 #include "engine/retarget.h"
 #include "progress_bar.h"
-#include "take_output.h"
+#include "engine/take_output.h"
 
 namespace cli {
 namespace {
@@ -68,12 +68,12 @@ int runRetarget(const Words& words) {
       return fail("retarget: --constraint expects simplex or box, got \"" + *constraint + "\"");
     overrides.constraint = parsed;
   }
-  TakeOutputOptions output;
+  engine::TakeOutputOptions output;
   output.livelink = args.flag("--livelink");
   if (!args.number("--tolerance", output.tolerance, problem)) return fail("retarget: " + problem);
   if (output.tolerance && *output.tolerance < 0.0) return fail("retarget: --tolerance must be >= 0");
   const std::filesystem::path out_path(*out);
-  if (const std::string bad = checkOutput(out_path, output); !bad.empty()) return fail(out_path.string() + ": " + bad);
+  if (const std::string bad = engine::checkOutput(out_path, output); !bad.empty()) return fail(out_path.string() + ": " + bad);
 
   engine::Project project;
   if (auto s = engine::readProject(args.positionals()[0], project); !s) return fail(s);
@@ -97,7 +97,7 @@ int runRetarget(const Words& words) {
   ProgressBar bar("retarget");
   std::string report;
   std::vector<std::string> warnings;
-  status = writeTakeOutput(project, setup, *take, take_path.string(), out_path, output, summary, report,
+  status = engine::writeTakeOutput(project, setup, *take, take_path.string(), out_path, output, summary, report,
                            [&](double f) { bar.update(f); }, &warnings);
   if (!status) return fail(status);
   for (const auto& w : warnings) warn(w);

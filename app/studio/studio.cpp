@@ -104,6 +104,41 @@ void Studio::startSolve(bool reuse_setup) {
   resolve_pending_ = false;
 }
 
+bool Studio::exportTake(const std::filesystem::path& out) {
+  if (!document_ || !hasSolve() || !solve_->setup) {
+    setError(out.string() + ": nothing to export yet: open a project and wait for its take to be solved");
+    return false;
+  }
+  if (export_job_.running()) {
+    setError(out.string() + ": an export is already running");
+    return false;
+  }
+  // The formats that carry the mesh get r_k(v) of the masks as painted, like the view.
+  engine::RegionRig rig;
+  rig.rig = document_->rig;
+  if (solve_->setup->mode == engine::SolveMode::global) {
+    rig.region_names = {"global"};
+    rig.region_weights = Eigen::MatrixXf::Ones(document_->rig.vertexCount(), 1);
+  } else {
+    rig.region_names = document_->masks.region_names;
+    rig.region_weights = document_->vertex_weights;
+  }
+  export_message_ = "exporting " + out.filename().string() + "...";
+  return export_job_.start(document_->project, solve_->setup, std::move(rig), solve_->take_file, out);
+}
+
+void Studio::pollExport() {
+  ExportResult result;
+  if (!export_job_.takeResult(result)) return;
+  if (!result.status) {
+    export_message_ = "export failed";
+    setError(result.status.text());
+    return;
+  }
+  export_message_ = "exported " + result.out.filename().string() + " (" + std::to_string(result.summary.frames) +
+                    " frames" + (result.report.empty() ? "" : "; " + result.report) + ")";
+}
+
 void Studio::pollSolve() {
   SolveResult result;
   if (!solve_job_.takeResult(result)) return;
@@ -403,6 +438,7 @@ void Studio::frameTick(double seconds) {
   io.DeltaTime = seconds > 0.0 ? static_cast<float>(seconds) : 1e-4f;
   handlePendingOpen(); // opens a requested project, or asks first when there are unsaved changes
   pollSolve();
+  pollExport();
   pollCompareSolve();
   tickProjectHandling(seconds);
   clock_.advance(seconds);

@@ -24,6 +24,7 @@
 #include "playback_clock.h"
 #include "project_ui_state.h"
 #include "render/renderer.h"
+#include "export_job.h"
 #include "solve_job.h"
 #include "view_state.h"
 
@@ -80,6 +81,17 @@ public:
   // Saves to the project's own file / to `path` (masks first, then the project, atomically).
   bool save();
   bool saveAs(const std::filesystem::path& path);
+
+  // [SECTION] Export (File > Export...): the current take, solved with the masks as painted, through the same
+  // engine::writeTakeOutput() as `mocapblend retarget --out`. The extension picks the format (.glb, .gltf, .anim,
+  // .json, .csv); it runs on a worker thread with a progress bar.
+  // @return false (and shows why) without a solved take or while an export runs
+  bool exportTake(const std::filesystem::path& out);
+  bool exporting() const { return export_job_.running(); }
+  // Waits for the running export (the next frameTick picks its result up). @return true if it finished in time
+  bool waitForExport(double seconds) { return export_job_.wait(seconds); }
+  // The last export's outcome for the status line ("" before the first).
+  const std::string& exportMessage() const { return export_message_; }
 
   // [SECTION] State, for the window and for tests
   Document* document() { return document_.get(); }
@@ -192,6 +204,8 @@ public:
 private:
   // [SECTION] Frame steps (studio.cpp)
   void pollSolve();
+  void pollExport();
+  void showExportDialog();
   void startSolve(bool reuse_setup);
   void syncRenderer();
   void updateFrameWeights();
@@ -260,6 +274,9 @@ private:
   // [SECTION] Playback and solve
   PlaybackClock clock_;
   SolveJob solve_job_;
+  ExportJob export_job_;
+  std::string export_message_;
+  bool export_dialog_ = false; // the file browser was opened by File > Export
   std::optional<SolveResult> solve_;
   int take_index_ = 0;
   bool resolve_pending_ = false; // the masks changed while a stroke was open or a solve ran

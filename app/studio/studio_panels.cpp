@@ -258,6 +258,13 @@ void Studio::drawTimeline(const ScreenRect& rect) {
     ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "solve failed");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", solve_->status.text().c_str());
   }
+  if (export_job_.running()) {
+    ImGui::SameLine();
+    ImGui::ProgressBar(static_cast<float>(export_job_.progress()), ImVec2(160.0f * s, 0.0f), "exporting...");
+  } else if (!export_message_.empty()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", export_message_.c_str());
+  }
   // Scrub bar with the weight curves behind it.
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   drawWeightCurves(glm::vec2(avail.x, std::max(avail.y, 30.0f * s)));

@@ -71,7 +71,16 @@ void Studio::showOpenDialog() {
 
 void Studio::showSaveAsDialog() {
   if (!document_) return;
+  export_dialog_ = false;
   project_ui_.browser.open(FileBrowser::Mode::kSave, document_->project.file);
+}
+
+void Studio::showExportDialog() {
+  if (!document_ || !solve_) return;
+  export_dialog_ = true;
+  // Suggest the take's name as a glTF beside the project; the typed extension picks the format.
+  const std::filesystem::path take = solve_->take_file.stem();
+  project_ui_.browser.open(FileBrowser::Mode::kSave, document_->project.file.parent_path() / (take.string() + ".glb"));
 }
 
 void Studio::rememberRecent(const std::filesystem::path& path) {

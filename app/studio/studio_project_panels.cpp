@@ -45,6 +45,8 @@ void Studio::drawFileMenuItems() {
   }
   if (ImGui::MenuItem("Save", "Ctrl+S", false, document_ != nullptr)) save();
   if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S", false, document_ != nullptr)) showSaveAsDialog();
+  ImGui::Separator();
+  if (ImGui::MenuItem("Export...", nullptr, false, hasSolve() && !export_job_.running())) showExportDialog();
 }
 
 void Studio::drawBasis() {
@@ -225,8 +227,11 @@ void Studio::drawProjectDialogs() {
   if (const std::optional<std::filesystem::path> chosen = ui.browser.draw(options_.ui_scale)) {
     if (ui.browser.mode() == FileBrowser::Mode::kOpen)
       requestOpen(*chosen);
+    else if (export_dialog_)
+      exportTake(*chosen);
     else
       saveAs(*chosen);
+    export_dialog_ = false;
   }
   if (!options_.popups) return; // tests answer through resolveGuard / recoverMasks / discardRecovery
   if (ui.guard != GuardAction::kNone && ui.guard_popup) {

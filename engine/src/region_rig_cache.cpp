@@ -1,9 +1,8 @@
-#include "region_rig_cache.h"
+#include "engine/region_rig_cache.h"
 
-namespace cli {
+namespace engine {
 
-const engine::RegionRig* RegionRigCache::get(const engine::Project& project, engine::SolveMode mode,
-                                             engine::Status& status) {
+const RegionRig* RegionRigCache::get(const Project& project, SolveMode mode, Status& status) {
   // one lock for the load too: a second take waits for the first load instead of loading the rig again
   std::lock_guard<std::mutex> lock(mutex_);
   if (auto it = rigs_.find(mode); it != rigs_.end()) return it->second.get();
@@ -11,8 +10,8 @@ const engine::RegionRig* RegionRigCache::get(const engine::Project& project, eng
     status = it->second;
     return nullptr;
   }
-  auto rig = std::make_unique<engine::RegionRig>();
-  if (engine::Status s = engine::loadRegionRig(project, mode, *rig); !s) {
+  auto rig = std::make_unique<RegionRig>();
+  if (Status s = loadRegionRig(project, mode, *rig); !s) {
     failures_[mode] = s;
     status = s;
     return nullptr;
@@ -20,4 +19,10 @@ const engine::RegionRig* RegionRigCache::get(const engine::Project& project, eng
   return rigs_.emplace(mode, std::move(rig)).first->second.get();
 }
 
-} // namespace cli
+void RegionRigCache::put(SolveMode mode, RegionRig rig) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  failures_.erase(mode);
+  rigs_[mode] = std::make_unique<RegionRig>(std::move(rig));
+}
+
+} // namespace engine

@@ -1,6 +1,6 @@
 #pragma once
-// Writing one solved take in the format its file extension names. `retarget` and `batch` both come through here, so
-// every output format is available to both, with the same options and the same errors.
+// Writing one solved take in the format its file extension names. `retarget`, `batch` and the studio's Export menu
+// all come through here, so every output format is available to each, with the same options and the same errors.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -12,14 +12,14 @@
 #include "engine/take.h"
 #include "engine/take_weights.h"
 
-namespace cli {
+namespace engine {
 
 class RegionRigCache;
 
 // Options of the output formats (flags of `retarget` and `batch`).
 struct TakeOutputOptions {
-  bool livelink = false;            // --livelink: .csv in the Live Link Face layout
-  std::optional<double> tolerance;  // --tolerance X: key reduction for .anim and .json
+  bool livelink = false;           // --livelink: .csv in the Live Link Face layout
+  std::optional<double> tolerance; // --tolerance X: key reduction for .anim and .json
   // The region rig for the formats that need it (.anim, Live Link, glTF), shared across calls (batch); nullptr loads
   // it per call.
   RegionRigCache* rigs = nullptr;
@@ -39,17 +39,17 @@ std::string checkOutput(const std::filesystem::path& out, const TakeOutputOption
 // @param[out] summary   the solve's summary (frames, unsolved frames, residual)
 // @param[out] report    an extra line to print on success (a key reduction ratio, ...), or ""
 // @param[out] warnings  optional: things the user should know (rig shapes without an ARKit name, ...)
-engine::Status writeTakeOutput(const engine::Project& project, const engine::RetargetSetup& setup, const engine::Take& take,
-                       const std::string& take_file, const std::filesystem::path& out,
-                       const TakeOutputOptions& options, engine::RetargetSummary& summary, std::string& report,
-                       const engine::Progress& progress = {}, std::vector<std::string>* warnings = nullptr);
+Status writeTakeOutput(const Project& project, const RetargetSetup& setup, const Take& take,
+                       const std::string& take_file, const std::filesystem::path& out, const TakeOutputOptions& options,
+                       RetargetSummary& summary, std::string& report, const Progress& progress = {},
+                       std::vector<std::string>* warnings = nullptr);
 
 // Writes an already solved take to `out` (atomically) in the format of its extension: what writeTakeOutput() does
 // after solving, for callers that write several formats from one solve (`batch`).
 // @param[out] report    an extra line to print on success, or ""
 // @param[out] warnings  optional: things the user should know
-engine::Status writeWeightsOutput(const engine::Project& project, const engine::TakeWeights& weights,
-                                  const std::filesystem::path& out, const TakeOutputOptions& options,
-                                  std::string& report, std::vector<std::string>* warnings = nullptr);
+Status writeWeightsOutput(const Project& project, const TakeWeights& weights, const std::filesystem::path& out,
+                          const TakeOutputOptions& options, std::string& report,
+                          std::vector<std::string>* warnings = nullptr);
 
-}  // namespace cli
+} // namespace engine

@@ -9,19 +9,21 @@
 #include "engine/region_rig.h"
 #include "engine/status.h"
 
-namespace cli {
+namespace engine {
 
 class RegionRigCache {
 public:
   // The region rig of `project` for `mode` (loadRegionRig()), loaded once; a failed load is remembered and reported
   // again. Callers must pass the same project every time.
   // @return the rig, or nullptr with `status` set
-  const engine::RegionRig* get(const engine::Project& project, engine::SolveMode mode, engine::Status& status);
+  const RegionRig* get(const Project& project, SolveMode mode, Status& status);
+  // Uses `rig` for `mode` instead of loading it (the studio exports the masks as painted, not as last saved).
+  void put(SolveMode mode, RegionRig rig);
 
 private:
   std::mutex mutex_;
-  std::map<engine::SolveMode, std::unique_ptr<engine::RegionRig>> rigs_;
-  std::map<engine::SolveMode, engine::Status> failures_;
+  std::map<SolveMode, std::unique_ptr<RegionRig>> rigs_;
+  std::map<SolveMode, Status> failures_;
 };
 
-} // namespace cli
+} // namespace engine

@@ -1,4 +1,4 @@
-#include "take_output.h"
+#include "engine/take_output.h"
 
 #include <algorithm>
 #include <cctype>
@@ -9,12 +9,12 @@
 #include "engine/livelink_csv_writer.h"
 #include "engine/livelink_mapping.h"
 #include "engine/maya_anim_writer.h"
+#include "engine/region_rig_cache.h"
 #include "engine/region_shape_targets.h"
 #include "engine/weights_csv_writer.h"
 #include "engine/weights_json_writer.h"
-#include "region_rig_cache.h"
 
-namespace cli {
+namespace engine {
 namespace {
 
 // Every format `--out` can name. Add a format here and in writeWeightsOutput().
@@ -23,24 +23,26 @@ const std::vector<std::string>& outputExtensions() {
   return kExtensions;
 }
 
-std::string keyReductionReport(const engine::KeyCount& keys, double tolerance) {
+std::string keyReductionReport(const KeyCount& keys, double tolerance) {
   char text[160];
   std::snprintf(text, sizeof(text), "key reduction: kept %ld of %ld keys (ratio %.4f) at tolerance %g", keys.kept,
                 keys.total, keys.ratio(), tolerance);
   return text;
 }
 
-}  // namespace
+} // namespace
 
 std::string supportedOutputExtensions() {
   std::string text;
-  for (const auto& ext : outputExtensions()) text += (text.empty() ? "" : ", ") + ext;
+  for (const auto& ext : outputExtensions())
+    text += (text.empty() ? "" : ", ") + ext;
   return text;
 }
 
 std::string lowerExtension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (auto& c : ext)
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return ext;
 }
 
@@ -54,88 +56,87 @@ std::string checkOutput(const std::filesystem::path& out, const TakeOutputOption
   return "";
 }
 
-engine::Status writeTakeOutput(const engine::Project& project, const engine::RetargetSetup& setup, const engine::Take& take,
-                       const std::string& take_file, const std::filesystem::path& out,
-                       const TakeOutputOptions& options, engine::RetargetSummary& summary, std::string& report,
-                       const engine::Progress& progress, std::vector<std::string>* warnings) {
+Status writeTakeOutput(const Project& project, const RetargetSetup& setup, const Take& take,
+                       const std::string& take_file, const std::filesystem::path& out, const TakeOutputOptions& options,
+                       RetargetSummary& summary, std::string& report, const Progress& progress,
+                       std::vector<std::string>* warnings) {
   report.clear();
   if (const std::string problem = checkOutput(out, options); !problem.empty())
-    return engine::Status::failure(out.string(), problem);
+    return Status::failure(out.string(), problem);
   const std::string ext = lowerExtension(out);
-  if (ext == ".csv" && !options.livelink)  // streamed: an hour-long take never sits in memory
-    return engine::retargetToCsv(setup, take, take_file, out, &summary, progress);
+  if (ext == ".csv" && !options.livelink) // streamed: an hour-long take never sits in memory
+    return retargetToCsv(setup, take, take_file, out, &summary, progress);
 
   // Every other format starts from the whole take in memory.
-  engine::TakeWeights weights;
-  if (engine::Status s = engine::solveTakeWeights(setup, project, take, take_file, weights, progress); !s) return s;
+  TakeWeights weights;
+  if (Status s = solveTakeWeights(setup, project, take, take_file, weights, progress); !s) return s;
   summary = weights.summary;
   return writeWeightsOutput(project, weights, out, options, report, warnings);
 }
 
-engine::Status writeWeightsOutput(const engine::Project& project, const engine::TakeWeights& weights,
-                                  const std::filesystem::path& out, const TakeOutputOptions& options,
-                                  std::string& report, std::vector<std::string>* warnings) {
+Status writeWeightsOutput(const Project& project, const TakeWeights& weights, const std::filesystem::path& out,
+                          const TakeOutputOptions& options, std::string& report, std::vector<std::string>* warnings) {
   report.clear();
   if (const std::string problem = checkOutput(out, options); !problem.empty())
-    return engine::Status::failure(out.string(), problem);
+    return Status::failure(out.string(), problem);
   const std::string ext = lowerExtension(out);
-  const bool global = weights.mode == engine::SolveMode::global;
+  const bool global = weights.mode == SolveMode::global;
   // the region rig, loaded only by the formats that need it (shared when the caller passes a cache)
   RegionRigCache local_rigs;
   RegionRigCache& rigs = options.rigs ? *options.rigs : local_rigs;
-  engine::Status rig_status;
+  Status rig_status;
   const auto addWarning = [&](const std::string& text) {
     if (warnings) warnings->push_back(out.string() + ": " + text);
   };
 
-  if (ext == ".csv" && !options.livelink) return engine::writeWeightsCsv(out, weights);
+  if (ext == ".csv" && !options.livelink) return writeWeightsCsv(out, weights);
   if (ext == ".csv") {
     // a global solve has one region, nothing to share out, so it needs no rig
-    const engine::RegionRig* rig = global ? nullptr : rigs.get(project, weights.mode, rig_status);
+    const RegionRig* rig = global ? nullptr : rigs.get(project, weights.mode, rig_status);
     if (!global && !rig) return rig_status;
-    const engine::LiveLinkMapping mapping = engine::liveLinkMapping(weights, rig);
+    const LiveLinkMapping mapping = liveLinkMapping(weights, rig);
     if (!mapping.unmatched_shapes.empty()) {
       std::string names;
-      for (const auto& n : mapping.unmatched_shapes) names += (names.empty() ? "" : ", ") + n;
+      for (const auto& n : mapping.unmatched_shapes)
+        names += (names.empty() ? "" : ", ") + n;
       addWarning(std::to_string(mapping.unmatched_shapes.size()) +
                  " rig shape(s) have no ARKit name and are not written: " + names);
     }
-    for (const auto& note : mapping.notes) addWarning(note);
-    return engine::writeLiveLinkCsv(out, weights, mapping);
+    for (const auto& note : mapping.notes)
+      addWarning(note);
+    return writeLiveLinkCsv(out, weights, mapping);
   }
   if (ext == ".anim") {
     // only the region-split shapes export-rig writes, in its order, so the curves line up with its OBJ targets
-    const engine::RegionRig* rig = rigs.get(project, weights.mode, rig_status);
+    const RegionRig* rig = rigs.get(project, weights.mode, rig_status);
     if (!rig) return rig_status;
-    engine::MayaAnimOptions anim;
+    MayaAnimOptions anim;
     anim.tolerance = options.tolerance;
-    engine::KeyCount keys;
-    if (engine::Status s = engine::writeMayaAnim(out, weights, engine::nonZeroRegionShapeTargets(*rig, global), anim,
-                                                 &keys);
-        !s)
-      return s;
+    KeyCount keys;
+    if (Status s = writeMayaAnim(out, weights, nonZeroRegionShapeTargets(*rig, global), anim, &keys); !s) return s;
     if (options.tolerance) report = keyReductionReport(keys, *options.tolerance);
-    return engine::Status::success();
+    return Status::success();
   }
   if (ext == ".json") {
-    engine::KeyCount keys;
-    if (engine::Status s = engine::writeWeightsJson(out, weights, options.tolerance, &keys); !s) return s;
+    KeyCount keys;
+    if (Status s = writeWeightsJson(out, weights, options.tolerance, &keys); !s) return s;
     if (options.tolerance) report = keyReductionReport(keys, *options.tolerance);
-    return engine::Status::success();
+    return Status::success();
   }
   if (ext == ".glb" || ext == ".gltf") {
     // the mesh and its region-split morph targets, with the weights as one animation
-    const engine::RegionRig* rig = rigs.get(project, weights.mode, rig_status);
+    const RegionRig* rig = rigs.get(project, weights.mode, rig_status);
     if (!rig) return rig_status;
-    engine::GltfExportInfo info;
-    if (engine::Status s = engine::writeGltf(out, *rig, weights, {}, &info); !s) return s;
+    GltfExportInfo info;
+    if (Status s = writeGltf(out, *rig, weights, {}, &info); !s) return s;
     char text[200];
-    std::snprintf(text, sizeof(text), "glTF: %d vertices, %d morph targets (%d sparse, %d dense, %d zero skipped), %ju bytes",
+    std::snprintf(text, sizeof(text),
+                  "glTF: %d vertices, %d morph targets (%d sparse, %d dense, %d zero skipped), %ju bytes",
                   info.vertices, info.targets, info.sparse_targets, info.dense_targets, info.zero_targets, info.bytes);
     report = text;
-    return engine::Status::success();
+    return Status::success();
   }
-  return engine::Status::failure(out.string(), "no writer for \"" + ext + "\"");
+  return Status::failure(out.string(), "no writer for \"" + ext + "\"");
 }
 
-}  // namespace cli
+} // namespace engine
