@@ -1,11 +1,13 @@
 #include "studio.h"
 
 #include "engine/add_mask_region.h"
+#include "engine/region_palette.h"
 #include "engine/remove_mask_region.h"
 #include "region_edit_command.h"
 
 #include <GLFW/glfw3.h> // key codes only: the GLFW backend fills io.KeysDown[] with them
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <imgui.h>
@@ -13,15 +15,9 @@
 namespace studio {
 
 glm::vec3 regionPaletteColour(int index) {
-  // Hand-picked hues that stay apart on a dark UI and on skin.
-  static const glm::vec3 kPalette[] = {
-      {0.95f, 0.42f, 0.26f}, {0.22f, 0.62f, 0.98f}, {0.36f, 0.85f, 0.42f}, {0.96f, 0.80f, 0.22f},
-      {0.78f, 0.42f, 0.95f}, {0.20f, 0.88f, 0.86f}, {0.98f, 0.45f, 0.70f}, {0.62f, 0.78f, 0.30f},
-  };
-  const int n = static_cast<int>(sizeof(kPalette) / sizeof(kPalette[0]));
-  const glm::vec3 base = kPalette[((index % n) + n) % n];
-  // Later cycles get darker so that 16 regions stay distinguishable.
-  return base * (1.0f - 0.25f * static_cast<float>((index / n) % 3));
+  // One palette for the view and the exported masks.json: the engine's.
+  const std::array<float, 3> colour = engine::regionPaletteColour(index);
+  return {colour[0], colour[1], colour[2]};
 }
 
 Studio::Studio(render::Renderer& renderer, StudioOptions options) : renderer_(renderer), options_(options) {

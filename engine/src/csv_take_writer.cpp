@@ -1,6 +1,5 @@
 #include "engine/csv_take_writer.h"
 
-#include <cmath>
 #include <string>
 
 #include "engine/atomic_file.h"
@@ -30,11 +29,7 @@ Status writeTakeCsv(const std::filesystem::path& path, const Take& take) {
   const std::string file = path.string();
   auto fail = [&](const std::string& message) { return Status::failure(file, message); };
   const int64_t markers = take.markerCount();
-  if (take.positions.rows() != 3 * markers)
-    return fail("the take has " + std::to_string(markers) + " labels but " + std::to_string(take.positions.rows()) +
-                " position rows (expected 3 per marker)");
-  if (!(std::isfinite(take.rate) && take.rate > 0.0))
-    return fail("the take's rate " + std::to_string(take.rate) + " Hz is not a positive finite number");
+  if (const std::string problem = detail::takeRowsProblem(take); !problem.empty()) return fail(problem);
   for (int64_t m = 0; m < markers; ++m) {
     if (take.labels[m].empty()) return fail("marker " + std::to_string(m) + " has an empty label");
     if (take.labels[m].find_first_of("\r\n") != std::string::npos)

@@ -3,7 +3,7 @@
 namespace engine {
 
 std::array<float, 3> regionPaletteColour(int index) {
-  // Hand-picked hues that stay apart on a dark UI and on skin (app/studio/studio.cpp uses the same).
+  // Hand-picked hues that stay apart on a dark UI and on skin.
   static const std::array<float, 3> kPalette[] = {
       {0.95f, 0.42f, 0.26f}, {0.22f, 0.62f, 0.98f}, {0.36f, 0.85f, 0.42f}, {0.96f, 0.80f, 0.22f},
       {0.78f, 0.42f, 0.95f}, {0.20f, 0.88f, 0.86f}, {0.98f, 0.45f, 0.70f}, {0.62f, 0.78f, 0.30f},

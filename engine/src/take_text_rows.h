@@ -8,6 +8,10 @@
 
 namespace engine::detail {
 
+// What stops `take` from being written as text rows: "" or the problem (the positions do not hold 3 rows per label,
+// or the rate is not a positive finite number). Label rules differ by format and are checked by each writer.
+std::string takeRowsProblem(const Take& take);
+
 // Appends the row of take frame `frame` (0-based; the row is numbered first_frame + frame), ending in '\n'.
 // @param[in] separator    ',' (CSV) or '\t' (TRC)
 // @param[in] time_digits  significant digits of the time column

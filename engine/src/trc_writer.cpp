@@ -1,6 +1,5 @@
 #include "engine/trc_writer.h"
 
-#include <cmath>
 #include <string>
 
 #include "engine/atomic_file.h"
@@ -14,11 +13,7 @@ Status writeTrc(const std::filesystem::path& path, const Take& take) {
   auto fail = [&](const std::string& message) { return Status::failure(file, message); };
   const int64_t markers = take.markerCount();
   const int64_t frames = take.frameCount();
-  if (take.positions.rows() != 3 * markers)
-    return fail("the take has " + std::to_string(markers) + " labels but " + std::to_string(take.positions.rows()) +
-                " position rows (expected 3 per marker)");
-  if (!(std::isfinite(take.rate) && take.rate > 0.0))
-    return fail("the take's rate " + std::to_string(take.rate) + " Hz is not a positive finite number");
+  if (const std::string problem = detail::takeRowsProblem(take); !problem.empty()) return fail(problem);
   for (int64_t m = 0; m < markers; ++m) {
     const std::string& label = take.labels[m];
     const std::string where = "marker " + std::to_string(m) + " label '" + label + "'";

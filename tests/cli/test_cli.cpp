@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 
 #include "shared_data.h"
+#include "cli_run.h"
 #include "temp_dir.h"
 
 namespace {
@@ -15,23 +16,8 @@ namespace {
 using test_support::readText;
 using test_support::TempDir;
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-// Runs `mocapblend <args>` with stdout and stderr captured.
-CliRun mocapblend(const std::string& args, const TempDir& dir) {
-  const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command = std::string("'") + MOCAPBLEND_CLI + "' " + args + " >'" + out.string() + "' 2>'" +
-                              err.string() + "' </dev/null";
-  const int status = std::system(command.c_str());
-  CliRun run;
-  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = readText(out);
-  run.err = readText(err);
-  return run;
-}
+using test_support::CliRun;
+using test_support::mocapblend;
 
 std::vector<std::vector<std::string>> readCsv(const std::filesystem::path& path) {
   std::vector<std::vector<std::string>> rows;

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "cli_run.h"
 #include "temp_dir.h"
 
 namespace {
@@ -18,22 +19,8 @@ namespace fs = std::filesystem;
 using test_support::readText;
 using test_support::TempDir;
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-CliRun cli(const std::string& args, const TempDir& dir) {
-  const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command =
-      std::string("'") + MOCAPBLEND_CLI + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(command.c_str());
-  CliRun run;
-  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = readText(out);
-  run.err = readText(err);
-  return run;
-}
+using test_support::CliRun;
+using test_support::mocapblend;
 
 std::string q(const fs::path& p) {
   return "'" + p.string() + "'";
@@ -83,7 +70,7 @@ class CliExports : public ::testing::Test {
 protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir();
-    const CliRun run = cli("make-sample " + q(dir_->path() / "sample"), *dir_);
+    const CliRun run = mocapblend("make-sample " + q(dir_->path() / "sample"), *dir_);
     ASSERT_EQ(run.code, 0) << run.err;
   }
   static void TearDownTestSuite() {
@@ -99,18 +86,18 @@ TempDir* CliExports::dir_ = nullptr;
 
 TEST_F(CliExports, HelpForTheNewCommands) {
   for (const char* command : {"export-rig", "export-masks", "import-masks", "batch"}) {
-    const CliRun run = cli(std::string(command) + " --help", scratch_);
+    const CliRun run = mocapblend(std::string(command) + " --help", scratch_);
     EXPECT_EQ(run.code, 0) << command;
     EXPECT_NE(run.out.find(std::string("usage: mocapblend ") + command), std::string::npos) << command;
   }
-  const CliRun run = cli("retarget --help", scratch_);
+  const CliRun run = mocapblend("retarget --help", scratch_);
   for (const char* text : {".anim", ".json", "--livelink", "--tolerance"})
     EXPECT_NE(run.out.find(text), std::string::npos) << text;
 }
 
 TEST_F(CliExports, AnimCurvesMatchTheExportedRigTargets) {
   const auto rig = scratch_ / "rig";
-  CliRun run = cli("export-rig " + project() + " --out " + q(rig), scratch_);
+  CliRun run = mocapblend("export-rig " + project() + " --out " + q(rig), scratch_);
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.out.find("wrote neutral.obj and"), std::string::npos) << run.out;
   std::set<std::string> targets;
@@ -119,7 +106,7 @@ TEST_F(CliExports, AnimCurvesMatchTheExportedRigTargets) {
   EXPECT_GT(targets.size(), 16u);
 
   const auto anim = scratch_ / "take.anim";
-  run = cli("retarget " + project() + " --out " + q(anim), scratch_);
+  run = mocapblend("retarget " + project() + " --out " + q(anim), scratch_);
   ASSERT_EQ(run.code, 0) << run.err;
   const auto curves = animCurves(anim);
   ASSERT_EQ(curves.size(), targets.size());
@@ -133,7 +120,7 @@ TEST_F(CliExports, AnimCurvesMatchTheExportedRigTargets) {
   EXPECT_NE(text.find("timeUnit ntscf;"), std::string::npos);
 
   // with a tolerance: fewer keys, and the ratio on stdout
-  run = cli("retarget " + project() + " --tolerance 0.001 --out " + q(scratch_ / "reduced.anim"), scratch_);
+  run = mocapblend("retarget " + project() + " --tolerance 0.001 --out " + q(scratch_ / "reduced.anim"), scratch_);
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.out.find("key reduction: kept "), std::string::npos) << run.out;
   EXPECT_NE(run.out.find(" keys (ratio 0."), std::string::npos) << run.out;
@@ -145,8 +132,8 @@ TEST_F(CliExports, AnimCurvesMatchTheExportedRigTargets) {
 
 TEST_F(CliExports, JsonHoldsTheWeightsOfTheCsv) {
   const auto csv = scratch_ / "w.csv", json_path = scratch_ / "w.json";
-  ASSERT_EQ(cli("retarget " + project() + " --out " + q(csv), scratch_).code, 0);
-  const CliRun run = cli("retarget " + project() + " --out " + q(json_path), scratch_);
+  ASSERT_EQ(mocapblend("retarget " + project() + " --out " + q(csv), scratch_).code, 0);
+  const CliRun run = mocapblend("retarget " + project() + " --out " + q(json_path), scratch_);
   ASSERT_EQ(run.code, 0) << run.err;
   std::ifstream in(json_path);
   const nlohmann::json doc = nlohmann::json::parse(in);
@@ -171,8 +158,8 @@ TEST_F(CliExports, JsonHoldsTheWeightsOfTheCsv) {
 
 TEST_F(CliExports, LiveLinkCsvMixesTheRegionsOfEachSide) {
   const auto csv = scratch_ / "w.csv", ll = scratch_ / "ll.csv";
-  ASSERT_EQ(cli("retarget " + project() + " --out " + q(csv), scratch_).code, 0);
-  const CliRun run = cli("retarget " + project() + " --livelink --out " + q(ll), scratch_);
+  ASSERT_EQ(mocapblend("retarget " + project() + " --out " + q(csv), scratch_).code, 0);
+  const CliRun run = mocapblend("retarget " + project() + " --livelink --out " + q(ll), scratch_);
   ASSERT_EQ(run.code, 0) << run.err;
   // the sample's names that ARKit does not use are named in one warning
   EXPECT_NE(run.err.find("mocapblend: warning: "), std::string::npos);
@@ -220,14 +207,14 @@ TEST_F(CliExports, LiveLinkCsvMixesTheRegionsOfEachSide) {
 }
 
 TEST_F(CliExports, OptionsThatDoNotFitTheFormatAreErrors) {
-  CliRun run = cli("retarget " + project() + " --tolerance 0.01 --out " + q(scratch_ / "x.csv"), scratch_);
+  CliRun run = mocapblend("retarget " + project() + " --tolerance 0.01 --out " + q(scratch_ / "x.csv"), scratch_);
   EXPECT_EQ(run.code, 1);
   EXPECT_EQ(run.err,
             "mocapblend: error: " + (scratch_ / "x.csv").string() + ": --tolerance needs a .anim or .json output\n");
-  run = cli("retarget " + project() + " --livelink --out " + q(scratch_ / "x.anim"), scratch_);
+  run = mocapblend("retarget " + project() + " --livelink --out " + q(scratch_ / "x.anim"), scratch_);
   EXPECT_EQ(run.code, 1);
   EXPECT_NE(run.err.find("--livelink needs a .csv output"), std::string::npos);
-  run = cli("retarget " + project() + " --tolerance -1 --out " + q(scratch_ / "x.anim"), scratch_);
+  run = mocapblend("retarget " + project() + " --tolerance -1 --out " + q(scratch_ / "x.anim"), scratch_);
   EXPECT_EQ(run.err, "mocapblend: error: retarget: --tolerance must be >= 0\n");
   EXPECT_FALSE(fs::exists(scratch_ / "x.csv"));
   EXPECT_FALSE(fs::exists(scratch_ / "x.anim"));
@@ -235,29 +222,29 @@ TEST_F(CliExports, OptionsThatDoNotFitTheFormatAreErrors) {
 
 TEST_F(CliExports, MaskSetsRoundTripBetweenProjects) {
   const auto set = scratch_ / "set";
-  CliRun run = cli("export-masks " + project() + " --out " + q(set), scratch_);
+  CliRun run = mocapblend("export-masks " + project() + " --out " + q(set), scratch_);
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.out.find("wrote 4 masks"), std::string::npos) << run.out;
   for (const char* f : {"masks.json", "left_upper.png", "right_upper.png", "left_lower.png", "right_lower.png"})
     EXPECT_TRUE(fs::exists(set / f)) << f;
 
   // a second project, the sample again, gets the set; its retarget is then the first one's
-  ASSERT_EQ(cli("make-sample " + q(scratch_ / "other"), scratch_).code, 0);
+  ASSERT_EQ(mocapblend("make-sample " + q(scratch_ / "other"), scratch_).code, 0);
   const std::string other = q(scratch_ / "other" / "project.json");
-  run = cli("import-masks " + other + " " + q(set), scratch_);
+  run = mocapblend("import-masks " + other + " " + q(set), scratch_);
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.out.find("imported "), std::string::npos) << run.out;
-  ASSERT_EQ(cli("info " + other, scratch_).code, 0);
-  ASSERT_EQ(cli("retarget " + project() + " --out " + q(scratch_ / "a.csv"), scratch_).code, 0);
-  ASSERT_EQ(cli("retarget " + other + " --out " + q(scratch_ / "b.csv"), scratch_).code, 0);
+  ASSERT_EQ(mocapblend("info " + other, scratch_).code, 0);
+  ASSERT_EQ(mocapblend("retarget " + project() + " --out " + q(scratch_ / "a.csv"), scratch_).code, 0);
+  ASSERT_EQ(mocapblend("retarget " + other + " --out " + q(scratch_ / "b.csv"), scratch_).code, 0);
   EXPECT_EQ(readText(scratch_ / "a.csv"), readText(scratch_ / "b.csv"));
 
-  run = cli("import-masks " + other + " " + q(scratch_ / "absent"), scratch_);
+  run = mocapblend("import-masks " + other + " " + q(scratch_ / "absent"), scratch_);
   EXPECT_EQ(run.code, 1);
   EXPECT_EQ(run.err.rfind("mocapblend: error: " + (scratch_ / "absent" / "masks.json").string() + ": no such file", 0),
             0u)
       << run.err;
-  run = cli("import-masks " + other, scratch_);
+  run = mocapblend("import-masks " + other, scratch_);
   EXPECT_EQ(run.code, 1);
   EXPECT_NE(run.err.find("expected PROJECT and DIR"), std::string::npos);
 }
@@ -268,7 +255,7 @@ TEST_F(CliExports, BatchSolvesEveryTakeReportsABadOneAndMatchesRetarget) {
   const std::string takes =
       q(sample() / "takes/performance.c3d") + " " + q(bad) + " " + q(sample() / "takes/performance.trc");
   CliRun run =
-      cli("batch " + project() + " " + takes + " --out " + q(out) + " -j 2 --format csv,anim,json,livelink", scratch_);
+      mocapblend("batch " + project() + " " + takes + " --out " + q(out) + " -j 2 --format csv,anim,json,livelink", scratch_);
   EXPECT_EQ(run.code, 1) << run.err;
   EXPECT_NE(run.err.find("mocapblend: error: " + bad.string() + ": "), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("(skipped)"), std::string::npos) << run.err;
@@ -291,13 +278,13 @@ TEST_F(CliExports, BatchSolvesEveryTakeReportsABadOneAndMatchesRetarget) {
     EXPECT_EQ(e.path().string().find("bad"), std::string::npos);
 
   // the same files as retarget writes
-  ASSERT_EQ(cli("retarget " + project() + " --take " + q(sample() / "takes/performance.c3d") + " --out " +
+  ASSERT_EQ(mocapblend("retarget " + project() + " --take " + q(sample() / "takes/performance.c3d") + " --out " +
                     q(scratch_ / "one.csv"),
                 scratch_)
                 .code,
             0);
   EXPECT_EQ(readText(out / "performance_c3d.csv"), readText(scratch_ / "one.csv"));
-  ASSERT_EQ(cli("retarget " + project() + " --take " + q(sample() / "takes/performance.c3d") + " --out " +
+  ASSERT_EQ(mocapblend("retarget " + project() + " --take " + q(sample() / "takes/performance.c3d") + " --out " +
                     q(scratch_ / "one.anim"),
                 scratch_)
                 .code,
@@ -305,16 +292,16 @@ TEST_F(CliExports, BatchSolvesEveryTakeReportsABadOneAndMatchesRetarget) {
   EXPECT_EQ(readText(out / "performance_c3d.anim"), readText(scratch_ / "one.anim"));
 
   // all good: exit 0; no TAKE means the project's takes
-  run = cli("batch " + project() + " --out " + q(scratch_ / "all") + " --format json --tolerance 0.001", scratch_);
+  run = mocapblend("batch " + project() + " --out " + q(scratch_ / "all") + " --format json --tolerance 0.001", scratch_);
   EXPECT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.out.find("2 of 2 takes written"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("key reduction: kept"), std::string::npos) << run.out;
   EXPECT_TRUE(fs::exists(scratch_ / "all" / "performance_trc.json"));
 
-  run = cli("batch " + project() + " --out " + q(out) + " --format csv,fbx", scratch_);
+  run = mocapblend("batch " + project() + " --out " + q(out) + " --format csv,fbx", scratch_);
   EXPECT_EQ(run.code, 1);
   EXPECT_NE(run.err.find("--format: \"fbx\": unsupported output format \".fbx\""), std::string::npos) << run.err;
-  run = cli("batch " + project() + " --out " + q(out) + " -j 0", scratch_);
+  run = mocapblend("batch " + project() + " --out " + q(out) + " -j 0", scratch_);
   EXPECT_EQ(run.err, "mocapblend: error: batch: -j expects a whole number >= 1\n");
 }
 

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "cli_run.h"
 #include "temp_dir.h"
 
 namespace {
@@ -19,18 +20,8 @@ namespace fs = std::filesystem;
 using test_support::readText;
 using test_support::TempDir;
 
-struct CliResult {
-  int code = -1;
-  std::string out, err;
-};
-
-CliResult mocapblend(const std::string& args, const TempDir& dir) {
-  const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command =
-      std::string("'") + MOCAPBLEND_CLI + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readText(out), readText(err)};
-}
+using test_support::CliRun;
+using test_support::mocapblend;
 
 std::string sampleProject() {
   return "'" + (fs::path(MOCAPBLEND_SOURCE_DIR) / "assets" / "sample" / "project.json").string() + "'";
@@ -93,11 +84,11 @@ std::vector<std::vector<std::string>> readCsv(const fs::path& path) {
 
 TEST(CliGltf, RetargetToGlbAnimatesTheCsvWeights) {
   TempDir dir;
-  const CliResult glb_run =
+  const CliRun glb_run =
       mocapblend("retarget " + sampleProject() + " --out '" + (dir / "take.glb").string() + "'", dir);
   ASSERT_EQ(glb_run.code, 0) << glb_run.err;
   EXPECT_NE(glb_run.out.find("glTF: "), std::string::npos) << glb_run.out;
-  const CliResult csv_run =
+  const CliRun csv_run =
       mocapblend("retarget " + sampleProject() + " --out '" + (dir / "take.csv").string() + "'", dir);
   ASSERT_EQ(csv_run.code, 0) << csv_run.err;
   const auto rows = readCsv(dir / "take.csv");
@@ -132,7 +123,7 @@ TEST(CliGltf, RetargetToGlbAnimatesTheCsvWeights) {
 
 TEST(CliGltf, RetargetToGltfWritesTheBinBeside) {
   TempDir dir;
-  const CliResult run =
+  const CliRun run =
       mocapblend("retarget " + sampleProject() + " --out '" + (dir / "take.gltf").string() + "'", dir);
   ASSERT_EQ(run.code, 0) << run.err;
   const nlohmann::json json = nlohmann::json::parse(readText(dir / "take.gltf"));
@@ -144,7 +135,7 @@ TEST(CliGltf, RetargetToGltfWritesTheBinBeside) {
 TEST(CliGltf, UnwritableOutputIsOneLineError) {
   TempDir dir;
   const fs::path out = dir / "no-such-folder" / "take.glb";
-  const CliResult run = mocapblend("retarget " + sampleProject() + " --out '" + out.string() + "'", dir);
+  const CliRun run = mocapblend("retarget " + sampleProject() + " --out '" + out.string() + "'", dir);
   EXPECT_EQ(run.code, 1);
   EXPECT_EQ(run.err, "mocapblend: error: " + out.string() + ": cannot open for writing\n");
   EXPECT_FALSE(fs::exists(out.parent_path()));

@@ -5,7 +5,7 @@
 namespace engine {
 
 // Linear RGB in [0, 1] of region `index`: eight hand-picked hues, darker on each later cycle of eight.
-// The same values as the studio's regionPaletteColour().
+// The studio's regionPaletteColour() returns these.
 std::array<float, 3> regionPaletteColour(int index);
 
 } // namespace engine
