@@ -23,40 +23,7 @@ constexpr double kBoundSnap = 1e-14;
 // Factor updates between factorizations from scratch (each update adds rounding of order eps * cond).
 constexpr int kMaxFactorUpdates = 48;
 
-// g += a Q.col(i) + b Q.col(j) in one pass over g (the step's gradient update is a few such column pairs).
-void addTwoColumns(const Eigen::Ref<const Eigen::MatrixXd>& Q, int i, double a, int j, double b, double* g) {
-  const double* qi = Q.data() + i * Q.outerStride();
-  const double* qj = Q.data() + j * Q.outerStride();
-  const Eigen::Index n = Q.rows();
-  for (Eigen::Index r = 0; r < n; ++r) g[r] += a * qi[r] + b * qj[r];
-}
-
-void addColumn(const Eigen::Ref<const Eigen::MatrixXd>& Q, int i, double a, double* g) {
-  const double* qi = Q.data() + i * Q.outerStride();
-  const Eigen::Index n = Q.rows();
-  for (Eigen::Index r = 0; r < n; ++r) g[r] += a * qi[r];
-}
-
-// g = Q x - c, summing only the columns of Q where x is nonzero: most weights sit at their lower bound 0, so this is
-// a few columns instead of a full n by n product. (The nonzeros are listed first, without branching on x: which
-// weights are zero is data, not a pattern the branch predictor could learn.)
-void exactGradient(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& c,
-                   const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd& g, std::vector<int>& nonzero) {
-  const int n = static_cast<int>(x.size());
-  nonzero.resize(n);
-  int count = 0;
-  for (int j = 0; j < n; ++j) {
-    nonzero[count] = j;
-    count += x[j] != 0.0;
-  }
-  g = -c;
-  int k = 0;
-  for (; k + 1 < count; k += 2)
-    addTwoColumns(Q, nonzero[k], x[nonzero[k]], nonzero[k + 1], x[nonzero[k + 1]], g.data());
-  if (k < count) addColumn(Q, nonzero[k], x[nonzero[k]], g.data());
-}
-
-}  // namespace
+} // namespace
 
 WorkingSet WorkingSet::coldStart(int n) {
   WorkingSet ws;
@@ -65,126 +32,336 @@ WorkingSet WorkingSet::coldStart(int n) {
   return ws;
 }
 
-ActiveSetQp::ActiveSetQp(int n) { resize(n); }
+ActiveSetQp::ActiveSetQp(int n) {
+  resize(n);
+}
 
 void ActiveSetQp::resize(int n) {
   assert(n >= 0 && "problem size must be non-negative");
   n_ = n;
   g_.resize(n);
-  p_.resize(n);
+  fv_.resize(n);
+  qcol_.resize(n);
+  xf_.resize(n);
+  gf_.resize(n);
+  yf_.resize(n);
   H_.resize(n, n);
-  rhs_.resize(n);
-  tmp_.resize(n);
-  free_.reserve(n);
-  reduced_.reserve(n);
+  inverse_pivot_.resize(n);
+  work_.resize(n);
   perm_.resize(n);
-  factor_vars_.resize(n);
-  factor_slot_.assign(n, -1);
-  nonzero_.resize(n);
+  order_int_.resize(n);
+  order_double_.resize(n);
+  order_column_.resize(n);
   x_last_.resize(n);
   c_last_.resize(n);
+  r_ = 0;
+  dep_ = -1;
   last_valid_ = false;
   factor_valid_ = false;
 }
 
-bool ActiveSetQp::subproblemStep(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& x,
-                                 const WorkingSet& ws, double gradient_scale, bool& zero_curvature) {
-  zero_curvature = false;
-  // (p_ is set on every free variable below and read nowhere else)
-  const int m = static_cast<int>(free_.size());
-  if (m == 0) return false;
+void ActiveSetQp::loadFreeSet(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& x,
+                              const WorkingSet& ws) {
+  r_ = 0;
+  dep_ = -1;
+  for (int i = 0; i < n_; ++i) {
+    if (ws.bounds[i] != Bound::free) continue;
+    fv_[r_] = i;
+    qcol_[r_] = Q.data() + i * Q.outerStride();
+    xf_[r_] = x[i];
+    ++r_;
+  }
+  if (ws.sum_active && r_ > 0) chooseDependent();
+  // an empty factor is a valid one: variables are then appended one at a time
+  factor_valid_ = r_ == 0;
+  factor_updates_ = 0;
+  factor_max_diag_ = 0.0;
+}
 
+bool ActiveSetQp::freeSetMatches(const WorkingSet& ws) const {
+  if (ws.sum_active != (dep_ >= 0)) return false;
+  if (dep_ >= 0 && ws.bounds[dep_] != Bound::free) return false;
+  for (int j = 0; j < r_; ++j)
+    if (ws.bounds[fv_[j]] != Bound::free) return false;
+  const int free_count = static_cast<int>(std::count(ws.bounds.begin(), ws.bounds.end(), Bound::free));
+  return free_count == r_ + (dep_ >= 0 ? 1 : 0);
+}
+
+void ActiveSetQp::storeFree(Eigen::Ref<Eigen::VectorXd> x) const {
+  for (int j = 0; j < r_; ++j)
+    x[fv_[j]] = xf_[j];
+  if (dep_ >= 0) x[dep_] = x_dep_;
+}
+
+void ActiveSetQp::chooseDependent() {
+  // the largest free variable (for conditioning: its weight is farthest from its bound); ties: the lowest index
+  int best = -1;
+  double best_x = -kInfinity;
+  int best_index = n_;
+  for (int j = 0; j < r_; ++j)
+    if (xf_[j] > best_x || (xf_[j] == best_x && fv_[j] < best_index)) {
+      best = j;
+      best_x = xf_[j];
+      best_index = fv_[j];
+    }
+  if (dep_ >= 0 && (x_dep_ > best_x || (x_dep_ == best_x && dep_ < best_index))) return;
+  const int old = dep_;
+  const double old_x = x_dep_, old_g = g_dep_;
+  dep_ = fv_[best];
+  x_dep_ = xf_[best];
+  g_dep_ = gf_[best];
+  if (old >= 0) {
+    // the old dependent takes the chosen one's slot
+    fv_[best] = old;
+    qcol_[best] = q_ + old * ld_;
+    xf_[best] = old_x;
+    gf_[best] = old_g;
+  } else {
+    for (int j = best + 1; j < r_; ++j) {
+      fv_[j - 1] = fv_[j];
+      qcol_[j - 1] = qcol_[j];
+      xf_[j - 1] = xf_[j];
+      gf_[j - 1] = gf_[j];
+    }
+    --r_;
+  }
+  factor_valid_ = false;
+}
+
+void ActiveSetQp::refreshGradient(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen::VectorXd> x,
+                                  Constraint mode, const WorkingSet& ws) {
+  storeFree(x);
+  // g = -c + sum over x's nonzeros of x_j Q(:, j): the free variables' columns (two per pass over g), the dependent
+  // variable's and, in box mode, those of the variables at their upper bound
+  double* g = g_.data();
+  for (int i = 0; i < n_; ++i)
+    g[i] = -c[i];
+  int j = 0;
+  for (; j + 1 < r_; j += 2) {
+    const double a = xf_[j], b = xf_[j + 1];
+    const double *qa = qcol_[j], *qb = qcol_[j + 1];
+    for (int i = 0; i < n_; ++i)
+      g[i] += a * qa[i] + b * qb[i];
+  }
+  if (j < r_) {
+    const double a = xf_[j];
+    const double* qa = qcol_[j];
+    for (int i = 0; i < n_; ++i)
+      g[i] += a * qa[i];
+  }
+  if (dep_ >= 0) {
+    const double a = x_dep_;
+    const double* qa = q_ + dep_ * ld_;
+    for (int i = 0; i < n_; ++i)
+      g[i] += a * qa[i];
+  }
+  if (mode == Constraint::box)
+    for (int k = 0; k < n_; ++k)
+      if (ws.bounds[k] == Bound::upper) {
+        const double* qk = q_ + k * ld_;
+        for (int i = 0; i < n_; ++i)
+          g[i] += qk[i];
+      }
+  for (int k = 0; k < r_; ++k)
+    gf_[k] = g[fv_[k]];
+  if (dep_ >= 0) g_dep_ = g[dep_];
+}
+
+int ActiveSetQp::factorFromScratch() {
+  if (dep_ >= 0) chooseDependent();
+  const int r = r_;
+  auto H = H_.topLeftCorner(r, r);
+  // the reduced Hessian Z^T Q Z, Z = [I; -1^T] when sum(x) = 1 eliminates dep_: h_ab = Q_ab + Q_ll - Q_al - Q_lb
+  const double* ql = dep_ >= 0 ? q_ + dep_ * ld_ : nullptr;
+  const double q_ll = ql ? ql[dep_] : 0.0;
+  double max_diag = 0.0;
+  for (int b = 0; b < r; ++b) {
+    const double* qb = qcol_[b];
+    const double shift = ql ? q_ll - qb[dep_] : 0.0;
+    for (int a = b; a < r; ++a)
+      H(a, b) = qb[fv_[a]] + (ql ? shift - ql[fv_[a]] : 0.0);
+    max_diag = std::max(max_diag, H(b, b));
+  }
+  const int rank = detail::pivotedCholesky(H, perm_, kPivotTolerance);
+  if (rank < r) {
+    factor_valid_ = false; // H_ holds the pivoted factor for this step only
+    return rank;
+  }
+  // put the free arrays in pivot order, so that factor row j is free entry j
+  for (int j = 0; j < r; ++j)
+    order_int_[j] = fv_[perm_[j]];
+  for (int j = 0; j < r; ++j)
+    fv_[j] = order_int_[j];
+  for (int j = 0; j < r; ++j)
+    order_column_[j] = qcol_[perm_[j]];
+  for (int j = 0; j < r; ++j)
+    qcol_[j] = order_column_[j];
+  for (int j = 0; j < r; ++j)
+    order_double_[j] = xf_[perm_[j]];
+  for (int j = 0; j < r; ++j)
+    xf_[j] = order_double_[j];
+  for (int j = 0; j < r; ++j)
+    order_double_[j] = gf_[perm_[j]];
+  for (int j = 0; j < r; ++j)
+    gf_[j] = order_double_[j];
+  for (int j = 0; j < r; ++j)
+    inverse_pivot_[j] = 1.0 / H(j, j);
+  factor_valid_ = true;
+  factor_updates_ = 0;
+  factor_max_diag_ = max_diag;
+  return r;
+}
+
+void ActiveSetQp::appendFree(int variable, const double* column, double x, double g) {
+  const int s = r_;
+  if (factor_valid_ && factor_updates_ >= kMaxFactorUpdates) factor_valid_ = false; // rounding must not build up
+  if (factor_valid_) {
+    // the new row of the reduced Hessian, h(fv_, variable), and its diagonal entry
+    double* L = H_.data();
+    const Eigen::Index ld = H_.outerStride();
+    double* w = work_.data();
+    double diagonal = column[variable];
+    if (dep_ >= 0) {
+      const double* ql = q_ + dep_ * ld_;
+      const double shift = ql[dep_] - column[dep_];
+      for (int i = 0; i < s; ++i)
+        w[i] = column[fv_[i]] - ql[fv_[i]] + shift;
+      diagonal += ql[dep_] - 2.0 * column[dep_];
+    } else {
+      for (int i = 0; i < s; ++i)
+        w[i] = column[fv_[i]];
+    }
+    // w = L^-1 h (column-oriented forward substitution), then the new pivot d = h_jj - w^T w
+    for (int k = 0; k < s; ++k) {
+      const double* lk = L + k * ld;
+      const double wk = w[k] *= inverse_pivot_[k];
+      for (int i = k + 1; i < s; ++i)
+        w[i] -= lk[i] * wk;
+    }
+    double d = diagonal;
+    for (int i = 0; i < s; ++i)
+      d -= w[i] * w[i];
+    const double max_diag = std::max(factor_max_diag_, diagonal);
+    if (d > kPivotTolerance * max_diag) {
+      for (int i = 0; i < s; ++i)
+        L[s + i * ld] = w[i];
+      const double pivot = std::sqrt(d);
+      L[s + s * ld] = pivot;
+      inverse_pivot_[s] = 1.0 / pivot;
+      factor_max_diag_ = max_diag;
+      ++factor_updates_;
+    } else {
+      factor_valid_ = false; // (nearly) dependent: the next step refactorizes with pivoting
+    }
+  }
+  fv_[s] = variable;
+  qcol_[s] = column;
+  xf_[s] = x;
+  gf_[s] = g;
+  r_ = s + 1;
+}
+
+void ActiveSetQp::removeFree(int row) {
+  const int s = r_;
+  if (factor_valid_ && factor_updates_ >= kMaxFactorUpdates) factor_valid_ = false;
+  if (factor_valid_) {
+    double* L = H_.data();
+    const Eigen::Index ld = H_.outerStride();
+    auto at = [&](int i, int j) -> double& { return L[i + j * ld]; };
+    // Dropping row/column `row` of H = L L^T leaves the rows below it with L22 L22^T + v v^T, v = L(row+1:, row):
+    // a rank-1 update (never a downdate, so always stable), done with plane rotations.
+    double* v = work_.data();
+    for (int i = row + 1; i < s; ++i)
+      v[i] = at(i, row);
+    for (int k = row + 1; k < s; ++k) {
+      const double lkk = at(k, k), vk = v[k];
+      const double radius = std::sqrt(lkk * lkk + vk * vk);
+      const double inverse = inverse_pivot_[k];
+      const double cosine = radius * inverse, sine = vk * inverse, inverse_cosine = lkk / radius;
+      at(k, k) = radius;
+      inverse_pivot_[k] = 1.0 / radius;
+      double* lk = L + k * ld;
+      for (int i = k + 1; i < s; ++i) {
+        const double lik = (lk[i] + sine * v[i]) * inverse_cosine;
+        v[i] = cosine * v[i] - sine * lik;
+        lk[i] = lik;
+      }
+    }
+    // close the gap: rows below `row` move up one, columns right of it move left one (lower triangle only)
+    for (int j = 0; j < row; ++j) {
+      double* lj = L + j * ld;
+      for (int i = row + 1; i < s; ++i)
+        lj[i - 1] = lj[i];
+    }
+    for (int j = row + 1; j < s; ++j) {
+      const double* from = L + j * ld;
+      double* to = L + (j - 1) * ld;
+      for (int i = j; i < s; ++i)
+        to[i - 1] = from[i];
+    }
+    for (int j = row + 1; j < s; ++j)
+      inverse_pivot_[j - 1] = inverse_pivot_[j];
+    ++factor_updates_;
+  }
+  for (int j = row + 1; j < s; ++j) {
+    fv_[j - 1] = fv_[j];
+    qcol_[j - 1] = qcol_[j];
+    xf_[j - 1] = xf_[j];
+    gf_[j - 1] = gf_[j];
+    yf_[j - 1] = yf_[j];
+  }
+  r_ = s - 1;
+}
+
+ActiveSetQp::Step ActiveSetQp::computeStep(double gradient_scale, bool& zero_curvature) {
+  zero_curvature = false;
+  const int r = r_;
+  if (r == 0) return Step::none; // nothing free, or only the dependent variable: no freedom left
   // stationary on the free variables already? With the sum held, the spread max g_F - min g_F bounds the projected
   // gradient max |g_i - mean g_F| (and is at most twice it), so testing it is safe and takes one pass.
   double g_max = -kInfinity, g_min = kInfinity;
-  for (int i : free_) {
-    g_max = std::max(g_max, g_[i]);
-    g_min = std::min(g_min, g_[i]);
+  for (int j = 0; j < r; ++j) {
+    g_max = std::max(g_max, gf_[j]);
+    g_min = std::min(g_min, gf_[j]);
   }
-  const double projected = ws.sum_active ? g_max - g_min : std::max(g_max, -g_min);
-  if (projected <= kStationaryTolerance * gradient_scale) return false;
-
-  // With sum(x) = 1 held, one free variable depends on the others: p_l = -sum(p_a), so the reduced Hessian is
-  // Z^T Q Z with Z = [I; -1^T]. It is the largest free variable (for conditioning), or the one the cached factor
-  // was built for while it stays free (so the factor can be updated).
-  int dependent = -1;
-  reduced_.clear();
-  if (ws.sum_active) {
-    if (factor_valid_ && factor_dependent_ >= 0 && ws.bounds[factor_dependent_] == Bound::free) {
-      dependent = factor_dependent_;
-    } else {
-      dependent = free_[0];
-      for (int i : free_)
-        if (x[i] > x[dependent]) dependent = i;
-    }
-    for (int i : free_)
-      if (i != dependent) reduced_.push_back(i);
+  double projected;
+  if (dep_ >= 0) {
+    projected = std::max(g_max, g_dep_) - std::min(g_min, g_dep_);
   } else {
-    reduced_ = free_;
+    projected = std::max(g_max, -g_min);
   }
-  const int r = static_cast<int>(reduced_.size());
-  if (r == 0) return false;
+  if (projected <= kStationaryTolerance * gradient_scale) return Step::none;
 
-  // the factor of the reduced Hessian: updated when one variable joined or left, otherwise from scratch
-  int rank = r;
-  if (!(factor_valid_ && factor_dependent_ == dependent && updateFactor(Q, ws, dependent))) {
-    auto H = H_.topLeftCorner(r, r);
-    double max_diag = 0.0;
-    for (int a = 0; a < r; ++a) {
-      const int ia = reduced_[a];
-      for (int bb = a; bb < r; ++bb) {
-        const int ib = reduced_[bb];
-        double h = Q(ia, ib);
-        if (dependent >= 0) h += Q(dependent, dependent) - Q(ia, dependent) - Q(dependent, ib);
-        H(bb, a) = h;  // lower triangle
-      }
-      max_diag = std::max(max_diag, H(a, a));
-    }
-    rank = detail::pivotedCholesky(H, perm_, kPivotTolerance);
-    factor_valid_ = rank == r;
-    if (factor_valid_) {
-      factor_size_ = r;
-      factor_dependent_ = dependent;
-      factor_updates_ = 0;
-      factor_max_diag_ = max_diag;
-      for (int j = 0; j < r; ++j) {
-        factor_vars_[j] = reduced_[perm_[j]];
-        factor_slot_[factor_vars_[j]] = j;
-      }
-    }
-  }
-  const double g_dependent = dependent >= 0 ? g_[dependent] : 0.0;
-  step_dependent_ = dependent;
-  step_newton_ = rank == r;
-
+  const double g_dependent = dep_ >= 0 ? g_dep_ : 0.0;
+  const int rank = factor_valid_ ? r : factorFromScratch();
+  double* y = yf_.data();
   if (rank == r) {
-    // Full rank: the Newton step H y = -(g_a - g_l), by a forward and a back substitution with L (factor order).
-    // (the reciprocal pivots first: independent divisions, off the substitutions' dependency chains)
+    // Full rank: the Newton step H y = -(g_a - g_l), by a forward and a back substitution with L (fv_ order).
     const double* L = H_.data();
     const Eigen::Index ld = H_.outerStride();
-    double* z = tmp_.data();
-    double* inverse = rhs_.data();
-    for (int k = 0; k < r; ++k) inverse[k] = 1.0 / L[k + k * ld];
-    for (int j = 0; j < r; ++j) z[j] = -(g_[factor_vars_[j]] - g_dependent);
+    const double* inverse = inverse_pivot_.data();
+    for (int j = 0; j < r; ++j)
+      y[j] = g_dependent - gf_[j];
     for (int k = 0; k < r; ++k) {
-      const double* column = L + k * ld;
-      const double zk = z[k] *= inverse[k];
-      for (int i = k + 1; i < r; ++i) z[i] -= column[i] * zk;
+      const double* lk = L + k * ld;
+      const double yk = y[k] *= inverse[k];
+      for (int i = k + 1; i < r; ++i)
+        y[i] -= lk[i] * yk;
     }
     for (int k = r - 1; k >= 0; --k) {
-      const double* column = L + k * ld;
-      double sum = z[k];
-      for (int i = k + 1; i < r; ++i) sum -= column[i] * z[i];
-      z[k] = sum * inverse[k];
+      const double* lk = L + k * ld;
+      double sum = y[k];
+      for (int i = k + 1; i < r; ++i)
+        sum -= lk[i] * y[i];
+      y[k] = sum * inverse[k];
     }
-    for (int j = 0; j < r; ++j) p_[factor_vars_[j]] = z[j];
   } else {
-    // Rank deficient (only from a factorization from scratch, in pivoted order): work with z = P b.
+    // Rank deficient (in pivoted order): work with z = P b.
     auto H = H_.topLeftCorner(r, r);
-    auto z = tmp_.head(r);
-    for (int j = 0; j < r; ++j) z[j] = -(g_[reduced_[perm_[j]]] - g_dependent);
+    auto z = work_.head(r);
+    for (int j = 0; j < r; ++j)
+      z[j] = g_dependent - gf_[perm_[j]];
     auto L11 = H.topLeftCorner(rank, rank).triangularView<Eigen::Lower>();
-    // forward solve L11 y1 = z1
     L11.solveInPlace(z.head(rank));
     // d = z2 - L21 y1: the gradient's component in the null space of the reduced Hessian (sign: descent)
     const int null_dim = r - rank;
@@ -201,110 +378,16 @@ bool ActiveSetQp::subproblemStep(const Eigen::Ref<const Eigen::MatrixXd>& Q, con
       L11.transpose().solveInPlace(z.head(rank));
       z.tail(null_dim).setZero();
     }
-    for (int j = 0; j < r; ++j) p_[reduced_[perm_[j]]] = z[j];
+    for (int j = 0; j < r; ++j)
+      y[perm_[j]] = z[j];
   }
-  if (dependent >= 0) {
+  if (dep_ >= 0) {
     double sum = 0.0;
-    for (int i : reduced_) sum += p_[i];
-    p_[dependent] = -sum;
+    for (int j = 0; j < r; ++j)
+      sum += y[j];
+    y_dep_ = -sum;
   }
-  return true;
-}
-
-bool ActiveSetQp::updateFactor(const Eigen::Ref<const Eigen::MatrixXd>& Q, const WorkingSet& ws, int dependent) {
-  // refactorize from scratch now and then, so that rounding in the updates cannot build up
-  if (factor_updates_ >= kMaxFactorUpdates) return false;
-  const int r = static_cast<int>(reduced_.size());
-  int kept = 0, added = -1;
-  for (int i : reduced_) {
-    if (factor_slot_[i] >= 0 && factor_slot_[i] < factor_size_ && factor_vars_[factor_slot_[i]] == i) {
-      ++kept;
-    } else {
-      added = i;
-    }
-  }
-  if (kept == factor_size_ && r == factor_size_) return true;  // the same set (a step after a drift check)
-  if (kept == factor_size_ && r == factor_size_ + 1) {
-    if (!appendToFactor(Q, dependent, added)) return false;
-    ++factor_updates_;
-    return true;
-  }
-  if (kept == r && r == factor_size_ - 1) {
-    // the variable that left is the factor row whose variable is no longer free
-    for (int row = 0; row < factor_size_; ++row)
-      if (ws.bounds[factor_vars_[row]] != Bound::free) {
-        removeFromFactor(row);
-        ++factor_updates_;
-        return true;
-      }
-  }
-  return false;
-}
-
-bool ActiveSetQp::appendToFactor(const Eigen::Ref<const Eigen::MatrixXd>& Q, int dependent, int variable) {
-  const int s = factor_size_;
-  double* L = H_.data();
-  const Eigen::Index ld = H_.outerStride();
-  // the new row of the reduced Hessian, H(variable, factor_vars_), and its diagonal entry
-  auto entry = [&](int a, int b) {
-    double h = Q(a, b);
-    if (dependent >= 0) h += Q(dependent, dependent) - Q(a, dependent) - Q(dependent, b);
-    return h;
-  };
-  double* w = tmp_.data();
-  for (int i = 0; i < s; ++i) w[i] = entry(factor_vars_[i], variable);
-  const double diagonal = entry(variable, variable);
-  // w = L^-1 h (column-oriented forward substitution), then the new pivot d = h_jj - w^T w
-  for (int k = 0; k < s; ++k) {
-    const double* column = L + k * ld;
-    const double wk = w[k] /= column[k];
-    for (int i = k + 1; i < s; ++i) w[i] -= column[i] * wk;
-  }
-  double d = diagonal;
-  for (int i = 0; i < s; ++i) d -= w[i] * w[i];
-  const double max_diag = std::max(factor_max_diag_, diagonal);
-  if (!(d > kPivotTolerance * max_diag)) return false;  // (nearly) dependent: the caller refactorizes with pivoting
-  for (int i = 0; i < s; ++i) L[s + i * ld] = w[i];
-  L[s + s * ld] = std::sqrt(d);
-  factor_vars_[s] = variable;
-  factor_slot_[variable] = s;
-  factor_size_ = s + 1;
-  factor_max_diag_ = max_diag;
-  return true;
-}
-
-void ActiveSetQp::removeFromFactor(int row) {
-  const int s = factor_size_;
-  double* L = H_.data();
-  const Eigen::Index ld = H_.outerStride();
-  auto at = [&](int i, int j) -> double& { return L[i + j * ld]; };
-  // Dropping row/column `row` of H = L L^T leaves the rows below it with L22 L22^T + v v^T, v = L(row+1:, row):
-  // a rank-1 update (never a downdate, so always stable), done with plane rotations.
-  double* v = tmp_.data();
-  for (int i = row + 1; i < s; ++i) v[i] = at(i, row);
-  for (int k = row + 1; k < s; ++k) {
-    const double lkk = at(k, k), vk = v[k];
-    const double radius = std::sqrt(lkk * lkk + vk * vk);
-    const double inverse = 1.0 / lkk;
-    const double cosine = radius * inverse, sine = vk * inverse, inverse_cosine = lkk / radius;
-    at(k, k) = radius;
-    for (int i = k + 1; i < s; ++i) {
-      const double lik = (at(i, k) + sine * v[i]) * inverse_cosine;
-      v[i] = cosine * v[i] - sine * lik;
-      at(i, k) = lik;
-    }
-  }
-  // close the gap: rows below `row` move up one, columns right of it move left one (lower triangle only)
-  for (int j = 0; j < row; ++j)
-    for (int i = row + 1; i < s; ++i) at(i - 1, j) = at(i, j);
-  for (int j = row + 1; j < s; ++j)
-    for (int i = j; i < s; ++i) at(i - 1, j - 1) = at(i, j);
-  factor_slot_[factor_vars_[row]] = -1;
-  for (int j = row + 1; j < s; ++j) {
-    factor_vars_[j - 1] = factor_vars_[j];
-    factor_slot_[factor_vars_[j - 1]] = j - 1;
-  }
-  factor_size_ = s - 1;
+  return rank == r ? Step::newton : Step::other;
 }
 
 double ActiveSetQp::kktResidual(const Eigen::Ref<const Eigen::VectorXd>& x, const WorkingSet& ws, Constraint mode,
@@ -323,9 +406,15 @@ double ActiveSetQp::kktResidual(const Eigen::Ref<const Eigen::VectorXd>& x, cons
     primal = std::max(primal, -x[i]);
     if (mode == Constraint::box) primal = std::max(primal, x[i] - 1.0);
     switch (ws.bounds[i]) {
-      case Bound::free: stationarity = std::max(stationarity, std::abs(g_[i] + mu)); break;
-      case Bound::lower: dual = std::max(dual, -(g_[i] + mu)); break;
-      case Bound::upper: dual = std::max(dual, g_[i]); break;
+    case Bound::free:
+      stationarity = std::max(stationarity, std::abs(g_[i] + mu));
+      break;
+    case Bound::lower:
+      dual = std::max(dual, -(g_[i] + mu));
+      break;
+    case Bound::upper:
+      dual = std::max(dual, g_[i]);
+      break;
     }
   }
   if (mode == Constraint::simplex) {
@@ -345,81 +434,85 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
   assert((mode == Constraint::simplex || !ws.sum_active) && "the sum constraint exists only in simplex mode");
 
   QpResult result;
-  // The factor left by the last solve belongs to its final free set; the warm start usually begins there, so with the
-  // same Q it is updated instead of recomputed (updateFactor checks which variables it covers).
-  if (!same_hessian) factor_valid_ = false;
+  const bool same_matrix = same_hessian && q_ == Q.data() && ld_ == Q.outerStride();
+  q_ = Q.data();
+  ld_ = Q.outerStride();
   // The gradient scale: the size of Q's entries (for PSD Q, |Q_ij| <= max diag) and of c.
   double gradient_scale = std::numeric_limits<double>::min();
-  for (int i = 0; i < n_; ++i) gradient_scale = std::max({gradient_scale, Q(i, i), std::abs(c[i])});
-  // the free list, kept in increasing order from here on
-  free_.resize(n_);
-  int free_count = 0;
-  for (int i = 0; i < n_; ++i) {
-    free_[free_count] = i;
-    free_count += ws.bounds[i] == Bound::free;
+  for (int i = 0; i < n_; ++i)
+    gradient_scale = std::max({gradient_scale, Q(i, i), std::abs(c[i])});
+  // The factor left by the last solve belongs to its final free set; the warm start usually begins there, so with the
+  // same Q it is kept (and then updated) instead of recomputed.
+  if (same_matrix && freeSetMatches(ws)) {
+    for (int j = 0; j < r_; ++j)
+      xf_[j] = x[fv_[j]];
+    if (dep_ >= 0) x_dep_ = x[dep_];
+  } else {
+    loadFreeSet(Q, x, ws);
   }
-  free_.resize(free_count);
-  // g_ is exact on every variable at the start and after each refresh. A step updates only its free entries (the
+  // g_ is exact on every variable at the start and after each refresh. A step updates only the free entries (the
   // next step needs only those, at O(r^2) instead of O(n r)); the bounds' entries, which the multipliers need, are
   // refreshed exactly at each stationary point, which also keeps rounding in the step-by-step updates from building up.
   // (warm-started at the last solve's answer with the same Q, the gradient there is the last one shifted by the change
   // in c: O(n) instead of a product with Q)
-  if (same_hessian && last_valid_ && x == x_last_) {
+  if (same_matrix && last_valid_ && x == x_last_) {
     g_ += c_last_ - c;
+    for (int j = 0; j < r_; ++j)
+      gf_[j] = g_[fv_[j]];
+    if (dep_ >= 0) g_dep_ = g_[dep_];
   } else {
-    exactGradient(Q, c, x, g_, nonzero_);
+    refreshGradient(c, x, mode, ws);
   }
   bool g_exact = true;
-
-  // The constraint with the most negative multiplier (lowest index on ties; the sum wins ties, which arise when a
-  // variable's column of Q and its c are zero and its multiplier is exactly the sum's), or none.
-  int release = -1;
-  bool release_sum = false;
-  auto chooseRelease = [&] {
-    double mu = 0.0;
-    for (int i : free_) mu -= g_[i];
-    mu = (ws.sum_active && !free_.empty()) ? mu / static_cast<double>(free_.size()) : 0.0;
-    release = -1;
-    release_sum = false;
-    double most_negative = -kMultiplierTolerance * gradient_scale;
-    for (int i = 0; i < n_; ++i) {
-      // (selects rather than branches: the bounds' pattern is data)
-      const Bound bound = ws.bounds[i];
-      const double at_bound = bound == Bound::lower ? g_[i] + mu : -g_[i];
-      const double lambda = bound == Bound::free ? kInfinity : at_bound;
-      if (lambda < most_negative) {
-        most_negative = lambda;
-        release = i;
-      }
-    }
-    if (ws.sum_active && mu <= most_negative) {
-      release = -1;
-      release_sum = true;
-    }
-  };
-  auto removeFree = [&](int variable) { free_.erase(std::find(free_.begin(), free_.end(), variable)); };
+  const double upper = mode == Constraint::box ? 1.0 : kInfinity;
 
   while (result.iterations < max_iterations) {
     bool zero_curvature = false;
-    bool step = subproblemStep(Q, x, ws, gradient_scale, zero_curvature);
-    if (!step && !g_exact) {
+    Step step = computeStep(gradient_scale, zero_curvature);
+    if (step == Step::none && !g_exact) {
       // Stationary by the step-by-step gradient: refresh it exactly (the multipliers need the bounds' entries) and
       // check again; a step here corrects drift.
-      exactGradient(Q, c, x, g_, nonzero_);
+      refreshGradient(c, x, mode, ws);
       g_exact = true;
-      step = subproblemStep(Q, x, ws, gradient_scale, zero_curvature);
+      step = computeStep(gradient_scale, zero_curvature);
     }
-    if (!step) {
-      chooseRelease();
-      if (release < 0 && !release_sum) {
+    if (step == Step::none) {
+      // The constraint with the most negative multiplier (lowest index on ties; the sum wins ties, which arise when a
+      // variable's column of Q and its c are zero and its multiplier is exactly the sum's), or none.
+      double mu = 0.0;
+      if (dep_ >= 0) {
+        mu = -g_dep_;
+        for (int j = 0; j < r_; ++j)
+          mu -= gf_[j];
+        mu /= static_cast<double>(r_ + 1);
+      }
+      int release = -1;
+      double most_negative = -kMultiplierTolerance * gradient_scale;
+      const Bound* bounds = ws.bounds.data();
+      const double* g = g_.data();
+      for (int i = 0; i < n_; ++i) {
+        // (selects rather than branches: the bounds' pattern is data)
+        const Bound bound = bounds[i];
+        const double at_bound = bound == Bound::lower ? g[i] + mu : -g[i];
+        const double lambda = bound == Bound::free ? kInfinity : at_bound;
+        if (lambda < most_negative) {
+          most_negative = lambda;
+          release = i;
+        }
+      }
+      if (dep_ >= 0 && mu <= most_negative) {
+        // release sum(x) = 1: the dependent variable becomes an ordinary free one
+        ws.sum_active = false;
+        const int l = dep_;
+        dep_ = -1;
+        factor_valid_ = false;
+        appendFree(l, q_ + l * ld_, x_dep_, g_dep_);
+      } else if (release >= 0) {
+        ws.bounds[release] = Bound::free;
+        appendFree(release, q_ + release * ld_, x[release], g[release]);
+      } else {
         result.converged = true;
         break;
-      }
-      if (release_sum) {
-        ws.sum_active = false;
-      } else {
-        ws.bounds[release] = Bound::free;
-        free_.insert(std::upper_bound(free_.begin(), free_.end(), release), release);
       }
       ++result.iterations;
       continue;
@@ -427,36 +520,51 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
 
     // Step length: the largest alpha in (0, 1] (or the curvature minimum on a zero-curvature direction) that
     // keeps x feasible; the first constraint it hits joins the working set.
+    const int r = r_;
+    double* xf = xf_.data();
+    double* gf = gf_.data();
+    const double* y = yf_.data();
     double alpha = 1.0;
     if (zero_curvature) {
       double slope = 0.0, curvature = 0.0;
-      for (int i : free_) slope += g_[i] * p_[i];
-      for (int i : free_) {
+      for (int j = 0; j < r; ++j)
+        slope += gf[j] * y[j];
+      if (dep_ >= 0) slope += g_dep_ * y_dep_;
+      for (int a = 0; a < r + (dep_ >= 0); ++a) {
+        const double* qa = a < r ? qcol_[a] : q_ + dep_ * ld_;
+        const double ya = a < r ? y[a] : y_dep_;
         double qp = 0.0;
-        for (int j : free_) qp += Q(i, j) * p_[j];
-        curvature += p_[i] * qp;
+        for (int b = 0; b < r; ++b)
+          qp += qa[fv_[b]] * y[b];
+        if (dep_ >= 0) qp += qa[dep_] * y_dep_;
+        curvature += ya * qp;
       }
       alpha = (curvature > 0.0 && slope < 0.0) ? -slope / curvature : kInfinity;
     }
-    int blocking = -1;
-    Bound blocking_bound = Bound::free;
+    int blocking = -1; // the free entry that hits its bound first (r for the dependent variable)
     bool blocking_sum = false;
     double x_sum = 0.0, p_sum = 0.0;
-    const double upper = mode == Constraint::box ? 1.0 : kInfinity;
-    for (int i : free_) {
-      // the distance to the bound p_i points at, over |p_i| (selects: the signs of p are data)
-      const double pi = p_[i];
-      const double room = pi < 0.0 ? x[i] : upper - x[i];
-      const double a = pi == 0.0 ? kInfinity : room / std::abs(pi);
+    for (int j = 0; j < r; ++j) {
+      // the distance to the bound p_j points at, over |p_j| (selects: the signs of p are data)
+      const double pj = y[j];
+      const double room = pj < 0.0 ? xf[j] : upper - xf[j];
+      const double a = pj == 0.0 ? kInfinity : room / std::abs(pj);
       if (a < alpha) {
         alpha = a;
-        blocking = i;
+        blocking = j;
       }
-      x_sum += x[i];
-      p_sum += pi;
+      x_sum += xf[j];
+      p_sum += pj;
     }
-    if (blocking >= 0) blocking_bound = p_[blocking] < 0.0 ? Bound::lower : Bound::upper;
-    if (mode == Constraint::simplex && !ws.sum_active && p_sum > 0.0) {
+    if (dep_ >= 0 && y_dep_ < 0.0) {
+      // (the dependent variable exists in simplex mode only, where the upper bound is the sum's)
+      const double a = x_dep_ / -y_dep_;
+      if (a < alpha) {
+        alpha = a;
+        blocking = r;
+      }
+    }
+    if (mode == Constraint::simplex && dep_ < 0 && p_sum > 0.0) {
       // (the simplex has no upper bounds and its lower bounds sit at 0, so sum(x) is the free variables' sum)
       const double a = std::max(0.0, 1.0 - x_sum) / p_sum;
       if (a < alpha) {
@@ -465,7 +573,7 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
         blocking_sum = true;
       }
     }
-    if (!std::isfinite(alpha)) alpha = 0.0;  // no curvature and no constraint ahead: only possible for p ~ 0
+    if (!std::isfinite(alpha)) alpha = 0.0; // no curvature and no constraint ahead: only possible for p ~ 0
     alpha = std::max(alpha, 0.0);
     // x += alpha p, and the free gradient along: a Newton step removes the fraction alpha of the reduced gradient
     // Z^T g_F (Z^T Q_FF Z y = -Z^T g_F), so g_F needs no product with Q. g_F is then exact only up to a multiple of
@@ -473,53 +581,78 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
     // taken after a refresh). Other steps update g_F += alpha Q_FF p_F.
     if (alpha != 0.0) {
       g_exact = false;
-      for (int j : free_) x[j] += alpha * p_[j];
-      if (step_newton_) {
-        const double g_dependent = step_dependent_ >= 0 ? g_[step_dependent_] : 0.0, keep = 1.0 - alpha;
-        for (int i : free_) g_[i] = g_dependent + keep * (g_[i] - g_dependent);
+      if (step == Step::newton) {
+        for (int j = 0; j < r; ++j)
+          xf[j] += alpha * y[j];
+        const double g_dependent = dep_ >= 0 ? g_dep_ : 0.0, keep = 1.0 - alpha;
+        for (int j = 0; j < r; ++j)
+          gf[j] = g_dependent + keep * (gf[j] - g_dependent);
       } else {
-        for (int j : free_) {
-          const double* qj = Q.data() + j * Q.outerStride();
-          const double dj = alpha * p_[j];
-          for (int i : free_) g_[i] += dj * qj[i];
+        const int count = r + (dep_ >= 0);
+        for (int b = 0; b < count; ++b) {
+          const double* qb = b < r ? qcol_[b] : q_ + dep_ * ld_;
+          const double db = alpha * (b < r ? y[b] : y_dep_);
+          for (int a = 0; a < r; ++a)
+            gf[a] += db * qb[fv_[a]];
+          if (dep_ >= 0) g_dep_ += db * qb[dep_];
         }
+        for (int j = 0; j < r; ++j)
+          xf[j] += alpha * y[j];
       }
+      if (dep_ >= 0) x_dep_ += alpha * y_dep_;
     }
     // A variable the step drove to within kBoundSnap of a bound (but not past the blocking one) joins the working
     // set there too: a Newton step whose minimizer lies on a bound lands on it only up to rounding, and a weight
     // left free at 1e-17 would stay in every later factorization (and frame, through the warm start).
     // (the blocking variable goes onto its bound the same way, exactly)
-    int removed = 0;
-    for (int i : free_) {
-      Bound snap = Bound::free;
-      if (i == blocking) {
-        snap = blocking_bound;
-      } else {
-        if (p_[i] < 0.0 && x[i] < kBoundSnap) snap = Bound::lower;
-        if (mode == Constraint::box && p_[i] > 0.0 && x[i] > 1.0 - kBoundSnap) snap = Bound::upper;
-      }
-      if (snap == Bound::free) continue;
-      const double target = snap == Bound::lower ? 0.0 : 1.0;
-      const double delta = target - x[i];
+    auto snapOf = [&](int j, double xj, double pj) {
+      if (j == blocking) return pj < 0.0 ? Bound::lower : Bound::upper;
+      if (pj < 0.0 && xj < kBoundSnap) return Bound::lower;
+      if (mode == Constraint::box && pj > 0.0 && xj > 1.0 - kBoundSnap) return Bound::upper;
+      return Bound::free;
+    };
+    auto moveToBound = [&](int variable, double& xj, Bound bound) {
+      const double target = bound == Bound::lower ? 0.0 : 1.0;
+      const double delta = target - xj;
       if (delta != 0.0) {
-        const double* qi = Q.data() + i * Q.outerStride();
-        for (int j : free_) g_[j] += delta * qi[j];
+        const double* qv = q_ + variable * ld_;
+        for (int a = 0; a < r_; ++a)
+          gf_[a] += delta * qv[fv_[a]];
+        if (dep_ >= 0) g_dep_ += delta * qv[dep_];
         g_exact = false;
       }
-      x[i] = target;
-      ws.bounds[i] = snap;
-      ++removed;
+      xj = target;
+      x[variable] = target;
+      ws.bounds[variable] = bound;
+    };
+    // the free entries that leave, from the last down (a removal shifts the entries after it)
+    for (int j = r - 1; j >= 0; --j) {
+      const Bound bound = snapOf(j, xf[j], y[j]);
+      if (bound == Bound::free) continue;
+      moveToBound(fv_[j], xf[j], bound);
+      removeFree(j);
     }
-    if (removed == 1 && blocking >= 0) {
-      removeFree(blocking);
-    } else if (removed > 0) {
-      free_.erase(std::remove_if(free_.begin(), free_.end(), [&](int i) { return ws.bounds[i] != Bound::free; }),
-                  free_.end());
+    if (dep_ >= 0) {
+      const Bound bound = snapOf(r, x_dep_, y_dep_);
+      if (bound != Bound::free) {
+        moveToBound(dep_, x_dep_, bound);
+        // sum(x) = 1 still holds on the others: another free variable becomes the dependent one
+        dep_ = -1;
+        if (r_ > 0) {
+          chooseDependent();
+        } else {
+          ws.sum_active = false; // (only by rounding: nothing free is left to carry the sum)
+        }
+      }
     }
-    if (blocking_sum) ws.sum_active = true;
+    if (blocking_sum && r_ > 0) {
+      ws.sum_active = true;
+      chooseDependent();
+    }
     ++result.iterations;
   }
-  if (!g_exact) exactGradient(Q, c, x, g_, nonzero_);  // (iteration limit) the reported residual and gradient are exact
+  if (!g_exact) refreshGradient(c, x, mode, ws); // (iteration limit) the reported residual and gradient are exact
+  storeFree(x);
   result.kkt_residual = kktResidual(x, ws, mode, gradient_scale);
   x_last_ = x;
   c_last_ = c;
@@ -527,4 +660,4 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
   return result;
 }
 
-}  // namespace solver
+} // namespace solver

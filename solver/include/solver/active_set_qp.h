@@ -5,9 +5,9 @@
 //   s.t.   x >= 0 and, by mode,  sum(x) <= 1   (Constraint::simplex)
 //                           or  x <= 1         (Constraint::box)
 //
-// Q (n by n, both triangles stored) is symmetric positive semi-definite; it may be singular (duplicate poses, a region that sees few
-// markers). The feasible set is bounded, so a minimizer always exists; when it is not unique the method returns
-// one deterministically. Each iteration solves the equality-constrained subproblem on the free variables with a
+// Q (n by n, both triangles stored) is symmetric positive semi-definite; it may be singular (duplicate poses, a region
+// that sees few markers). The feasible set is bounded, so a minimizer always exists; when it is not unique the method
+// returns one deterministically. Each iteration solves the equality-constrained subproblem on the free variables with a
 // Cholesky factorization of the reduced Hessian: updated in O(r^2) when one variable joins or leaves the free set,
 // recomputed with diagonal pivoting (which detects rank) otherwise; directions of zero curvature are followed to the
 // next constraint. A variable that a step leaves within 1e-14 of a bound is put on that bound. Between stationary
@@ -26,7 +26,7 @@ enum class Bound : std::uint8_t { free, lower, upper };
 
 // The working set: which bounds are held active, and (simplex only) whether sum(x) = 1 is held active.
 struct WorkingSet {
-  std::vector<Bound> bounds;  // #n
+  std::vector<Bound> bounds; // #n
   bool sum_active = false;
 
   // The working set of x = 0 (every lower bound active): the cold start.
@@ -36,11 +36,11 @@ struct WorkingSet {
 struct QpResult {
   bool converged = false;
   int iterations = 0;
-  double kkt_residual = 0.0;  // max violation of stationarity, dual feasibility and complementarity, relative
+  double kkt_residual = 0.0; // max violation of stationarity, dual feasibility and complementarity, relative
 };
 
 class ActiveSetQp {
- public:
+public:
   // Allocates the workspace for problems of up to n variables. Nothing allocates after this.
   explicit ActiveSetQp(int n = 0);
   void resize(int n);
@@ -63,44 +63,67 @@ class ActiveSetQp {
                  Constraint mode, Eigen::Ref<Eigen::VectorXd> x, WorkingSet& ws, int max_iterations,
                  bool same_hessian = false);
 
- private:
-  // Computes the step p on the free variables; returns false when x is already stationary on them.
-  bool subproblemStep(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& x,
-                      const WorkingSet& ws, double gradient_scale, bool& zero_curvature);
+private:
+  // What the step on the free variables is.
+  enum class Step : std::uint8_t { none, newton, other };
+  // Computes the step yf_ (and y_dep_) on the free variables; none when x is already stationary on them. `other` is a
+  // step of a rank-deficient reduced problem: a zero-curvature direction (zero_curvature) or its basic solution.
+  Step computeStep(double gradient_scale, bool& zero_curvature);
+  // Factorizes the reduced Hessian of the free set from scratch, with pivoting; on full rank the free arrays are put
+  // in pivot order and the factor is kept (factor_valid_). Returns the numerical rank.
+  int factorFromScratch();
+  // Appends free variable `variable` to the free arrays, and to the factor when it is valid.
+  void appendFree(int variable, const double* column, double x, double g);
+  // Removes the free arrays' entry `row` (and its factor row, a rank-1 update of the rows below it).
+  void removeFree(int row);
+  // Makes the largest free variable the one that sum(x) = 1 eliminates (the factor is then invalid).
+  void chooseDependent();
+  // g = Q x - c exactly, over x's nonzeros (the free variables, and the upper bounds in box mode).
+  void refreshGradient(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen::VectorXd> x, Constraint mode,
+                       const WorkingSet& ws);
+  // Rebuilds the free arrays from a working set (the factor is then invalid, unless nothing is free).
+  void loadFreeSet(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& x,
+                   const WorkingSet& ws);
+  // True when the free arrays describe exactly the free set of `ws`.
+  bool freeSetMatches(const WorkingSet& ws) const;
+  // Writes the free arrays' x back into x.
+  void storeFree(Eigen::Ref<Eigen::VectorXd> x) const;
   double kktResidual(const Eigen::Ref<const Eigen::VectorXd>& x, const WorkingSet& ws, Constraint mode,
                      double gradient_scale) const;
-  // Brings the cached factor to the reduced set reduced_ (eliminated variable `dependent`) when it differs from the
-  // cached one by at most one variable; false when it cannot (then the caller refactorizes from scratch).
-  bool updateFactor(const Eigen::Ref<const Eigen::MatrixXd>& Q, const WorkingSet& ws, int dependent);
-  // Appends `variable` as the factor's last row; false (factor untouched) when its pivot is below the rank tolerance.
-  bool appendToFactor(const Eigen::Ref<const Eigen::MatrixXd>& Q, int dependent, int variable);
-  // Drops factor row `row` (a rank-1 update of the rows below it).
-  void removeFromFactor(int row);
 
   int n_ = 0;
-  Eigen::VectorXd g_;        // Q x - c: exact at the end of a solve; during one, current on the free variables
-  Eigen::VectorXd p_;        // step, full length (set on the free variables only)
-  Eigen::MatrixXd H_;        // reduced Hessian workspace, factorized in place
-  Eigen::VectorXd rhs_;      // workspace (reciprocal pivots of the factor)
-  Eigen::VectorXd tmp_;
-  std::vector<int> free_;    // indices of free variables, increasing (kept in step with the working set by solve)
-  std::vector<int> reduced_; // free variables that stay independent in the reduced problem
-  bool step_newton_ = false; // the last step is the reduced problem's Newton step (full rank)
-  int step_dependent_ = -1;  // the variable the last step eliminated through sum(p) = 0, or -1
-  std::vector<int> perm_;    // pivot order of the pivoted Cholesky
-  std::vector<int> nonzero_; // workspace: the indices of x's nonzeros
+  const double* q_ = nullptr; // the Hessian of the current solve, column-major with leading dimension ld_
+  Eigen::Index ld_ = 0;
+  Eigen::VectorXd g_; // Q x - c: exact at the end of a solve; during one, exact after each refresh
+
+  // The free variables, kept contiguous so that every per-iteration loop runs over r_ consecutive entries: fv_[j] for
+  // j < r_ (in factor order while the factor is valid) and, while sum(x) = 1 is held, the dependent variable dep_ that
+  // it eliminates (p_dep = -sum p). Their x, gradient and step live in xf_, gf_, yf_ (x_dep_, g_dep_, y_dep_); the
+  // gradient is current on them between refreshes. x itself is written back at refreshes and at the end.
+  int r_ = 0;
+  std::vector<int> fv_;
+  std::vector<const double*> qcol_; // Q's column of fv_[j]
+  Eigen::VectorXd xf_, gf_, yf_;
+  int dep_ = -1;
+  double x_dep_ = 0.0, g_dep_ = 0.0, y_dep_ = 0.0;
+
+  // The full-rank Cholesky factor of the reduced Hessian on fv_ (lower triangle of H_, rows in fv_ order) with its
+  // reciprocal pivots, kept across iterations and (with the same Q) across solves, so that adding or dropping one
+  // variable costs O(r^2) instead of O(r^3). After a rank-deficient factorization H_ holds the pivoted factor instead.
+  Eigen::MatrixXd H_;
+  Eigen::VectorXd inverse_pivot_;
+  Eigen::VectorXd work_; // workspace: the substitutions' right-hand side, the removal's rotated column
+  bool factor_valid_ = false;
+  int factor_updates_ = 0;       // updates since the last factorization from scratch
+  double factor_max_diag_ = 0.0; // largest diagonal entry of the factored matrix (the rank tolerance's scale)
+  std::vector<int> perm_;        // pivot order of the last pivoted Cholesky
+  std::vector<int> order_int_;   // workspace for reordering the free arrays
+  Eigen::VectorXd order_double_;
+  std::vector<const double*> order_column_;
+
   // the last solve's answer and linear term (g_ is exact there), for a warm start with the same Q
   Eigen::VectorXd x_last_, c_last_;
   bool last_valid_ = false;
-  // The full-rank Cholesky factor of the last reduced Hessian, kept in H_ (lower triangle, rows in factor order)
-  // between the iterations of one solve, so that adding or dropping one variable costs O(r^2) instead of O(r^3).
-  bool factor_valid_ = false;
-  int factor_size_ = 0;
-  int factor_dependent_ = -1;     // the variable eliminated through sum(p) = 0, -1 when the sum is not held
-  int factor_updates_ = 0;        // updates since the last factorization from scratch
-  double factor_max_diag_ = 0.0;  // largest diagonal entry of the factored matrix (the rank tolerance's scale)
-  std::vector<int> factor_vars_;  // #factor_size_: the variable of each factor row
-  std::vector<int> factor_slot_;  // #n: the factor row of each variable, or -1
 };
 
-}  // namespace solver
+} // namespace solver
