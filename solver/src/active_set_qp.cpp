@@ -48,6 +48,7 @@ void ActiveSetQp::resize(int n) {
   H_.resize(n, n);
   inverse_pivot_.resize(n);
   work_.resize(n);
+  z_.resize(n);
   perm_.resize(n);
   order_int_.resize(n);
   order_double_.resize(n);
@@ -58,6 +59,7 @@ void ActiveSetQp::resize(int n) {
   dep_ = -1;
   last_valid_ = false;
   factor_valid_ = false;
+  z_valid_ = false;
 }
 
 void ActiveSetQp::loadFreeSet(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& x,
@@ -74,6 +76,7 @@ void ActiveSetQp::loadFreeSet(const Eigen::Ref<const Eigen::MatrixXd>& Q, const 
   if (ws.sum_active && r_ > 0) chooseDependent();
   // an empty factor is a valid one: variables are then appended one at a time
   factor_valid_ = r_ == 0;
+  z_valid_ = false;
   factor_updates_ = 0;
   factor_max_diag_ = 0.0;
 }
@@ -126,6 +129,7 @@ void ActiveSetQp::chooseDependent() {
     --r_;
   }
   factor_valid_ = false;
+  z_valid_ = false;
 }
 
 void ActiveSetQp::refreshGradient(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen::VectorXd> x,
@@ -137,6 +141,12 @@ void ActiveSetQp::refreshGradient(const Eigen::Ref<const Eigen::VectorXd>& c, Ei
   for (int i = 0; i < n_; ++i)
     g[i] = -c[i];
   int j = 0;
+  for (; j + 3 < r_; j += 4) {
+    const double a = xf_[j], b = xf_[j + 1], e = xf_[j + 2], f = xf_[j + 3];
+    const double *qa = qcol_[j], *qb = qcol_[j + 1], *qe = qcol_[j + 2], *qf = qcol_[j + 3];
+    for (int i = 0; i < n_; ++i)
+      g[i] += (a * qa[i] + b * qb[i]) + (e * qe[i] + f * qf[i]);
+  }
   for (; j + 1 < r_; j += 2) {
     const double a = xf_[j], b = xf_[j + 1];
     const double *qa = qcol_[j], *qb = qcol_[j + 1];
@@ -165,6 +175,7 @@ void ActiveSetQp::refreshGradient(const Eigen::Ref<const Eigen::VectorXd>& c, Ei
   for (int k = 0; k < r_; ++k)
     gf_[k] = g[fv_[k]];
   if (dep_ >= 0) g_dep_ = g[dep_];
+  z_valid_ = false;
 }
 
 int ActiveSetQp::factorFromScratch() {
@@ -183,6 +194,7 @@ int ActiveSetQp::factorFromScratch() {
     max_diag = std::max(max_diag, H(b, b));
   }
   const int rank = detail::pivotedCholesky(H, perm_, kPivotTolerance);
+  z_valid_ = false;
   if (rank < r) {
     factor_valid_ = false; // H_ holds the pivoted factor for this step only
     return rank;
@@ -250,10 +262,18 @@ void ActiveSetQp::appendFree(int variable, const double* column, double x, doubl
       inverse_pivot_[s] = 1.0 / pivot;
       factor_max_diag_ = max_diag;
       ++factor_updates_;
+      if (z_valid_) {
+        // the new row of L z = b: w^T z + pivot z_s = b_s
+        double b = (dep_ >= 0 ? g_dep_ : 0.0) - g;
+        for (int i = 0; i < s; ++i)
+          b -= w[i] * z_[i];
+        z_[s] = b / pivot;
+      }
     } else {
       factor_valid_ = false; // (nearly) dependent: the next step refactorizes with pivoting
     }
   }
+  if (!factor_valid_) z_valid_ = false;
   fv_[s] = variable;
   qcol_[s] = column;
   xf_[s] = x;
@@ -270,9 +290,12 @@ void ActiveSetQp::removeFree(int row) {
     auto at = [&](int i, int j) -> double& { return L[i + j * ld]; };
     // Dropping row/column `row` of H = L L^T leaves the rows below it with L22 L22^T + v v^T, v = L(row+1:, row):
     // a rank-1 update (never a downdate, so always stable), done with plane rotations.
+    // (the rotations mix column k with v; z's entry k mixes with v's the same way, v's starting as z_row)
     double* v = work_.data();
     for (int i = row + 1; i < s; ++i)
       v[i] = at(i, row);
+    double* z = z_.data();
+    double carried = z[row];
     for (int k = row + 1; k < s; ++k) {
       const double lkk = at(k, k), vk = v[k];
       const double radius = std::sqrt(lkk * lkk + vk * vk);
@@ -280,6 +303,9 @@ void ActiveSetQp::removeFree(int row) {
       const double cosine = radius * inverse, sine = vk * inverse, inverse_cosine = lkk / radius;
       at(k, k) = radius;
       inverse_pivot_[k] = 1.0 / radius;
+      const double c = lkk / radius, sn = vk / radius, zk = z[k];
+      z[k - 1] = c * zk + sn * carried;
+      carried = c * carried - sn * zk;
       double* lk = L + k * ld;
       for (int i = k + 1; i < s; ++i) {
         const double lik = (lk[i] + sine * v[i]) * inverse_cosine;
@@ -302,6 +328,8 @@ void ActiveSetQp::removeFree(int row) {
     for (int j = row + 1; j < s; ++j)
       inverse_pivot_[j - 1] = inverse_pivot_[j];
     ++factor_updates_;
+  } else {
+    z_valid_ = false;
   }
   for (int j = row + 1; j < s; ++j) {
     fv_[j - 1] = fv_[j];
@@ -336,21 +364,26 @@ ActiveSetQp::Step ActiveSetQp::computeStep(double gradient_scale, bool& zero_cur
   const int rank = factor_valid_ ? r : factorFromScratch();
   double* y = yf_.data();
   if (rank == r) {
-    // Full rank: the Newton step H y = -(g_a - g_l), by a forward and a back substitution with L (fv_ order).
+    // Full rank: the Newton step H y = b = -(g_a - g_l): z = L^-1 b (kept from the last step when it can be), then
+    // the back substitution y = L^-T z (fv_ order).
     const double* L = H_.data();
     const Eigen::Index ld = H_.outerStride();
     const double* inverse = inverse_pivot_.data();
-    for (int j = 0; j < r; ++j)
-      y[j] = g_dependent - gf_[j];
-    for (int k = 0; k < r; ++k) {
-      const double* lk = L + k * ld;
-      const double yk = y[k] *= inverse[k];
-      for (int i = k + 1; i < r; ++i)
-        y[i] -= lk[i] * yk;
+    double* z = z_.data();
+    if (!z_valid_) {
+      for (int j = 0; j < r; ++j)
+        z[j] = g_dependent - gf_[j];
+      for (int k = 0; k < r; ++k) {
+        const double* lk = L + k * ld;
+        const double zk = z[k] *= inverse[k];
+        for (int i = k + 1; i < r; ++i)
+          z[i] -= lk[i] * zk;
+      }
+      z_valid_ = true;
     }
     for (int k = r - 1; k >= 0; --k) {
       const double* lk = L + k * ld;
-      double sum = y[k];
+      double sum = z[k];
       for (int i = k + 1; i < r; ++i)
         sum -= lk[i] * y[i];
       y[k] = sum * inverse[k];
@@ -464,6 +497,7 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
     refreshGradient(c, x, mode, ws);
   }
   bool g_exact = true;
+  z_valid_ = false; // (c has changed)
   const double upper = mode == Constraint::box ? 1.0 : kInfinity;
 
   while (result.iterations < max_iterations) {
@@ -477,6 +511,9 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
       step = computeStep(gradient_scale, zero_curvature);
     }
     if (step == Step::none) {
+      // stationary: the reduced gradient counts as 0, and so does z
+      std::fill(z_.data(), z_.data() + r_, 0.0);
+      z_valid_ = factor_valid_;
       // The constraint with the most negative multiplier (lowest index on ties; the sum wins ties, which arise when a
       // variable's column of Q and its c are zero and its multiplier is exactly the sum's), or none.
       double mu = 0.0;
@@ -486,20 +523,21 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
           mu -= gf_[j];
         mu /= static_cast<double>(r_ + 1);
       }
+      // (the minimum first, by selects, then its first index: which multipliers are negative is data, which the
+      // branch predictor cannot learn)
       int release = -1;
-      double most_negative = -kMultiplierTolerance * gradient_scale;
+      const double threshold = -kMultiplierTolerance * gradient_scale;
+      double most_negative = threshold;
       const Bound* bounds = ws.bounds.data();
       const double* g = g_.data();
+      double* lambda = work_.data();
       for (int i = 0; i < n_; ++i) {
-        // (selects rather than branches: the bounds' pattern is data)
         const Bound bound = bounds[i];
         const double at_bound = bound == Bound::lower ? g[i] + mu : -g[i];
-        const double lambda = bound == Bound::free ? kInfinity : at_bound;
-        if (lambda < most_negative) {
-          most_negative = lambda;
-          release = i;
-        }
+        lambda[i] = bound == Bound::free ? kInfinity : at_bound;
+        most_negative = lambda[i] < most_negative ? lambda[i] : most_negative;
       }
+      if (most_negative < threshold) release = static_cast<int>(std::find(lambda, lambda + n_, most_negative) - lambda);
       if (dep_ >= 0 && mu <= most_negative) {
         // release sum(x) = 1: the dependent variable becomes an ordinary free one
         ws.sum_active = false;
@@ -544,17 +582,23 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
     int blocking = -1; // the free entry that hits its bound first (r for the dependent variable)
     bool blocking_sum = false;
     double x_sum = 0.0, p_sum = 0.0;
-    for (int j = 0; j < r; ++j) {
-      // the distance to the bound p_j points at, over |p_j| (selects: the signs of p are data)
-      const double pj = y[j];
-      const double room = pj < 0.0 ? xf[j] : upper - xf[j];
-      const double a = pj == 0.0 ? kInfinity : room / std::abs(pj);
-      if (a < alpha) {
-        alpha = a;
-        blocking = j;
+    {
+      // the distance to the bound p_j points at, over |p_j| (selects: the signs of p are data); the first entry with
+      // the smallest ratio blocks
+      double* ratio = work_.data();
+      double nearest = alpha;
+      for (int j = 0; j < r; ++j) {
+        const double pj = y[j];
+        const double room = pj < 0.0 ? xf[j] : upper - xf[j];
+        ratio[j] = pj == 0.0 ? kInfinity : room / std::abs(pj);
+        nearest = ratio[j] < nearest ? ratio[j] : nearest;
+        x_sum += xf[j];
+        p_sum += pj;
       }
-      x_sum += xf[j];
-      p_sum += pj;
+      if (nearest < alpha) {
+        alpha = nearest;
+        blocking = static_cast<int>(std::find(ratio, ratio + r, nearest) - ratio);
+      }
     }
     if (dep_ >= 0 && y_dep_ < 0.0) {
       // (the dependent variable exists in simplex mode only, where the upper bound is the sum's)
@@ -587,7 +631,11 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
         const double g_dependent = dep_ >= 0 ? g_dep_ : 0.0, keep = 1.0 - alpha;
         for (int j = 0; j < r; ++j)
           gf[j] = g_dependent + keep * (gf[j] - g_dependent);
+        if (z_valid_)
+          for (int j = 0; j < r; ++j)
+            z_[j] *= keep;
       } else {
+        z_valid_ = false;
         const int count = r + (dep_ >= 0);
         for (int b = 0; b < count; ++b) {
           const double* qb = b < r ? qcol_[b] : q_ + dep_ * ld_;
@@ -625,12 +673,28 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
       x[variable] = target;
       ws.bounds[variable] = bound;
     };
-    // the free entries that leave, from the last down (a removal shifts the entries after it)
-    for (int j = r - 1; j >= 0; --j) {
-      const Bound bound = snapOf(j, xf[j], y[j]);
-      if (bound == Bound::free) continue;
-      moveToBound(fv_[j], xf[j], bound);
-      removeFree(j);
+    // Usually only the blocking entry leaves; the others are checked without branching on each.
+    int others = 0;
+    for (int j = 0; j < r_; ++j) {
+      const bool low = (y[j] < 0.0) & (xf[j] < kBoundSnap);
+      const bool high = (mode == Constraint::box) & (y[j] > 0.0) & (xf[j] > 1.0 - kBoundSnap);
+      others += (low | high) & (j != blocking);
+    }
+    if (others == 0) {
+      if (blocking >= 0 && blocking < r) {
+        moveToBound(fv_[blocking], xf[blocking], y[blocking] < 0.0 ? Bound::lower : Bound::upper);
+        removeFree(blocking);
+      }
+    } else {
+      // the free entries that leave, from the last down (a removal shifts the entries after it)
+      for (int j = r - 1; j >= 0; --j) {
+        const Bound bound = snapOf(j, xf[j], y[j]);
+        if (bound == Bound::free) continue;
+        // (z is kept through the blocking variable's move, which only undoes rounding; a snap is a real change)
+        if (j != blocking) z_valid_ = false;
+        moveToBound(fv_[j], xf[j], bound);
+        removeFree(j);
+      }
     }
     if (dep_ >= 0) {
       const Bound bound = snapOf(r, x_dep_, y_dep_);

@@ -112,7 +112,12 @@ private:
   // variable costs O(r^2) instead of O(r^3). After a rank-deficient factorization H_ holds the pivoted factor instead.
   Eigen::MatrixXd H_;
   Eigen::VectorXd inverse_pivot_;
-  Eigen::VectorXd work_; // workspace: the substitutions' right-hand side, the removal's rotated column
+  Eigen::VectorXd work_; // workspace: the appended row, the removal's rotated column
+  // z_ = L^-1 b, the Newton step's right-hand side b = -(g_F - g_dep) after the forward substitution, kept in step
+  // with the factor (a Newton step scales it, a removal rotates it, an append adds one entry), so that a step costs
+  // one back substitution. At a stationary point it is 0.
+  Eigen::VectorXd z_;
+  bool z_valid_ = false;
   bool factor_valid_ = false;
   int factor_updates_ = 0;       // updates since the last factorization from scratch
   double factor_max_diag_ = 0.0; // largest diagonal entry of the factored matrix (the rank tolerance's scale)
