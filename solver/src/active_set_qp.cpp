@@ -55,11 +55,23 @@ void ActiveSetQp::resize(int n) {
   order_column_.resize(n);
   x_last_.resize(n);
   c_last_.resize(n);
+  lambda_sign_.resize(n);
+  lambda_mu_.resize(n);
+  lambda_offset_.resize(n);
   r_ = 0;
   dep_ = -1;
   last_valid_ = false;
   factor_valid_ = false;
   z_valid_ = false;
+}
+
+void ActiveSetQp::setBound(WorkingSet& ws, int i, Bound bound) {
+  ws.bounds[i] = bound;
+  // the multiplier of a bound is lambda = sign g_i + mu_part mu + offset: g_i + mu at a lower bound (the sum's mu
+  // is 0 when it is not held), -g_i at an upper bound, and +inf (never released) for a free variable
+  lambda_sign_[i] = bound == Bound::lower ? 1.0 : bound == Bound::upper ? -1.0 : 0.0;
+  lambda_mu_[i] = bound == Bound::lower ? 1.0 : 0.0;
+  lambda_offset_[i] = bound == Bound::free ? kInfinity : 0.0;
 }
 
 void ActiveSetQp::loadFreeSet(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& x,
@@ -348,6 +360,7 @@ ActiveSetQp::Step ActiveSetQp::computeStep(double gradient_scale, bool& zero_cur
   // stationary on the free variables already? With the sum held, the spread max g_F - min g_F bounds the projected
   // gradient max |g_i - mean g_F| (and is at most twice it), so testing it is safe and takes one pass.
   double g_max = -kInfinity, g_min = kInfinity;
+#pragma omp simd reduction(max : g_max) reduction(min : g_min)
   for (int j = 0; j < r; ++j) {
     g_max = std::max(g_max, gf_[j]);
     g_min = std::min(g_min, gf_[j]);
@@ -425,30 +438,25 @@ ActiveSetQp::Step ActiveSetQp::computeStep(double gradient_scale, bool& zero_cur
 
 double ActiveSetQp::kktResidual(const Eigen::Ref<const Eigen::VectorXd>& x, const WorkingSet& ws, Constraint mode,
                                 double gradient_scale) const {
+  // the sum's multiplier from the free variables (the free arrays are the working set's free set here)
   double mu = 0.0;
-  int free_count = 0;
-  for (int i = 0; i < n_; ++i)
-    if (ws.bounds[i] == Bound::free) {
-      mu -= g_[i];
-      ++free_count;
-    }
-  mu = (ws.sum_active && free_count > 0) ? mu / free_count : 0.0;
+  if (ws.sum_active && dep_ >= 0) {
+    mu = -g_[dep_];
+    for (int j = 0; j < r_; ++j)
+      mu -= g_[fv_[j]];
+    mu /= static_cast<double>(r_ + 1);
+  }
+  // (selects rather than branches: the bounds' pattern is data)
+  const bool box = mode == Constraint::box;
   double stationarity = 0.0, dual = 0.0, primal = 0.0, sum = 0.0;
   for (int i = 0; i < n_; ++i) {
-    sum += x[i];
-    primal = std::max(primal, -x[i]);
-    if (mode == Constraint::box) primal = std::max(primal, x[i] - 1.0);
-    switch (ws.bounds[i]) {
-    case Bound::free:
-      stationarity = std::max(stationarity, std::abs(g_[i] + mu));
-      break;
-    case Bound::lower:
-      dual = std::max(dual, -(g_[i] + mu));
-      break;
-    case Bound::upper:
-      dual = std::max(dual, g_[i]);
-      break;
-    }
+    const double xi = x[i], gi = g_[i];
+    const Bound bound = ws.bounds[i];
+    sum += xi;
+    primal = std::max(primal, std::max(-xi, box ? xi - 1.0 : 0.0));
+    const double shifted = gi + mu;
+    stationarity = std::max(stationarity, bound == Bound::free ? std::abs(shifted) : 0.0);
+    dual = std::max(dual, bound == Bound::lower ? -shifted : bound == Bound::upper ? gi : 0.0);
   }
   if (mode == Constraint::simplex) {
     primal = std::max(primal, sum - 1.0);
@@ -498,6 +506,8 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
   }
   bool g_exact = true;
   z_valid_ = false; // (c has changed)
+  for (int i = 0; i < n_; ++i)
+    setBound(ws, i, ws.bounds[i]);
   const double upper = mode == Constraint::box ? 1.0 : kInfinity;
 
   while (result.iterations < max_iterations) {
@@ -525,17 +535,19 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
       }
       // (the minimum first, by selects, then its first index: which multipliers are negative is data, which the
       // branch predictor cannot learn)
+      // Each bound's multiplier is an affine function of g_i and mu (see setBound), so the scan is a vectorized min
+      // over every variable (the free ones give +inf); then the first index with that value. (Which multipliers are
+      // negative is data, which a branch per variable would mispredict.)
       int release = -1;
       const double threshold = -kMultiplierTolerance * gradient_scale;
       double most_negative = threshold;
-      const Bound* bounds = ws.bounds.data();
-      const double* g = g_.data();
+      const double *g = g_.data(), *sign = lambda_sign_.data(), *mu_part = lambda_mu_.data(),
+                   *offset = lambda_offset_.data();
       double* lambda = work_.data();
+#pragma omp simd reduction(min : most_negative)
       for (int i = 0; i < n_; ++i) {
-        const Bound bound = bounds[i];
-        const double at_bound = bound == Bound::lower ? g[i] + mu : -g[i];
-        lambda[i] = bound == Bound::free ? kInfinity : at_bound;
-        most_negative = lambda[i] < most_negative ? lambda[i] : most_negative;
+        lambda[i] = sign[i] * g[i] + mu_part[i] * mu + offset[i];
+        most_negative = std::min(most_negative, lambda[i]);
       }
       if (most_negative < threshold) release = static_cast<int>(std::find(lambda, lambda + n_, most_negative) - lambda);
       if (dep_ >= 0 && mu <= most_negative) {
@@ -546,7 +558,7 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
         factor_valid_ = false;
         appendFree(l, q_ + l * ld_, x_dep_, g_dep_);
       } else if (release >= 0) {
-        ws.bounds[release] = Bound::free;
+        setBound(ws, release, Bound::free);
         appendFree(release, q_ + release * ld_, x[release], g[release]);
       } else {
         result.converged = true;
@@ -587,11 +599,12 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
       // the smallest ratio blocks
       double* ratio = work_.data();
       double nearest = alpha;
+#pragma omp simd reduction(min : nearest) reduction(+ : x_sum, p_sum)
       for (int j = 0; j < r; ++j) {
         const double pj = y[j];
         const double room = pj < 0.0 ? xf[j] : upper - xf[j];
         ratio[j] = pj == 0.0 ? kInfinity : room / std::abs(pj);
-        nearest = ratio[j] < nearest ? ratio[j] : nearest;
+        nearest = std::min(nearest, ratio[j]);
         x_sum += xf[j];
         p_sum += pj;
       }
@@ -671,7 +684,7 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
       }
       xj = target;
       x[variable] = target;
-      ws.bounds[variable] = bound;
+      setBound(ws, variable, bound);
     };
     // Usually only the blocking entry leaves; the others are checked without branching on each.
     int others = 0;

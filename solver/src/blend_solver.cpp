@@ -8,14 +8,15 @@
 namespace solver {
 namespace {
 
-constexpr int kChunkFrames = 256;  // frames whose residuals solveFrames computes together (0.5 MB for 85 markers)
+constexpr int kChunkFrames = 256; // frames whose residuals solveFrames computes together (0.5 MB for 85 markers)
 
 // Runs body(i) for i in [0, count) on up to `threads` threads, each taking a contiguous range.
 template <class Body>
 void parallelFor(int count, int threads, Body&& body) {
   threads = std::max(1, std::min(threads, count));
   if (threads == 1) {
-    for (int i = 0; i < count; ++i) body(i);
+    for (int i = 0; i < count; ++i)
+      body(i);
     return;
   }
   std::vector<std::thread> pool;
@@ -23,10 +24,12 @@ void parallelFor(int count, int threads, Body&& body) {
   for (int t = 0; t < threads; ++t) {
     const int begin = count * t / threads, end = count * (t + 1) / threads;
     pool.emplace_back([begin, end, &body] {
-      for (int i = begin; i < end; ++i) body(i);
+      for (int i = begin; i < end; ++i)
+        body(i);
     });
   }
-  for (auto& th : pool) th.join();
+  for (auto& th : pool)
+    th.join();
 }
 
 int resolveThreads(int threads) {
@@ -35,7 +38,7 @@ int resolveThreads(int threads) {
   return hw == 0 ? 1 : static_cast<int>(hw);
 }
 
-}  // namespace
+} // namespace
 
 std::string BlendSolver::setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const Eigen::Ref<const Eigen::MatrixXd>& A,
                                const Settings& settings) {
@@ -54,8 +57,8 @@ std::string BlendSolver::setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const
   for (int j = 0; j < S.cols(); ++j)
     for (int i = 0; i < S.rows(); ++i)
       if (!std::isfinite(S(i, j)))
-        return "basis entry (" + std::to_string(i) + ", " + std::to_string(j) + ") is not finite: " +
-               std::to_string(S(i, j));
+        return "basis entry (" + std::to_string(i) + ", " + std::to_string(j) +
+               ") is not finite: " + std::to_string(S(i, j));
   for (int k = 0; k < A.cols(); ++k)
     for (int q = 0; q < markers; ++q)
       if (!std::isfinite(A(q, k)) || A(q, k) < 0.0)
@@ -81,6 +84,10 @@ std::string BlendSolver::setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const
       coordinate_weight.segment<3>(3 * q).setConstant(region.a2[q]);
       if (region.a2[q] != 0.0) region.weighted.push_back(q);
     }
+    // (summed in marker order, as the frames' present weight is)
+    region.weight_total = 0.0;
+    for (const int q : region.weighted)
+      region.weight_total += region.a2[q];
     const Eigen::MatrixXd G = deltas_ * coordinate_weight.asDiagonal() * deltas_.transpose();
     // G_ii = sum_q a_q^2 ||D_qi||^2 is exactly 0 when shape i moves none of the weighted markers
     for (int i = 0; i < shape_count_; ++i)
@@ -90,7 +97,8 @@ std::string BlendSolver::setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const
     region.G.resize(s, s);
     for (int a = 0; a < s; ++a) {
       region.deltas.row(a) = deltas_.row(region.shapes[a]);
-      for (int b = 0; b < s; ++b) region.G(a, b) = G(region.shapes[a], region.shapes[b]);
+      for (int b = 0; b < s; ++b)
+        region.G(a, b) = G(region.shapes[a], region.shapes[b]);
     }
     region.G.diagonal().array() += regularisation;
     const int w = static_cast<int>(region.weighted.size());
@@ -142,14 +150,16 @@ void BlendSolver::setPrevious(int region, const Eigen::Ref<const Eigen::VectorXd
     if (value == 0.0) state.ws.bounds[a] = Bound::lower;
     if (settings_.constraint == Constraint::box && value == 1.0) state.ws.bounds[a] = Bound::upper;
   }
-  state.ws.sum_active = false;  // the method adds it back when a step reaches it
+  state.ws.sum_active = false; // the method adds it back when a step reaches it
 }
 
 bool BlendSolver::project(const double* t, const std::uint8_t* present, FrameProjection& out) const {
+  out.present_count = marker_count_;
   for (int q = 0; q < marker_count_; ++q) {
     auto r = out.r.segment<3>(3 * q);
     if (present && !present[q]) {
       r.setZero();
+      --out.present_count;
       continue;
     }
     r = Eigen::Map<const Eigen::Vector3d>(t + 3 * q) - neutral_.segment<3>(3 * q);
@@ -163,15 +173,17 @@ void BlendSolver::solveRegion(int k, const FrameProjection& frame, const std::ui
   RegionState& region = regions_[k];
   // Downdate G by the rank-3 terms of the missing markers instead of rebuilding it. Occlusions last many frames, so
   // the downdated Q is kept and redone only when the set of missing weighted markers changes.
-  double weight_present = 0.0;
+  // (only the weighted markers matter; with every marker present, as in most frames, nothing needs checking)
+  double weight_present = region.weight_total;
   bool any_missing = false, same_missing = region.q_valid;
-  for (int q = 0; q < marker_count_; ++q) {
-    const double a2 = region.a2[q];
-    const bool missing = present && !present[q];
-    if (!missing) weight_present += a2;
-    const bool drops = missing && a2 != 0.0;
-    any_missing = any_missing || drops;
-    same_missing = same_missing && (region.q_missing[q] != 0) == drops;
+  if (frame.present_count < marker_count_) {
+    weight_present = 0.0;
+    for (const int q : region.weighted) {
+      const bool missing = !present[q];
+      if (!missing) weight_present += region.a2[q];
+      any_missing = any_missing || missing;
+      same_missing = same_missing && (region.q_missing[q] != 0) == missing;
+    }
   }
   const Eigen::MatrixXd* Q = &region.G;
   bool same_hessian = region.last_q == (any_missing ? 1 : 0);
@@ -231,15 +243,14 @@ void BlendSolver::solveRegion(int k, const FrameProjection& frame, const std::ui
     info->objective = objective;
     info->fit_rms = weight_present > 0.0 ? std::sqrt(std::max(fit, 0.0) / weight_present) : 0.0;
     info->kkt_residual = result.kkt_residual;
-    int count = marker_count_;
-    if (present) count = static_cast<int>(std::count_if(present, present + marker_count_, [](auto p) { return p; }));
-    info->present_markers = count;
+    info->present_markers = frame.present_count;
   }
   // scatter: the shapes outside the QP stay at 0
   if (s == shape_count_) {
     region.x = xs;
   } else {
-    for (int a = 0; a < s; ++a) region.x[shapes[a]] = xs[a];
+    for (int a = 0; a < s; ++a)
+      region.x[shapes[a]] = xs[a];
   }
   w = region.x;
 }
@@ -254,10 +265,10 @@ SolveError BlendSolver::solveFrame(const Eigen::Ref<const Eigen::VectorXd>& t, c
   return SolveError::none;
 }
 
-SolveError BlendSolver::solveFrames(
-    const Eigen::Ref<const Eigen::MatrixXd>& T,
-    const Eigen::Ref<const Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic>>& present,
-    Eigen::Ref<Eigen::MatrixXd> W, SolveInfo* info, int threads) {
+SolveError
+BlendSolver::solveFrames(const Eigen::Ref<const Eigen::MatrixXd>& T,
+                         const Eigen::Ref<const Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic>>& present,
+                         Eigen::Ref<Eigen::MatrixXd> W, SolveInfo* info, int threads) {
   assert(T.rows() == 3 * marker_count_ && "T must have 3 rows per marker");
   assert((present.size() == 0 || (present.rows() == marker_count_ && present.cols() == T.cols())) &&
          "present must be #markers by #frames or empty");
@@ -276,7 +287,8 @@ SolveError BlendSolver::solveFrames(
     const int count = std::min(kChunkFrames, frames - begin);
     auto presence = [&](int f) { return present.size() ? present.col(f).data() : nullptr; };
     // project every frame of the chunk once; all regions share the projections
-    parallelFor(count, threads, [&](int j) { valid[j] = project(T.col(begin + j).data(), presence(begin + j), chunk_[j]); });
+    parallelFor(count, threads,
+                [&](int j) { valid[j] = project(T.col(begin + j).data(), presence(begin + j), chunk_[j]); });
     // each region walks the chunk in order (warm start and smoothing chain frame to frame)
     parallelFor(region_count_, threads, [&](int k) {
       for (int j = 0; j < count; ++j) {
@@ -297,4 +309,4 @@ SolveError BlendSolver::solveFrames(
   return first_error;
 }
 
-}  // namespace solver
+} // namespace solver

@@ -6,8 +6,8 @@
 
 namespace solver {
 
-RigidAlignResult rigidAlign(const Eigen::Ref<const Eigen::Matrix3Xd>& from, const Eigen::Ref<const Eigen::Matrix3Xd>& to,
-                            const std::uint8_t* present) {
+RigidAlignResult rigidAlign(const Eigen::Ref<const Eigen::Matrix3Xd>& from,
+                            const Eigen::Ref<const Eigen::Matrix3Xd>& to, const std::uint8_t* present) {
   assert(from.cols() == to.cols() && "from and to must have the same number of points");
   RigidAlignResult result;
   const int n = static_cast<int>(from.cols());
@@ -63,4 +63,4 @@ RigidAlignResult rigidAlign(const Eigen::Ref<const Eigen::Matrix3Xd>& from, cons
   return result;
 }
 
-}  // namespace solver
+} // namespace solver

@@ -4,7 +4,9 @@
 
 namespace solver {
 
-const char* constraintName(Constraint c) { return c == Constraint::simplex ? "simplex" : "box"; }
+const char* constraintName(Constraint c) {
+  return c == Constraint::simplex ? "simplex" : "box";
+}
 
 bool parseConstraint(const std::string& text, Constraint& out) {
   if (text == "simplex") {
@@ -33,4 +35,4 @@ std::vector<std::string> validateSettings(const Settings& settings) {
   return problems;
 }
 
-}  // namespace solver
+} // namespace solver

@@ -84,6 +84,8 @@ private:
   // Rebuilds the free arrays from a working set (the factor is then invalid, unless nothing is free).
   void loadFreeSet(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& x,
                    const WorkingSet& ws);
+  // Puts variable i on `bound` in ws, with its multiplier's coefficients.
+  void setBound(WorkingSet& ws, int i, Bound bound);
   // True when the free arrays describe exactly the free set of `ws`.
   bool freeSetMatches(const WorkingSet& ws) const;
   // Writes the free arrays' x back into x.
@@ -125,6 +127,9 @@ private:
   std::vector<int> order_int_;   // workspace for reordering the free arrays
   Eigen::VectorXd order_double_;
   std::vector<const double*> order_column_;
+
+  // per variable, its multiplier lambda = sign g_i + mu_part mu + offset (see setBound), for a branch-free scan
+  Eigen::VectorXd lambda_sign_, lambda_mu_, lambda_offset_;
 
   // the last solve's answer and linear term (g_ is exact there), for a warm start with the same Q
   Eigen::VectorXd x_last_, c_last_;

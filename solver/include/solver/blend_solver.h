@@ -30,7 +30,7 @@
 namespace solver {
 
 class BlendSolver {
- public:
+public:
   // Validates and precomputes.
   // @param[in] S  3*#markers by (#shapes+1): column i holds the stabilized markers of training pose i (x0,y0,z0,x1,..),
   //               the neutral pose first. Finite, #shapes >= 1, #markers >= 1.
@@ -41,7 +41,7 @@ class BlendSolver {
                     const Settings& settings);
 
   int markerCount() const { return marker_count_; }
-  int shapeCount() const { return shape_count_; }  // #shapes, the non-neutral poses
+  int shapeCount() const { return shape_count_; } // #shapes, the non-neutral poses
   int regionCount() const { return region_count_; }
   const Settings& settings() const { return settings_; }
 
@@ -76,42 +76,44 @@ class BlendSolver {
                          const Eigen::Ref<const Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic>>& present,
                          Eigen::Ref<Eigen::MatrixXd> W, SolveInfo* info, int threads = 0);
 
- private:
+private:
   // Region k's QP lives on its #s shapes (all #shapes with smoothing): x_s = x(shapes).
   struct RegionState {
-    std::vector<int> shapes;  // #s: the shapes in the QP, increasing
-    Eigen::MatrixXd deltas;   // #s by 3*#markers: the rows of D^T for those shapes (for the downdates)
-    Eigen::MatrixXd G;  // D_s^T A^2 D_s + (damping + smoothing) I, #s by #s
-    Eigen::MatrixXd Q;  // G downdated for the missing markers flagged in q_missing
-    std::vector<std::uint8_t> q_missing;  // #markers: the weighted markers Q leaves out (valid when q_valid)
+    std::vector<int> shapes;             // #s: the shapes in the QP, increasing
+    Eigen::MatrixXd deltas;              // #s by 3*#markers: the rows of D^T for those shapes (for the downdates)
+    Eigen::MatrixXd G;                   // D_s^T A^2 D_s + (damping + smoothing) I, #s by #s
+    Eigen::MatrixXd Q;                   // G downdated for the missing markers flagged in q_missing
+    std::vector<std::uint8_t> q_missing; // #markers: the weighted markers Q leaves out (valid when q_valid)
     bool q_valid = false;
-    int last_q = -1;    // the matrix of the last solve: 0 = G, 1 = Q (as it is now), -1 = none yet
-    Eigen::VectorXd a2; // #markers squared marker weights
-    std::vector<int> weighted;  // #w: the markers with a2 > 0, increasing
-    Eigen::MatrixXd E;  // #s by 3*#w: column block j = a_q^2 D_q,s^T for q = weighted[j], so c = E r_w
-    Eigen::VectorXd rw; // 3*#w: the weighted markers' residuals of the current frame
-    Eigen::VectorXd c;  // #s linear term of the current frame
-    Eigen::VectorXd x;  // #shapes: the last solution (zero outside shapes), the smoothing anchor
-    Eigen::VectorXd xs; // #s: x(shapes), the warm start
-    WorkingSet ws;      // over the #s shapes
+    int last_q = -1;           // the matrix of the last solve: 0 = G, 1 = Q (as it is now), -1 = none yet
+    Eigen::VectorXd a2;        // #markers squared marker weights
+    std::vector<int> weighted; // #w: the markers with a2 > 0, increasing
+    double weight_total = 0.0; // sum of a2 over them
+    Eigen::MatrixXd E;         // #s by 3*#w: column block j = a_q^2 D_q,s^T for q = weighted[j], so c = E r_w
+    Eigen::VectorXd rw;        // 3*#w: the weighted markers' residuals of the current frame
+    Eigen::VectorXd c;         // #s linear term of the current frame
+    Eigen::VectorXd x;         // #shapes: the last solution (zero outside shapes), the smoothing anchor
+    Eigen::VectorXd xs;        // #s: x(shapes), the warm start
+    WorkingSet ws;             // over the #s shapes
     ActiveSetQp qp;
   };
   // The per-frame quantities shared by every region.
   struct FrameProjection {
-    Eigen::VectorXd r;   // 3*#markers: r_q = (t - S_0)_q, zero for missing markers
+    Eigen::VectorXd r;     // 3*#markers: r_q = (t - S_0)_q, zero for missing markers
+    int present_count = 0; // markers present in the frame
   };
 
   bool project(const double* t, const std::uint8_t* present, FrameProjection& out) const;
-  void solveRegion(int k, const FrameProjection& frame, const std::uint8_t* present, bool warm,
-                   double* w_out, SolveInfo* info);
+  void solveRegion(int k, const FrameProjection& frame, const std::uint8_t* present, bool warm, double* w_out,
+                   SolveInfo* info);
 
   Settings settings_;
   int marker_count_ = 0, shape_count_ = 0, region_count_ = 0, max_iterations_ = 0;
-  Eigen::MatrixXd deltas_;   // #shapes by 3*#markers: D^T, so marker q's 3 columns are contiguous
-  Eigen::VectorXd neutral_;  // 3*#markers S_0
+  Eigen::MatrixXd deltas_;  // #shapes by 3*#markers: D^T, so marker q's 3 columns are contiguous
+  Eigen::VectorXd neutral_; // 3*#markers S_0
   std::vector<RegionState> regions_;
-  FrameProjection frame_;    // workspace of solveFrame
-  std::vector<FrameProjection> chunk_;  // workspace of solveFrames
+  FrameProjection frame_;              // workspace of solveFrame
+  std::vector<FrameProjection> chunk_; // workspace of solveFrames
 };
 
-}  // namespace solver
+} // namespace solver

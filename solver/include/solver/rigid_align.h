@@ -7,8 +7,8 @@
 namespace solver {
 
 struct RigidTransform {
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // rotation, det(R) = +1
-  Eigen::Vector3d t = Eigen::Vector3d::Zero();      // translation
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity(); // rotation, det(R) = +1
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();     // translation
   Eigen::Vector3d apply(const Eigen::Vector3d& p) const { return R * p + t; }
 };
 
@@ -26,7 +26,7 @@ struct RigidAlignResult {
 // @param[in] present  #points flags (nonzero = use the point), or nullptr to use every point
 // @return the transform, or an error when fewer than 3 points are present, a used point is not finite, or the
 //         points are collinear or coincident (then the rotation about their line is undetermined).
-RigidAlignResult rigidAlign(const Eigen::Ref<const Eigen::Matrix3Xd>& from, const Eigen::Ref<const Eigen::Matrix3Xd>& to,
-                            const std::uint8_t* present = nullptr);
+RigidAlignResult rigidAlign(const Eigen::Ref<const Eigen::Matrix3Xd>& from,
+                            const Eigen::Ref<const Eigen::Matrix3Xd>& to, const std::uint8_t* present = nullptr);
 
-}  // namespace solver
+} // namespace solver

@@ -20,12 +20,12 @@ bool parseConstraint(const std::string& text, Constraint& out);
 
 struct Settings {
   Constraint constraint = Constraint::simplex;
-  double damping = 0.0;    // lambda_d >= 0: penalises sum_{i>=1} w_i^2. 0 is the pure paper.
-  double smoothing = 0.0;  // lambda_s >= 0: penalises sum_{i>=1} (w_i - w_prev,i)^2 against the previous frame.
-  int max_iterations = 0;  // active-set iterations per solve; 0 = automatic, 10 * (#shapes + 1) + 100
+  double damping = 0.0;   // lambda_d >= 0: penalises sum_{i>=1} w_i^2. 0 is the pure paper.
+  double smoothing = 0.0; // lambda_s >= 0: penalises sum_{i>=1} (w_i - w_prev,i)^2 against the previous frame.
+  int max_iterations = 0; // active-set iterations per solve; 0 = automatic, 10 * (#shapes + 1) + 100
 };
 
 // One message per invalid field ("damping must be finite and >= 0, got -1"); empty when the settings are valid.
 std::vector<std::string> validateSettings(const Settings& settings);
 
-}  // namespace solver
+} // namespace solver

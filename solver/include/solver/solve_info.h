@@ -4,13 +4,13 @@ namespace solver {
 
 enum class SolveError {
   none,
-  non_finite_target,  // a present marker has a NaN or Inf coordinate
+  non_finite_target, // a present marker has a NaN or Inf coordinate
 };
 
 enum class SolveStatus {
-  converged,        // the KKT conditions hold
-  iteration_limit,  // stopped at Settings::max_iterations; the weights are feasible but may not be optimal
-  not_run,          // the solve did not run (see SolveError)
+  converged,       // the KKT conditions hold
+  iteration_limit, // stopped at Settings::max_iterations; the weights are feasible but may not be optimal
+  not_run,         // the solve did not run (see SolveError)
 };
 
 struct SolveInfo {
@@ -23,4 +23,4 @@ struct SolveInfo {
   int present_markers = 0;   // markers that took part in the solve
 };
 
-}  // namespace solver
+} // namespace solver
