@@ -308,37 +308,31 @@ void ActiveSetQp::removeFree(int row) {
       v[i] = at(i, row);
     double* z = z_.data();
     double carried = z[row];
+    // Each rotation's column is written one column left and one row up at once, which closes the gap there.
     for (int k = row + 1; k < s; ++k) {
       const double lkk = at(k, k), vk = v[k];
       const double radius = std::sqrt(lkk * lkk + vk * vk);
-      const double inverse = inverse_pivot_[k];
-      const double cosine = radius * inverse, sine = vk * inverse, inverse_cosine = lkk / radius;
-      at(k, k) = radius;
-      inverse_pivot_[k] = 1.0 / radius;
-      const double c = lkk / radius, sn = vk / radius, zk = z[k];
+      const double inverse_radius = 1.0 / radius;
+      const double c = lkk * inverse_radius, sn = vk * inverse_radius;
+      inverse_pivot_[k - 1] = inverse_radius;
+      const double zk = z[k];
       z[k - 1] = c * zk + sn * carried;
       carried = c * carried - sn * zk;
-      double* lk = L + k * ld;
+      const double* from = L + k * ld;
+      double* to = L + (k - 1) * ld;
+      to[k - 1] = radius;
       for (int i = k + 1; i < s; ++i) {
-        const double lik = (lk[i] + sine * v[i]) * inverse_cosine;
-        v[i] = cosine * v[i] - sine * lik;
-        lk[i] = lik;
+        const double lik = from[i], vi = v[i];
+        to[i - 1] = c * lik + sn * vi;
+        v[i] = c * vi - sn * lik;
       }
     }
-    // close the gap: rows below `row` move up one, columns right of it move left one (lower triangle only)
+    // the columns left of `row`: their rows below it move up one
     for (int j = 0; j < row; ++j) {
       double* lj = L + j * ld;
       for (int i = row + 1; i < s; ++i)
         lj[i - 1] = lj[i];
     }
-    for (int j = row + 1; j < s; ++j) {
-      const double* from = L + j * ld;
-      double* to = L + (j - 1) * ld;
-      for (int i = j; i < s; ++i)
-        to[i - 1] = from[i];
-    }
-    for (int j = row + 1; j < s; ++j)
-      inverse_pivot_[j - 1] = inverse_pivot_[j];
     ++factor_updates_;
   } else {
     z_valid_ = false;
@@ -394,12 +388,25 @@ ActiveSetQp::Step ActiveSetQp::computeStep(double gradient_scale, bool& zero_cur
       }
       z_valid_ = true;
     }
-    for (int k = r - 1; k >= 0; --k) {
-      const double* lk = L + k * ld;
-      double sum = z[k];
-      for (int i = k + 1; i < r; ++i)
-        sum -= lk[i] * y[i];
-      y[k] = sum * inverse[k];
+    // (two rows at a time: their dot products over the entries solved so far are independent, which halves the
+    // chain of dependent additions that is the step's latency)
+    int k = r - 1;
+    for (; k >= 1; k -= 2) {
+      const double *la = L + k * ld, *lb = L + (k - 1) * ld;
+      double dot_a = 0.0, dot_b = 0.0;
+      for (int i = k + 1; i < r; ++i) {
+        dot_a += la[i] * y[i];
+        dot_b += lb[i] * y[i];
+      }
+      const double yk = (z[k] - dot_a) * inverse[k];
+      y[k] = yk;
+      y[k - 1] = (z[k - 1] - dot_b - lb[k] * yk) * inverse[k - 1];
+    }
+    if (k == 0) {
+      double dot = 0.0;
+      for (int i = 1; i < r; ++i)
+        dot += L[i] * y[i];
+      y[0] = (z[0] - dot) * inverse[0];
     }
   } else {
     // Rank deficient (in pivoted order): work with z = P b.
