@@ -610,7 +610,8 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
       for (int j = 0; j < r; ++j) {
         const double pj = y[j];
         const double room = pj < 0.0 ? xf[j] : upper - xf[j];
-        ratio[j] = pj == 0.0 ? kInfinity : room / std::abs(pj);
+        const double quotient = room / std::abs(pj); // (always divided, so that the selects need no branch)
+        ratio[j] = pj == 0.0 ? kInfinity : quotient;
         nearest = std::min(nearest, ratio[j]);
         x_sum += xf[j];
         p_sum += pj;
