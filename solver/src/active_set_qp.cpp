@@ -647,11 +647,11 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
     if (alpha != 0.0) {
       g_exact = false;
       if (step == Step::newton) {
-        for (int j = 0; j < r; ++j)
-          xf[j] += alpha * y[j];
         const double g_dependent = dep_ >= 0 ? g_dep_ : 0.0, keep = 1.0 - alpha;
-        for (int j = 0; j < r; ++j)
+        for (int j = 0; j < r; ++j) {
+          xf[j] += alpha * y[j];
           gf[j] = g_dependent + keep * (gf[j] - g_dependent);
+        }
         if (z_valid_)
           for (int j = 0; j < r; ++j)
             z_[j] *= keep;
@@ -680,10 +680,12 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
       if (mode == Constraint::box && pj > 0.0 && xj > 1.0 - kBoundSnap) return Bound::upper;
       return Bound::free;
     };
-    auto moveToBound = [&](int variable, double& xj, Bound bound) {
+    // (the blocking variable's move only undoes the rounding of x + alpha p: its effect on the gradient, of order
+    // eps * |Q|, is far below the stationarity tolerance, and the next refresh is exact anyway)
+    auto moveToBound = [&](int variable, double& xj, Bound bound, bool rounding_only) {
       const double target = bound == Bound::lower ? 0.0 : 1.0;
       const double delta = target - xj;
-      if (delta != 0.0) {
+      if (delta != 0.0 && !rounding_only) {
         const double* qv = q_ + variable * ld_;
         for (int a = 0; a < r_; ++a)
           gf_[a] += delta * qv[fv_[a]];
@@ -703,7 +705,7 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
     }
     if (others == 0) {
       if (blocking >= 0 && blocking < r) {
-        moveToBound(fv_[blocking], xf[blocking], y[blocking] < 0.0 ? Bound::lower : Bound::upper);
+        moveToBound(fv_[blocking], xf[blocking], y[blocking] < 0.0 ? Bound::lower : Bound::upper, true);
         removeFree(blocking);
       }
     } else {
@@ -713,14 +715,14 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
         if (bound == Bound::free) continue;
         // (z is kept through the blocking variable's move, which only undoes rounding; a snap is a real change)
         if (j != blocking) z_valid_ = false;
-        moveToBound(fv_[j], xf[j], bound);
+        moveToBound(fv_[j], xf[j], bound, j == blocking);
         removeFree(j);
       }
     }
     if (dep_ >= 0) {
       const Bound bound = snapOf(r, x_dep_, y_dep_);
       if (bound != Bound::free) {
-        moveToBound(dep_, x_dep_, bound);
+        moveToBound(dep_, x_dep_, bound, r == blocking);
         // sum(x) = 1 still holds on the others: another free variable becomes the dependent one
         dep_ = -1;
         if (r_ > 0) {
