@@ -388,9 +388,28 @@ ActiveSetQp::Step ActiveSetQp::computeStep(double gradient_scale, bool& zero_cur
       }
       z_valid_ = true;
     }
-    // (two rows at a time: their dot products over the entries solved so far are independent, which halves the
-    // chain of dependent additions that is the step's latency)
+    // (four rows at a time, then two, then one: their dot products over the entries solved so far are independent,
+    // which shortens the chain of dependent additions that is the step's latency)
     int k = r - 1;
+    for (; k >= 3; k -= 4) {
+      const double *la = L + k * ld, *lb = L + (k - 1) * ld, *lc = L + (k - 2) * ld, *le = L + (k - 3) * ld;
+      double dot_a = 0.0, dot_b = 0.0, dot_c = 0.0, dot_e = 0.0;
+      for (int i = k + 1; i < r; ++i) {
+        const double yi = y[i];
+        dot_a += la[i] * yi;
+        dot_b += lb[i] * yi;
+        dot_c += lc[i] * yi;
+        dot_e += le[i] * yi;
+      }
+      const double ya = (z[k] - dot_a) * inverse[k];
+      const double yb = (z[k - 1] - dot_b - lb[k] * ya) * inverse[k - 1];
+      const double yc = (z[k - 2] - dot_c - lc[k] * ya - lc[k - 1] * yb) * inverse[k - 2];
+      const double ye = (z[k - 3] - dot_e - le[k] * ya - le[k - 1] * yb - le[k - 2] * yc) * inverse[k - 3];
+      y[k] = ya;
+      y[k - 1] = yb;
+      y[k - 2] = yc;
+      y[k - 3] = ye;
+    }
     for (; k >= 1; k -= 2) {
       const double *la = L + k * ld, *lb = L + (k - 1) * ld;
       double dot_a = 0.0, dot_b = 0.0;
