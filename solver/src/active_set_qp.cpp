@@ -55,11 +55,13 @@ void ActiveSetQp::resize(int n) {
   order_column_.resize(n);
   x_last_.resize(n);
   c_last_.resize(n);
+  bounds_last_.resize(n);
   lambda_sign_.resize(n);
   lambda_mu_.resize(n);
   lambda_offset_.resize(n);
   r_ = 0;
   dep_ = -1;
+  q_ = nullptr; // (nothing cached belongs to the new size)
   last_valid_ = false;
   factor_valid_ = false;
   z_valid_ = false;
@@ -504,13 +506,25 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
   const bool same_matrix = same_hessian && q_ == Q.data() && ld_ == Q.outerStride();
   q_ = Q.data();
   ld_ = Q.outerStride();
-  // The gradient scale: the size of Q's entries (for PSD Q, |Q_ij| <= max diag) and of c.
-  double gradient_scale = std::numeric_limits<double>::min();
+  // The gradient scale: the size of Q's entries (for PSD Q, |Q_ij| <= max diag; kept while Q is) and of c.
+  if (!same_matrix) {
+    q_max_diagonal_ = std::numeric_limits<double>::min();
+    for (int i = 0; i < n_; ++i)
+      q_max_diagonal_ = std::max(q_max_diagonal_, Q(i, i));
+  }
+  double gradient_scale = q_max_diagonal_;
+  const double* c_data = c.data();
+#pragma omp simd reduction(max : gradient_scale)
   for (int i = 0; i < n_; ++i)
-    gradient_scale = std::max({gradient_scale, Q(i, i), std::abs(c[i])});
-  // The factor left by the last solve belongs to its final free set; the warm start usually begins there, so with the
-  // same Q it is kept (and then updated) instead of recomputed.
-  if (same_matrix && freeSetMatches(ws)) {
+    gradient_scale = std::max(gradient_scale, std::abs(c_data[i]));
+  // The factor left by the last solve belongs to its final free set; the warm start usually begins there (the working
+  // set it returned, unchanged), so with the same Q it is kept (and then updated) instead of recomputed.
+  const bool same_working_set = same_matrix && last_valid_ && ws.sum_active == sum_last_ &&
+                                std::equal(ws.bounds.begin(), ws.bounds.end(), bounds_last_.begin());
+  if (!same_working_set)
+    for (int i = 0; i < n_; ++i)
+      setBound(ws, i, ws.bounds[i]);
+  if (same_working_set || (same_matrix && freeSetMatches(ws))) {
     for (int j = 0; j < r_; ++j)
       xf_[j] = x[fv_[j]];
     if (dep_ >= 0) x_dep_ = x[dep_];
@@ -532,8 +546,6 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
   }
   bool g_exact = true;
   z_valid_ = false; // (c has changed)
-  for (int i = 0; i < n_; ++i)
-    setBound(ws, i, ws.bounds[i]);
   const double upper = mode == Constraint::box ? 1.0 : kInfinity;
 
   while (result.iterations < max_iterations) {
@@ -762,6 +774,8 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
   result.kkt_residual = kktResidual(x, ws, mode, gradient_scale);
   x_last_ = x;
   c_last_ = c;
+  std::copy(ws.bounds.begin(), ws.bounds.end(), bounds_last_.begin());
+  sum_last_ = ws.sum_active;
   last_valid_ = true;
   return result;
 }

@@ -96,7 +96,8 @@ private:
   int n_ = 0;
   const double* q_ = nullptr; // the Hessian of the current solve, column-major with leading dimension ld_
   Eigen::Index ld_ = 0;
-  Eigen::VectorXd g_; // Q x - c: exact at the end of a solve; during one, exact after each refresh
+  double q_max_diagonal_ = 0.0; // its largest diagonal entry
+  Eigen::VectorXd g_;           // Q x - c: exact at the end of a solve; during one, exact after each refresh
 
   // The free variables, kept contiguous so that every per-iteration loop runs over r_ consecutive entries: fv_[j] for
   // j < r_ (in factor order while the factor is valid) and, while sum(x) = 1 is held, the dependent variable dep_ that
@@ -133,6 +134,8 @@ private:
 
   // the last solve's answer and linear term (g_ is exact there), for a warm start with the same Q
   Eigen::VectorXd x_last_, c_last_;
+  std::vector<Bound> bounds_last_; // and its working set (the multiplier coefficients above describe it)
+  bool sum_last_ = false;
   bool last_valid_ = false;
 };
 
