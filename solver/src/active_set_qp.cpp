@@ -635,17 +635,28 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
     {
       // the distance to the bound p_j points at, over |p_j| (selects: the signs of p are data); the first entry with
       // the smallest ratio blocks
-      double* ratio = work_.data();
-      double nearest = alpha;
-#pragma omp simd reduction(min : nearest) reduction(+ : x_sum, p_sum)
+      // (first without dividing: an entry can block only if the full step x + alpha p leaves [0, upper], and most
+      // Newton steps are not blocked at all)
+      const bool box = mode == Constraint::box;
+      int candidates = 0;
+#pragma omp simd reduction(+ : candidates, x_sum, p_sum)
       for (int j = 0; j < r; ++j) {
-        const double pj = y[j];
-        const double room = pj < 0.0 ? xf[j] : upper - xf[j];
-        const double quotient = room / std::abs(pj); // (always divided, so that the selects need no branch)
-        ratio[j] = pj == 0.0 ? kInfinity : quotient;
-        nearest = std::min(nearest, ratio[j]);
+        const double reached = xf[j] + alpha * y[j];
+        candidates += (reached < 0.0) | (box & (reached > 1.0));
         x_sum += xf[j];
-        p_sum += pj;
+        p_sum += y[j];
+      }
+      double nearest = alpha;
+      double* ratio = work_.data();
+      if (candidates > 0) {
+#pragma omp simd reduction(min : nearest)
+        for (int j = 0; j < r; ++j) {
+          const double pj = y[j];
+          const double room = pj < 0.0 ? xf[j] : upper - xf[j];
+          const double quotient = room / std::abs(pj); // (always divided, so that the selects need no branch)
+          ratio[j] = pj == 0.0 ? kInfinity : quotient;
+          nearest = std::min(nearest, ratio[j]);
+        }
       }
       if (nearest < alpha) {
         alpha = nearest;
