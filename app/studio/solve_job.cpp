@@ -16,6 +16,7 @@ void SolveJob::start(const engine::Project& project, int take_index, const Eigen
   cancel_ = false;
   progress_ = 0.0;
   running_ = true;
+  ++started_;
   worker_ =
       std::thread(&SolveJob::run, this, project, take_index, marker_weights, region_names, mask_revision, reuse_setup);
 }

@@ -58,6 +58,8 @@ public:
   // Stops a running solve (its result is dropped) and waits for the worker.
   void cancel();
   bool running() const { return running_.load(); }
+  // How many solves start() has begun (a fast solve may be over before anyone sees it running).
+  std::uint64_t started() const { return started_; }
   // Fraction done in [0, 1] of the running solve.
   double progress() const { return progress_.load(); }
   // Moves a finished result out (once). @return false if none is ready
@@ -73,6 +75,7 @@ private:
   std::atomic<bool> running_{false};
   std::atomic<bool> cancel_{false};
   std::atomic<double> progress_{0.0};
+  std::uint64_t started_ = 0; // (start() runs on the UI thread only)
   std::mutex mutex_;
   std::optional<SolveResult> result_;
   // Worker-only state (the worker is joined before start() touches it).

@@ -78,6 +78,7 @@ bool Studio::openProject(const std::filesystem::path& path) {
   frame_weights_.setZero(regions, document_->rig.shapeCount());
   take_index_ = 0;
   clock_ = PlaybackClock{};
+  clock_take_.clear();
   if (!document_->project.takes.empty()) startSolve(false);
   afterOpen();
   return true;
@@ -146,7 +147,10 @@ void Studio::pollSolve() {
   const bool first = !solve_ || solve_->take_file != result.take_file;
   solved_mask_revision_ = result.mask_revision;
   solve_ = std::move(result);
-  if (first) clock_.setTake(solve_->rate, solve_->frame_count);
+  if (first) {
+    clock_.setTake(solve_->rate, solve_->frame_count);
+    clock_take_ = solve_->take_file;
+  }
   frame_weights_dirty_ = true;
 }
 

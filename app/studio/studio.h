@@ -20,22 +20,22 @@
 #include "document.h"
 #include "engine/brush.h"
 #include "engine/stroke_undo_scope.h"
+#include "export_job.h"
 #include "orbit_camera.h"
 #include "playback_clock.h"
 #include "project_ui_state.h"
 #include "render/renderer.h"
-#include "export_job.h"
 #include "solve_job.h"
 #include "view_state.h"
 
 namespace studio {
 
 struct StudioOptions {
-  bool popups = true;    // modal dialogs (unsaved-changes guard, recovery offer); tests turn them off and answer
-                         // through the API (resolveGuard, recoverMasks, discardRecovery)
+  bool popups = true; // modal dialogs (unsaved-changes guard, recovery offer); tests turn them off and answer
+                      // through the API (resolveGuard, recoverMasks, discardRecovery)
   double autosave_seconds = 30.0; // unsaved mask edits are autosaved to a recovery file this long after them; <= 0 off
   bool keep_user_state = true;    // recent projects and recovery files in the config folder; off for --screenshot
-  float ui_scale = 1.0f; // HiDPI content scale: sizes in the layout are multiplied by it
+  float ui_scale = 1.0f;          // HiDPI content scale: sizes in the layout are multiplied by it
 };
 
 // What the views show (the Display panel).
@@ -106,6 +106,7 @@ public:
   // Switches the take and starts its solve.
   void selectTake(int index);
   bool solving() const { return solve_job_.running(); }
+  std::uint64_t solvesStarted() const { return solve_job_.started(); }
   bool hasSolve() const { return solve_.has_value() && solve_->status.ok(); }
   const std::optional<SolveResult>& solve() const { return solve_; }
   // Waits for the running solve (the next frameTick picks it up). @return true if it finished in time
@@ -273,6 +274,7 @@ private:
 
   // [SECTION] Playback and solve
   PlaybackClock clock_;
+  std::filesystem::path clock_take_; // the take whose length the clock has (kept when a later solve of it fails)
   SolveJob solve_job_;
   ExportJob export_job_;
   std::string export_message_;

@@ -307,9 +307,10 @@ bool Studio::setBasisPose(int pose, const engine::BasisFrames& frames) {
   if (frames.first < 0 || frames.last < frames.first)
     return fail("basis pose \"" + name + "\": frames " + std::to_string(frames.first) + ".." +
                 std::to_string(frames.last) + " are not a range (need 0 <= first <= last)");
-  // The take's length, when known: the timeline's solved take or a take the panel has read.
+  // The take's length, when known: the timeline's take (also after a solve of it failed), or a take the panel has read.
   int frame_count = -1;
   if (solve_ && solve_->status.ok() && solve_->take_file == frames.take) frame_count = solve_->frame_count;
+  if (frame_count < 0 && !clock_take_.empty() && clock_take_ == frames.take) frame_count = clock_.frameCount();
   if (const engine::Take* take = ui.takes.get(frames.take)) frame_count = take->frameCount();
   if (frame_count >= 0 && frames.last >= frame_count)
     return fail(frames.take.string() + ": basis pose \"" + name + "\" frame " + std::to_string(frames.last) +

@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <imgui_internal.h>
 #include <cstdlib>
 #include <fstream>
+#include <imgui_internal.h>
 #include <nlohmann/json.hpp>
 #include <thread>
 #include <unistd.h>
@@ -128,11 +128,13 @@ TEST(StudioProject, BasisEditUseCurrentFrameUndoAndErrors) {
   EXPECT_FALSE(doc.undo.isModified());
 
   // Map "blink" to the training take's neutral frame: its basis column becomes the neutral, so the solve changes.
+  const std::uint64_t solves_before = app.solvesStarted();
   ASSERT_TRUE(app.setBasisPose(kBlink, {blink.take, 0, 0})) << app.error();
   EXPECT_TRUE(doc.undo.isModified()) << "a basis edit marks the document dirty";
   EXPECT_EQ(doc.project.basis_shapes.at("blink").first, 0);
   frames(app, 1);
-  EXPECT_TRUE(app.solving()) << "the basis edit re-runs the solve";
+  // (counted, not caught running: the sample's solve can finish within the frame)
+  EXPECT_GT(app.solvesStarted(), solves_before) << "the basis edit re-runs the solve";
   ASSERT_TRUE(app.waitForSolve(120.0));
   frames(app, 1);
   ASSERT_TRUE(app.hasSolve()) << app.solve()->status.text();

@@ -13,6 +13,12 @@
 // next constraint. A variable that a step leaves within 1e-14 of a bound is put on that bound. Between stationary
 // points only the free part of the gradient is kept (rescaled after each Newton step); it is recomputed exactly over
 // x's nonzeros wherever multipliers are read, and when `solve` returns.
+//
+// The problems are small (n of 20 to 50, about 10 free) and each frame changes the active set in several places, so
+// the cost is in short loops rather than in arithmetic: the free variables' data is kept contiguous in factor order,
+// the Newton step's forward-substituted right-hand side is carried along with the factor, and the scans over the
+// variables (multipliers, ratio test, snapping) are written as vectorizable selects and reductions instead of
+// branches on data.
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>
@@ -56,7 +62,8 @@ public:
   // @param[in,out] ws    the working set at x; out: the working set at the minimizer
   // @param[in]     max_iterations  > 0
   // @param[in]     same_hessian  true promises that Q holds the same values as in the previous solve (of this object,
-  //                since the last resize): its cached factorization is then reused
+  //                since the last resize): its cached factorization is then reused, if Q is also the same matrix
+  //                object (the cache points into its columns; another buffer with the same values is refactorized)
   // @return convergence flag, iterations and the relative KKT residual at the returned x.
   // Preconditions: x feasible; variables marked lower are 0, upper are 1; sum_active implies sum(x) = 1.
   QpResult solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& c,
