@@ -11,43 +11,18 @@
 #include "render/gl_renderer.h"
 #include "render/shader_directory.h"
 #include "studio.h"
+#include "studio_config_sandbox.h"
 #include "studio_test_support.h"
 #include "window_callbacks.h"
 
 namespace {
 
 using test_support::HeadlessImGui;
+using test_support::ScopedConfig;
 namespace fs = std::filesystem;
 
-// Every test of this executable keeps its per-user state (recent.json, recovery files) out of the real ~/.config.
-class ConfigEnvironment : public ::testing::Environment {
-public:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("mocapblend-test-gl-config-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-    ::setenv("XDG_CONFIG_HOME", dir_.c_str(), 1);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-
-private:
-  fs::path dir_;
-};
 [[maybe_unused]] ::testing::Environment* const kConfigEnvironment =
-    ::testing::AddGlobalTestEnvironment(new ConfigEnvironment);
-
-// XDG_CONFIG_HOME pointing at a fresh folder, so the recent list and recovery files stay out of ~/.config.
-struct ScopedConfig {
-  test_support::TempDir dir;
-  std::string previous;
-  ScopedConfig() {
-    if (const char* value = std::getenv("XDG_CONFIG_HOME")) previous = value;
-    ::setenv("XDG_CONFIG_HOME", (dir / "config").c_str(), 1);
-  }
-  ~ScopedConfig() { ::setenv("XDG_CONFIG_HOME", previous.c_str(), 1); }
-};
+    ::testing::AddGlobalTestEnvironment(new test_support::ConfigEnvironment("gl"));
 
 TEST(StudioWindowGl, DroppedProjectOpensOnTheNextFrameAndCloseIsGuarded) {
   MOCAPBLEND_REQUIRE_GL();

@@ -18,44 +18,18 @@
 #include "engine/retarget.h"
 #include "render/mock_renderer.h"
 #include "studio.h"
+#include "studio_config_sandbox.h"
 #include "studio_test_support.h"
 
 namespace {
 
 using test_support::HeadlessImGui;
+using test_support::ScopedConfig;
 using test_support::TempDir;
 namespace fs = std::filesystem;
 
-// Every test of this executable keeps its per-user state (recent.json, recovery files) out of the real ~/.config.
-class ConfigEnvironment : public ::testing::Environment {
-public:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("mocapblend-test-ui-config-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-    ::setenv("XDG_CONFIG_HOME", dir_.c_str(), 1);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-
-private:
-  fs::path dir_;
-};
 [[maybe_unused]] ::testing::Environment* const kConfigEnvironment =
-    ::testing::AddGlobalTestEnvironment(new ConfigEnvironment);
-
-// XDG_CONFIG_HOME pointing at a fresh folder for one test.
-struct ScopedConfig {
-  TempDir dir;
-  std::string previous;
-  ScopedConfig() {
-    if (const char* value = std::getenv("XDG_CONFIG_HOME")) previous = value;
-    ::setenv("XDG_CONFIG_HOME", (dir / "config").c_str(), 1);
-  }
-  ~ScopedConfig() { ::setenv("XDG_CONFIG_HOME", previous.c_str(), 1); }
-  fs::path config() const { return dir / "config" / "mocapblend"; }
-};
+    ::testing::AddGlobalTestEnvironment(new test_support::ConfigEnvironment("ui"));
 
 studio::StudioOptions testOptions(double autosave_seconds = 30.0) {
   studio::StudioOptions options;
