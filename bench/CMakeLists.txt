@@ -36,6 +36,9 @@ endif()
 mocapblend_add_bench(export_bench)
 if(TARGET export_bench)
   target_link_libraries(export_bench PRIVATE mocapblend_engine)
+  target_include_directories(export_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # ict_fixture.h
+  # GCC 12 reports a false -Wrestrict inside std::string concatenation here, as in tests/js/gltf_fixture
+  target_compile_options(export_bench PRIVATE -Wno-restrict)
 endif()
 mocapblend_add_bench(formats_bench)
 if(TARGET formats_bench)

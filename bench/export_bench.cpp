@@ -28,19 +28,14 @@
 #include "engine/retarget.h"
 #include "engine/synthetic_take.h"
 #include "engine/take_weights.h"
+#include "ict_fixture.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kFrames = 7200, kFaceMarkers = 85, kRegions = 4;
+constexpr int kFrames = 7200, kFaceMarkers = 85, kRegions = static_cast<int>(test_support::kIctQuadrants.size());
 constexpr double kRate = 120.0;
-
-const char* const kIctShapes[] = {"browDown_L",    "browDown_R",   "browInnerUp_L", "browInnerUp_R", "browOuterUp_L",
-                                  "browOuterUp_R", "cheekPuff_L",  "cheekPuff_R",   "cheekSquint_L", "cheekSquint_R",
-                                  "noseSneer_L",   "noseSneer_R",  "eyeBlink_L",    "eyeBlink_R",    "eyeSquint_L",
-                                  "eyeSquint_R",   "mouthSmile_L", "mouthSmile_R",  "mouthFrown_L",  "mouthFrown_R",
-                                  "jawOpen",       "jawLeft",      "jawRight",      "mouthPucker",   "mouthFunnel"};
 
 // Everything set up once: the project on disk, and the loaded setup, take, rig and solved weights.
 struct Bench {
@@ -60,10 +55,7 @@ std::string writeProject(Bench& b) {
   b.dir = fs::temp_directory_path() / "mocapblend-export-bench";
   fs::create_directories(b.dir);
   engine::Project& project = b.project;
-  project.rig.neutral = ict / "generic_neutral_mesh.obj";
-  for (const char* name : kIctShapes)
-    project.rig.shapes.push_back({name, {ict / (std::string(name) + ".obj")}});
-  project.rig.mask_materials = {"M_Face"};
+  project.rig = test_support::ictRigDescription(ict);
   engine::Rig rig;
   if (auto s = engine::loadRig(project.rig, rig); !s) return s.text();
   const engine::Mesh& mesh = rig.neutral;
@@ -113,7 +105,7 @@ std::string writeProject(Bench& b) {
     return s.text();
   project.basis_neutral = {training_path, 0, 0};
   for (int i = 0; i < n; ++i)
-    project.basis_shapes[kIctShapes[i]] = {training_path, i + 1, i + 1};
+    project.basis_shapes[test_support::kIctShapes[i]] = {training_path, i + 1, i + 1};
   Eigen::MatrixXd weights = Eigen::MatrixXd::Zero(n, kFrames);
   for (int f = 0; f < kFrames; ++f)
     for (int i = 0; i < n; i += 3)
@@ -126,22 +118,12 @@ std::string writeProject(Bench& b) {
   project.takes = {take_path};
 
   // four soft quadrants of the face tile
-  const int size = 1024;
-  engine::MaskImage masks(size, size, kRegions);
-  for (int y = 0; y < size; ++y)
-    for (int x = 0; x < size; ++x) {
-      const float left = std::clamp((masks.texelCenterU(x) - 0.46f) / 0.08f, 0.0f, 1.0f);
-      const float upper = std::clamp((masks.texelCenterV(y) - 0.46f) / 0.08f, 0.0f, 1.0f);
-      masks.at(0, x, y) = left * upper;
-      masks.at(1, x, y) = (1 - left) * upper;
-      masks.at(2, x, y) = left * (1 - upper);
-      masks.at(3, x, y) = (1 - left) * (1 - upper);
-    }
-  const char* names[] = {"left_upper", "right_upper", "left_lower", "right_lower"};
+  const engine::MaskImage masks = test_support::ictQuadrantMasks(1024);
   for (int k = 0; k < kRegions; ++k) {
-    const fs::path path = b.dir / (std::string(names[k]) + ".png");
+    const char* name = test_support::kIctQuadrants[k];
+    const fs::path path = b.dir / (std::string(name) + ".png");
     if (auto s = engine::writeMaskPng16(path, masks, k); !s) return s.text();
-    project.masks.push_back({names[k], path});
+    project.masks.push_back({name, path});
   }
   b.project_file = b.dir / "project.json";
   if (auto s = engine::writeProject(b.project_file, project); !s) return s.text();

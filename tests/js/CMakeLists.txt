@@ -3,6 +3,7 @@
 # positions; the node checks read them. Without node or node_modules they skip (exit 77), and fail under CI.
 add_executable(gltf_fixture gltf_fixture.cpp)
 target_link_libraries(gltf_fixture PRIVATE mocapblend_engine)
+target_include_directories(gltf_fixture PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # ict_fixture.h
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(gltf_fixture PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(gltf_fixture PRIVATE ${PROJECT_WARNINGS} -Wno-restrict)

@@ -26,16 +26,11 @@
 #include "engine/retarget.h"
 #include "engine/take_weights.h"
 #include "engine/vertex_region_weights.h"
+#include "ict_fixture.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-const char* const kIctShapes[] = {"browDown_L",    "browDown_R",   "browInnerUp_L", "browInnerUp_R", "browOuterUp_L",
-                                  "browOuterUp_R", "cheekPuff_L",  "cheekPuff_R",   "cheekSquint_L", "cheekSquint_R",
-                                  "noseSneer_L",   "noseSneer_R",  "eyeBlink_L",    "eyeBlink_R",    "eyeSquint_L",
-                                  "eyeSquint_R",   "mouthSmile_L", "mouthSmile_R",  "mouthFrown_L",  "mouthFrown_R",
-                                  "jawOpen",       "jawLeft",      "jawRight",      "mouthPucker",   "mouthFunnel"};
 
 bool fail(const std::string& what) {
   std::fprintf(stderr, "gltf_fixture: %s\n", what.c_str());
@@ -121,24 +116,12 @@ bool writeSample(const fs::path& dir, const fs::path& source, engine::SolveMode 
 }
 
 bool writeIct(const fs::path& dir, const fs::path& ict) {
-  engine::RigDescription description{ict / "generic_neutral_mesh.obj", {}, {"M_Face"}};
-  for (const char* name : kIctShapes)
-    description.shapes.push_back({name, {ict / (std::string(name) + ".obj")}});
+  const engine::RigDescription description = test_support::ictRigDescription(ict);
   engine::RegionRig rig;
   if (auto s = engine::loadRig(description, rig.rig); !s) return fail(s.text());
-  // four soft quadrants of the face tile (left/right, upper/lower), with 0.08-wide seams
-  const int size = 512, regions = 4;
-  engine::MaskImage masks(size, size, regions);
-  for (int y = 0; y < size; ++y)
-    for (int x = 0; x < size; ++x) {
-      const float left = std::clamp((masks.texelCenterU(x) - 0.46f) / 0.08f, 0.0f, 1.0f);
-      const float upper = std::clamp((masks.texelCenterV(y) - 0.46f) / 0.08f, 0.0f, 1.0f);
-      masks.at(0, x, y) = left * upper;
-      masks.at(1, x, y) = (1 - left) * upper;
-      masks.at(2, x, y) = left * (1 - upper);
-      masks.at(3, x, y) = (1 - left) * (1 - upper);
-    }
-  rig.region_names = {"left_upper", "right_upper", "left_lower", "right_lower"};
+  const int regions = static_cast<int>(test_support::kIctQuadrants.size());
+  const engine::MaskImage masks = test_support::ictQuadrantMasks(512);
+  rig.region_names.assign(test_support::kIctQuadrants.begin(), test_support::kIctQuadrants.end());
   rig.region_weights =
       engine::vertexRegionWeights(engine::vertexMaskSampling(rig.rig.neutral, rig.rig.paintable_faces), masks);
 
