@@ -76,14 +76,13 @@ void ActiveSetQp::setBound(WorkingSet& ws, int i, Bound bound) {
   lambda_offset_[i] = bound == Bound::free ? kInfinity : 0.0;
 }
 
-void ActiveSetQp::loadFreeSet(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& x,
-                              const WorkingSet& ws) {
+void ActiveSetQp::loadFreeSet(const Eigen::Ref<const Eigen::VectorXd>& x, const WorkingSet& ws) {
   r_ = 0;
   dep_ = -1;
   for (int i = 0; i < n_; ++i) {
     if (ws.bounds[i] != Bound::free) continue;
     fv_[r_] = i;
-    qcol_[r_] = Q.data() + i * Q.outerStride();
+    qcol_[r_] = q_ + i * ld_;
     xf_[r_] = x[i];
     ++r_;
   }
@@ -134,13 +133,7 @@ void ActiveSetQp::chooseDependent() {
     xf_[best] = old_x;
     gf_[best] = old_g;
   } else {
-    for (int j = best + 1; j < r_; ++j) {
-      fv_[j - 1] = fv_[j];
-      qcol_[j - 1] = qcol_[j];
-      xf_[j - 1] = xf_[j];
-      gf_[j - 1] = gf_[j];
-    }
-    --r_;
+    eraseFreeEntry(best);
   }
   factor_valid_ = false;
   z_valid_ = false;
@@ -214,22 +207,15 @@ int ActiveSetQp::factorFromScratch() {
     return rank;
   }
   // put the free arrays in pivot order, so that factor row j is free entry j
-  for (int j = 0; j < r; ++j)
-    order_int_[j] = fv_[perm_[j]];
-  for (int j = 0; j < r; ++j)
-    fv_[j] = order_int_[j];
-  for (int j = 0; j < r; ++j)
-    order_column_[j] = qcol_[perm_[j]];
-  for (int j = 0; j < r; ++j)
-    qcol_[j] = order_column_[j];
-  for (int j = 0; j < r; ++j)
-    order_double_[j] = xf_[perm_[j]];
-  for (int j = 0; j < r; ++j)
-    xf_[j] = order_double_[j];
-  for (int j = 0; j < r; ++j)
-    order_double_[j] = gf_[perm_[j]];
-  for (int j = 0; j < r; ++j)
-    gf_[j] = order_double_[j];
+  auto toPivotOrder = [&](auto* values, auto* scratch) {
+    for (int j = 0; j < r; ++j)
+      scratch[j] = values[perm_[j]];
+    std::copy(scratch, scratch + r, values);
+  };
+  toPivotOrder(fv_.data(), order_int_.data());
+  toPivotOrder(qcol_.data(), order_column_.data());
+  toPivotOrder(xf_.data(), order_double_.data());
+  toPivotOrder(gf_.data(), order_double_.data());
   for (int j = 0; j < r; ++j)
     inverse_pivot_[j] = 1.0 / H(j, j);
   factor_valid_ = true;
@@ -339,14 +325,18 @@ void ActiveSetQp::removeFree(int row) {
   } else {
     z_valid_ = false;
   }
-  for (int j = row + 1; j < s; ++j) {
-    fv_[j - 1] = fv_[j];
-    qcol_[j - 1] = qcol_[j];
-    xf_[j - 1] = xf_[j];
-    gf_[j - 1] = gf_[j];
-    yf_[j - 1] = yf_[j];
+  eraseFreeEntry(row);
+}
+
+void ActiveSetQp::eraseFreeEntry(int j) {
+  for (int k = j + 1; k < r_; ++k) {
+    fv_[k - 1] = fv_[k];
+    qcol_[k - 1] = qcol_[k];
+    xf_[k - 1] = xf_[k];
+    gf_[k - 1] = gf_[k];
+    yf_[k - 1] = yf_[k];
   }
-  r_ = s - 1;
+  --r_;
 }
 
 ActiveSetQp::Step ActiveSetQp::computeStep(double gradient_scale, bool& zero_curvature) {
@@ -464,16 +454,19 @@ ActiveSetQp::Step ActiveSetQp::computeStep(double gradient_scale, bool& zero_cur
   return rank == r ? Step::newton : Step::other;
 }
 
+double ActiveSetQp::sumMultiplier() const {
+  // stationarity on the free variables, g_i + mu = 0, in the least-squares sense
+  if (dep_ < 0) return 0.0;
+  double mu = -g_dep_;
+  for (int j = 0; j < r_; ++j)
+    mu -= gf_[j];
+  return mu / static_cast<double>(r_ + 1);
+}
+
 double ActiveSetQp::kktResidual(const Eigen::Ref<const Eigen::VectorXd>& x, const WorkingSet& ws, Constraint mode,
                                 double gradient_scale) const {
-  // the sum's multiplier from the free variables (the free arrays are the working set's free set here)
-  double mu = 0.0;
-  if (ws.sum_active && dep_ >= 0) {
-    mu = -g_[dep_];
-    for (int j = 0; j < r_; ++j)
-      mu -= g_[fv_[j]];
-    mu /= static_cast<double>(r_ + 1);
-  }
+  // (the free arrays are the working set's free set here, and their gradient is the exact one)
+  const double mu = sumMultiplier();
   // (selects rather than branches: the bounds' pattern is data)
   const bool box = mode == Constraint::box;
   double stationarity = 0.0, dual = 0.0, primal = 0.0, sum = 0.0;
@@ -529,7 +522,7 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
       xf_[j] = x[fv_[j]];
     if (dep_ >= 0) x_dep_ = x[dep_];
   } else {
-    loadFreeSet(Q, x, ws);
+    loadFreeSet(x, ws);
   }
   // g_ is exact on every variable at the start and after each refresh. A step updates only the free entries (the
   // next step needs only those, at O(r^2) instead of O(n r)); the bounds' entries, which the multipliers need, are
@@ -564,15 +557,7 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
       z_valid_ = factor_valid_;
       // The constraint with the most negative multiplier (lowest index on ties; the sum wins ties, which arise when a
       // variable's column of Q and its c are zero and its multiplier is exactly the sum's), or none.
-      double mu = 0.0;
-      if (dep_ >= 0) {
-        mu = -g_dep_;
-        for (int j = 0; j < r_; ++j)
-          mu -= gf_[j];
-        mu /= static_cast<double>(r_ + 1);
-      }
-      // (the minimum first, by selects, then its first index: which multipliers are negative is data, which the
-      // branch predictor cannot learn)
+      const double mu = sumMultiplier();
       // Each bound's multiplier is an affine function of g_i and mu (see setBound), so the scan is a vectorized min
       // over every variable (the free ones give +inf); then the first index with that value. (Which multipliers are
       // negative is data, which a branch per variable would mispredict.)
@@ -633,10 +618,9 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
     bool blocking_sum = false;
     double x_sum = 0.0, p_sum = 0.0;
     {
-      // the distance to the bound p_j points at, over |p_j| (selects: the signs of p are data); the first entry with
-      // the smallest ratio blocks
-      // (first without dividing: an entry can block only if the full step x + alpha p leaves [0, upper], and most
-      // Newton steps are not blocked at all)
+      // The first entry with the smallest distance to the bound p_j points at, over |p_j|, blocks (selects: the
+      // signs of p are data). Counted first without dividing: an entry can block only if the full step x + alpha p
+      // leaves [0, upper], and most Newton steps are not blocked at all.
       const bool box = mode == Constraint::box;
       int candidates = 0;
 #pragma omp simd reduction(+ : candidates, x_sum, p_sum)
@@ -716,10 +700,15 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
     // set there too: a Newton step whose minimizer lies on a bound lands on it only up to rounding, and a weight
     // left free at 1e-17 would stay in every later factorization (and frame, through the warm start).
     // (the blocking variable goes onto its bound the same way, exactly)
+    // (bitwise, so that the count below compiles without a branch per entry)
+    auto snapsLow = [](double xj, double pj) { return (pj < 0.0) & (xj < kBoundSnap); };
+    auto snapsHigh = [&](double xj, double pj) {
+      return (mode == Constraint::box) & (pj > 0.0) & (xj > 1.0 - kBoundSnap);
+    };
     auto snapOf = [&](int j, double xj, double pj) {
       if (j == blocking) return pj < 0.0 ? Bound::lower : Bound::upper;
-      if (pj < 0.0 && xj < kBoundSnap) return Bound::lower;
-      if (mode == Constraint::box && pj > 0.0 && xj > 1.0 - kBoundSnap) return Bound::upper;
+      if (snapsLow(xj, pj)) return Bound::lower;
+      if (snapsHigh(xj, pj)) return Bound::upper;
       return Bound::free;
     };
     // (the blocking variable's move only undoes the rounding of x + alpha p: its effect on the gradient, of order
@@ -740,11 +729,8 @@ QpResult ActiveSetQp::solve(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Ei
     };
     // Usually only the blocking entry leaves; the others are checked without branching on each.
     int others = 0;
-    for (int j = 0; j < r_; ++j) {
-      const bool low = (y[j] < 0.0) & (xf[j] < kBoundSnap);
-      const bool high = (mode == Constraint::box) & (y[j] > 0.0) & (xf[j] > 1.0 - kBoundSnap);
-      others += (low | high) & (j != blocking);
-    }
+    for (int j = 0; j < r_; ++j)
+      others += (snapsLow(xf[j], y[j]) | snapsHigh(xf[j], y[j])) & (j != blocking);
     if (others == 0) {
       if (blocking >= 0 && blocking < r) {
         moveToBound(fv_[blocking], xf[blocking], y[blocking] < 0.0 ? Bound::lower : Bound::upper, true);

@@ -83,14 +83,17 @@ private:
   void appendFree(int variable, const double* column, double x, double g);
   // Removes the free arrays' entry `row` (and its factor row, a rank-1 update of the rows below it).
   void removeFree(int row);
+  // Closes the free arrays over entry j (the factor is not touched).
+  void eraseFreeEntry(int j);
+  // The multiplier of sum(x) = 1 from the free variables' gradient (0 when the sum is not held).
+  double sumMultiplier() const;
   // Makes the largest free variable the one that sum(x) = 1 eliminates (the factor is then invalid).
   void chooseDependent();
   // g = Q x - c exactly, over x's nonzeros (the free variables, and the upper bounds in box mode).
   void refreshGradient(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen::VectorXd> x, Constraint mode,
                        const WorkingSet& ws);
   // Rebuilds the free arrays from a working set (the factor is then invalid, unless nothing is free).
-  void loadFreeSet(const Eigen::Ref<const Eigen::MatrixXd>& Q, const Eigen::Ref<const Eigen::VectorXd>& x,
-                   const WorkingSet& ws);
+  void loadFreeSet(const Eigen::Ref<const Eigen::VectorXd>& x, const WorkingSet& ws);
   // Puts variable i on `bound` in ws, with its multiplier's coefficients.
   void setBound(WorkingSet& ws, int i, Bound bound);
   // True when the free arrays describe exactly the free set of `ws`.
