@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "temp_dir.h"
@@ -13,6 +14,11 @@ struct CliRun {
   int code = -1;
   std::string out, err;
 };
+
+// A path as one shell word, for building a command line (the tests' paths contain no single quote).
+inline std::string quoted(const std::filesystem::path& path) {
+  return "'" + path.string() + "'";
+}
 
 // Runs `mocapblend <args>` (args already shell-quoted) with stdin closed; the output goes through files in `dir`.
 inline CliRun mocapblend(const std::string& args, const TempDir& dir) {

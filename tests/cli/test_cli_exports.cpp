@@ -21,10 +21,7 @@ using test_support::TempDir;
 
 using test_support::CliRun;
 using test_support::mocapblend;
-
-std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
-}
+using test_support::quoted;
 
 std::vector<std::vector<std::string>> readCsv(const fs::path& path) {
   std::vector<std::vector<std::string>> rows;
@@ -70,7 +67,7 @@ class CliExports : public ::testing::Test {
 protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir();
-    const CliRun run = mocapblend("make-sample " + q(dir_->path() / "sample"), *dir_);
+    const CliRun run = mocapblend("make-sample " + quoted(dir_->path() / "sample"), *dir_);
     ASSERT_EQ(run.code, 0) << run.err;
   }
   static void TearDownTestSuite() {
@@ -78,7 +75,7 @@ protected:
     dir_ = nullptr;
   }
   static fs::path sample() { return dir_->path() / "sample"; }
-  static std::string project() { return q(sample() / "project.json"); }
+  static std::string project() { return quoted(sample() / "project.json"); }
   static TempDir* dir_;
   TempDir scratch_;
 };
@@ -97,7 +94,7 @@ TEST_F(CliExports, HelpForTheNewCommands) {
 
 TEST_F(CliExports, AnimCurvesMatchTheExportedRigTargets) {
   const auto rig = scratch_ / "rig";
-  CliRun run = mocapblend("export-rig " + project() + " --out " + q(rig), scratch_);
+  CliRun run = mocapblend("export-rig " + project() + " --out " + quoted(rig), scratch_);
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.out.find("wrote neutral.obj and"), std::string::npos) << run.out;
   std::set<std::string> targets;
@@ -106,7 +103,7 @@ TEST_F(CliExports, AnimCurvesMatchTheExportedRigTargets) {
   EXPECT_GT(targets.size(), 16u);
 
   const auto anim = scratch_ / "take.anim";
-  run = mocapblend("retarget " + project() + " --out " + q(anim), scratch_);
+  run = mocapblend("retarget " + project() + " --out " + quoted(anim), scratch_);
   ASSERT_EQ(run.code, 0) << run.err;
   const auto curves = animCurves(anim);
   ASSERT_EQ(curves.size(), targets.size());
@@ -120,7 +117,7 @@ TEST_F(CliExports, AnimCurvesMatchTheExportedRigTargets) {
   EXPECT_NE(text.find("timeUnit ntscf;"), std::string::npos);
 
   // with a tolerance: fewer keys, and the ratio on stdout
-  run = mocapblend("retarget " + project() + " --tolerance 0.001 --out " + q(scratch_ / "reduced.anim"), scratch_);
+  run = mocapblend("retarget " + project() + " --tolerance 0.001 --out " + quoted(scratch_ / "reduced.anim"), scratch_);
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.out.find("key reduction: kept "), std::string::npos) << run.out;
   EXPECT_NE(run.out.find(" keys (ratio 0."), std::string::npos) << run.out;
@@ -132,8 +129,8 @@ TEST_F(CliExports, AnimCurvesMatchTheExportedRigTargets) {
 
 TEST_F(CliExports, JsonHoldsTheWeightsOfTheCsv) {
   const auto csv = scratch_ / "w.csv", json_path = scratch_ / "w.json";
-  ASSERT_EQ(mocapblend("retarget " + project() + " --out " + q(csv), scratch_).code, 0);
-  const CliRun run = mocapblend("retarget " + project() + " --out " + q(json_path), scratch_);
+  ASSERT_EQ(mocapblend("retarget " + project() + " --out " + quoted(csv), scratch_).code, 0);
+  const CliRun run = mocapblend("retarget " + project() + " --out " + quoted(json_path), scratch_);
   ASSERT_EQ(run.code, 0) << run.err;
   std::ifstream in(json_path);
   const nlohmann::json doc = nlohmann::json::parse(in);
@@ -158,8 +155,8 @@ TEST_F(CliExports, JsonHoldsTheWeightsOfTheCsv) {
 
 TEST_F(CliExports, LiveLinkCsvMixesTheRegionsOfEachSide) {
   const auto csv = scratch_ / "w.csv", ll = scratch_ / "ll.csv";
-  ASSERT_EQ(mocapblend("retarget " + project() + " --out " + q(csv), scratch_).code, 0);
-  const CliRun run = mocapblend("retarget " + project() + " --livelink --out " + q(ll), scratch_);
+  ASSERT_EQ(mocapblend("retarget " + project() + " --out " + quoted(csv), scratch_).code, 0);
+  const CliRun run = mocapblend("retarget " + project() + " --livelink --out " + quoted(ll), scratch_);
   ASSERT_EQ(run.code, 0) << run.err;
   // the sample's names that ARKit does not use are named in one warning
   EXPECT_NE(run.err.find("mocapblend: warning: "), std::string::npos);
@@ -207,14 +204,14 @@ TEST_F(CliExports, LiveLinkCsvMixesTheRegionsOfEachSide) {
 }
 
 TEST_F(CliExports, OptionsThatDoNotFitTheFormatAreErrors) {
-  CliRun run = mocapblend("retarget " + project() + " --tolerance 0.01 --out " + q(scratch_ / "x.csv"), scratch_);
+  CliRun run = mocapblend("retarget " + project() + " --tolerance 0.01 --out " + quoted(scratch_ / "x.csv"), scratch_);
   EXPECT_EQ(run.code, 1);
   EXPECT_EQ(run.err,
             "mocapblend: error: " + (scratch_ / "x.csv").string() + ": --tolerance needs a .anim or .json output\n");
-  run = mocapblend("retarget " + project() + " --livelink --out " + q(scratch_ / "x.anim"), scratch_);
+  run = mocapblend("retarget " + project() + " --livelink --out " + quoted(scratch_ / "x.anim"), scratch_);
   EXPECT_EQ(run.code, 1);
   EXPECT_NE(run.err.find("--livelink needs a .csv output"), std::string::npos);
-  run = mocapblend("retarget " + project() + " --tolerance -1 --out " + q(scratch_ / "x.anim"), scratch_);
+  run = mocapblend("retarget " + project() + " --tolerance -1 --out " + quoted(scratch_ / "x.anim"), scratch_);
   EXPECT_EQ(run.err, "mocapblend: error: retarget: --tolerance must be >= 0\n");
   EXPECT_FALSE(fs::exists(scratch_ / "x.csv"));
   EXPECT_FALSE(fs::exists(scratch_ / "x.anim"));
@@ -222,24 +219,24 @@ TEST_F(CliExports, OptionsThatDoNotFitTheFormatAreErrors) {
 
 TEST_F(CliExports, MaskSetsRoundTripBetweenProjects) {
   const auto set = scratch_ / "set";
-  CliRun run = mocapblend("export-masks " + project() + " --out " + q(set), scratch_);
+  CliRun run = mocapblend("export-masks " + project() + " --out " + quoted(set), scratch_);
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.out.find("wrote 4 masks"), std::string::npos) << run.out;
   for (const char* f : {"masks.json", "left_upper.png", "right_upper.png", "left_lower.png", "right_lower.png"})
     EXPECT_TRUE(fs::exists(set / f)) << f;
 
   // a second project, the sample again, gets the set; its retarget is then the first one's
-  ASSERT_EQ(mocapblend("make-sample " + q(scratch_ / "other"), scratch_).code, 0);
-  const std::string other = q(scratch_ / "other" / "project.json");
-  run = mocapblend("import-masks " + other + " " + q(set), scratch_);
+  ASSERT_EQ(mocapblend("make-sample " + quoted(scratch_ / "other"), scratch_).code, 0);
+  const std::string other = quoted(scratch_ / "other" / "project.json");
+  run = mocapblend("import-masks " + other + " " + quoted(set), scratch_);
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.out.find("imported "), std::string::npos) << run.out;
   ASSERT_EQ(mocapblend("info " + other, scratch_).code, 0);
-  ASSERT_EQ(mocapblend("retarget " + project() + " --out " + q(scratch_ / "a.csv"), scratch_).code, 0);
-  ASSERT_EQ(mocapblend("retarget " + other + " --out " + q(scratch_ / "b.csv"), scratch_).code, 0);
+  ASSERT_EQ(mocapblend("retarget " + project() + " --out " + quoted(scratch_ / "a.csv"), scratch_).code, 0);
+  ASSERT_EQ(mocapblend("retarget " + other + " --out " + quoted(scratch_ / "b.csv"), scratch_).code, 0);
   EXPECT_EQ(readText(scratch_ / "a.csv"), readText(scratch_ / "b.csv"));
 
-  run = mocapblend("import-masks " + other + " " + q(scratch_ / "absent"), scratch_);
+  run = mocapblend("import-masks " + other + " " + quoted(scratch_ / "absent"), scratch_);
   EXPECT_EQ(run.code, 1);
   EXPECT_EQ(run.err.rfind("mocapblend: error: " + (scratch_ / "absent" / "masks.json").string() + ": no such file", 0),
             0u)
@@ -253,9 +250,9 @@ TEST_F(CliExports, BatchSolvesEveryTakeReportsABadOneAndMatchesRetarget) {
   const auto out = scratch_ / "batch";
   const auto bad = scratch_.write("bad.c3d", "this is not a C3D file");
   const std::string takes =
-      q(sample() / "takes/performance.c3d") + " " + q(bad) + " " + q(sample() / "takes/performance.trc");
-  CliRun run =
-      mocapblend("batch " + project() + " " + takes + " --out " + q(out) + " -j 2 --format csv,anim,json,livelink", scratch_);
+      quoted(sample() / "takes/performance.c3d") + " " + quoted(bad) + " " + quoted(sample() / "takes/performance.trc");
+  CliRun run = mocapblend(
+      "batch " + project() + " " + takes + " --out " + quoted(out) + " -j 2 --format csv,anim,json,livelink", scratch_);
   EXPECT_EQ(run.code, 1) << run.err;
   EXPECT_NE(run.err.find("mocapblend: error: " + bad.string() + ": "), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("(skipped)"), std::string::npos) << run.err;
@@ -278,30 +275,31 @@ TEST_F(CliExports, BatchSolvesEveryTakeReportsABadOneAndMatchesRetarget) {
     EXPECT_EQ(e.path().string().find("bad"), std::string::npos);
 
   // the same files as retarget writes
-  ASSERT_EQ(mocapblend("retarget " + project() + " --take " + q(sample() / "takes/performance.c3d") + " --out " +
-                    q(scratch_ / "one.csv"),
-                scratch_)
+  ASSERT_EQ(mocapblend("retarget " + project() + " --take " + quoted(sample() / "takes/performance.c3d") + " --out " +
+                           quoted(scratch_ / "one.csv"),
+                       scratch_)
                 .code,
             0);
   EXPECT_EQ(readText(out / "performance_c3d.csv"), readText(scratch_ / "one.csv"));
-  ASSERT_EQ(mocapblend("retarget " + project() + " --take " + q(sample() / "takes/performance.c3d") + " --out " +
-                    q(scratch_ / "one.anim"),
-                scratch_)
+  ASSERT_EQ(mocapblend("retarget " + project() + " --take " + quoted(sample() / "takes/performance.c3d") + " --out " +
+                           quoted(scratch_ / "one.anim"),
+                       scratch_)
                 .code,
             0);
   EXPECT_EQ(readText(out / "performance_c3d.anim"), readText(scratch_ / "one.anim"));
 
   // all good: exit 0; no TAKE means the project's takes
-  run = mocapblend("batch " + project() + " --out " + q(scratch_ / "all") + " --format json --tolerance 0.001", scratch_);
+  run = mocapblend("batch " + project() + " --out " + quoted(scratch_ / "all") + " --format json --tolerance 0.001",
+                   scratch_);
   EXPECT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.out.find("2 of 2 takes written"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("key reduction: kept"), std::string::npos) << run.out;
   EXPECT_TRUE(fs::exists(scratch_ / "all" / "performance_trc.json"));
 
-  run = mocapblend("batch " + project() + " --out " + q(out) + " --format csv,fbx", scratch_);
+  run = mocapblend("batch " + project() + " --out " + quoted(out) + " --format csv,fbx", scratch_);
   EXPECT_EQ(run.code, 1);
   EXPECT_NE(run.err.find("--format: \"fbx\": unsupported output format \".fbx\""), std::string::npos) << run.err;
-  run = mocapblend("batch " + project() + " --out " + q(out) + " -j 0", scratch_);
+  run = mocapblend("batch " + project() + " --out " + quoted(out) + " -j 0", scratch_);
   EXPECT_EQ(run.err, "mocapblend: error: batch: -j expects a whole number >= 1\n");
 }
 

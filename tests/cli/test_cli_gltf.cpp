@@ -22,9 +22,10 @@ using test_support::TempDir;
 
 using test_support::CliRun;
 using test_support::mocapblend;
+using test_support::quoted;
 
 std::string sampleProject() {
-  return "'" + (fs::path(MOCAPBLEND_SOURCE_DIR) / "assets" / "sample" / "project.json").string() + "'";
+  return quoted(fs::path(MOCAPBLEND_SOURCE_DIR) / "assets" / "sample" / "project.json");
 }
 
 std::uint32_t u32(const std::string& bytes, size_t at) {
@@ -84,12 +85,10 @@ std::vector<std::vector<std::string>> readCsv(const fs::path& path) {
 
 TEST(CliGltf, RetargetToGlbAnimatesTheCsvWeights) {
   TempDir dir;
-  const CliRun glb_run =
-      mocapblend("retarget " + sampleProject() + " --out '" + (dir / "take.glb").string() + "'", dir);
+  const CliRun glb_run = mocapblend("retarget " + sampleProject() + " --out " + quoted(dir / "take.glb"), dir);
   ASSERT_EQ(glb_run.code, 0) << glb_run.err;
   EXPECT_NE(glb_run.out.find("glTF: "), std::string::npos) << glb_run.out;
-  const CliRun csv_run =
-      mocapblend("retarget " + sampleProject() + " --out '" + (dir / "take.csv").string() + "'", dir);
+  const CliRun csv_run = mocapblend("retarget " + sampleProject() + " --out " + quoted(dir / "take.csv"), dir);
   ASSERT_EQ(csv_run.code, 0) << csv_run.err;
   const auto rows = readCsv(dir / "take.csv");
   ASSERT_EQ(rows.size(), 601u); // the sample's 600-frame performance and the header
@@ -123,8 +122,7 @@ TEST(CliGltf, RetargetToGlbAnimatesTheCsvWeights) {
 
 TEST(CliGltf, RetargetToGltfWritesTheBinBeside) {
   TempDir dir;
-  const CliRun run =
-      mocapblend("retarget " + sampleProject() + " --out '" + (dir / "take.gltf").string() + "'", dir);
+  const CliRun run = mocapblend("retarget " + sampleProject() + " --out " + quoted(dir / "take.gltf"), dir);
   ASSERT_EQ(run.code, 0) << run.err;
   const nlohmann::json json = nlohmann::json::parse(readText(dir / "take.gltf"));
   EXPECT_EQ(json["asset"]["version"], "2.0");
@@ -135,7 +133,7 @@ TEST(CliGltf, RetargetToGltfWritesTheBinBeside) {
 TEST(CliGltf, UnwritableOutputIsOneLineError) {
   TempDir dir;
   const fs::path out = dir / "no-such-folder" / "take.glb";
-  const CliRun run = mocapblend("retarget " + sampleProject() + " --out '" + out.string() + "'", dir);
+  const CliRun run = mocapblend("retarget " + sampleProject() + " --out " + quoted(out), dir);
   EXPECT_EQ(run.code, 1);
   EXPECT_EQ(run.err, "mocapblend: error: " + out.string() + ": cannot open for writing\n");
   EXPECT_FALSE(fs::exists(out.parent_path()));
