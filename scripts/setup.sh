@@ -30,7 +30,13 @@ install_missing_packages() {
 configure_and_build() {
   local werror=OFF
   [[ "${CI:-}" == "true" ]] && werror=ON
-  cmake -S "$ROOT_DIR" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DWERROR=$werror "$@" >/dev/null
+  # ccache, when installed, makes rebuilds and second checkouts cheap; paths are rewritten relative to the checkout.
+  local launcher=()
+  if command -v ccache >/dev/null 2>&1; then
+    export CCACHE_BASEDIR="$ROOT_DIR"
+    launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  fi
+  cmake -S "$ROOT_DIR" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DWERROR=$werror "${launcher[@]}" "$@" >/dev/null
   cmake --build "$BUILD_DIR" --parallel "$(nproc)"
 }
 
