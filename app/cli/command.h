@@ -20,6 +20,7 @@ int runExportRig(const Words& args);
 int runExportMasks(const Words& args);
 int runImportMasks(const Words& args);
 int runBatch(const Words& args);
+int runSuggestBasis(const Words& args);
 
 // Prints `mocapblend: error: <text>` and returns 1.
 int fail(const std::string& text);

@@ -16,6 +16,7 @@
 #include "command.h"
 #include "engine/project.h"
 #include "engine/retarget.h"
+#include "engine/retarget_warnings.h"
 #include "engine/take_io.h"
 #include "engine/take_weights.h"
 #include "progress_bar.h"
@@ -153,6 +154,7 @@ int runBatch(const Words& words) {
   engine::TakeCache cache;
   engine::RetargetSetup setup;
   if (auto s = engine::prepareRetarget(project, overrides, cache, setup); !s) return fail(s);
+  for (const auto& w : engine::setupWarnings(project, setup)) warn(project.file.string() + ": " + w);
 
   const int take_count = static_cast<int>(takes.size());
   const int hardware = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -192,6 +194,7 @@ int runBatch(const Words& words) {
       return;
     }
     r.summary = weights.summary;
+    for (auto& w : engine::takeHeadWarnings(setup, take, r.take.string(), r.summary)) r.warnings.push_back(w);
     std::vector<std::filesystem::path> written;
     for (const Format& f : formats) {
       engine::TakeOutputOptions options;
@@ -243,16 +246,25 @@ int runBatch(const Words& words) {
   size_t width = 4;
   for (const auto& r : results)
     width = std::max(width, r.take.filename().string().size());
-  std::printf("%-*s  %8s  %8s  %13s  %s\n", static_cast<int>(width), "take", "frames", "unsolved", "residual (mm)",
-              "result");
+  std::printf("%-*s  %8s  %8s  %13s  %17s  %s\n", static_cast<int>(width), "take", "frames", "unsolved",
+              "residual (mm)", "head fit (mm)", "result");
   for (const auto& r : results) {
     const std::string name = r.take.filename().string();
+    // the head-marker RMS after alignment, median/max over the take's frames ("-" without head markers)
+    std::string head = "-";
+    if (r.ok && !r.summary.head_rms.empty()) {
+      const engine::HeadFitStats stats = engine::headFitStats(r.summary.head_rms);
+      char text[48];
+      std::snprintf(text, sizeof(text), "%.2f/%.2f", stats.median_mm, stats.max_mm);
+      head = text;
+    }
     if (r.ok)
-      std::printf("%-*s  %8d  %8d  %13.4f  ok: %s.*\n", static_cast<int>(width), name.c_str(), r.summary.frames,
-                  r.summary.unsolved_frames, r.summary.mean_fit_rms, (out_dir / r.base).string().c_str());
+      std::printf("%-*s  %8d  %8d  %13.4f  %17s  ok: %s.*\n", static_cast<int>(width), name.c_str(), r.summary.frames,
+                  r.summary.unsolved_frames, r.summary.mean_fit_rms, head.c_str(), (out_dir / r.base).string().c_str());
     else
-      std::printf("%-*s  %8s  %8s  %13s  FAILED\n", static_cast<int>(width), name.c_str(), "-", "-", "-");
+      std::printf("%-*s  %8s  %8s  %13s  %17s  FAILED\n", static_cast<int>(width), name.c_str(), "-", "-", "-", "-");
   }
+  std::printf("(head fit: the head markers' RMS distance after rigid alignment, median/max over the frames)\n");
   std::printf("%d of %d takes written to %s\n", take_count - failed, take_count, out_dir.string().c_str());
   return failed > 0 ? 1 : 0;
 }

@@ -8,6 +8,7 @@
 #include "engine/mask_set.h"
 #include "engine/project.h"
 #include "engine/retarget.h"
+#include "engine/retarget_warnings.h"
 #include "engine/rig.h"
 #include "engine/take_io.h"
 #include "engine/take_output.h"
@@ -47,8 +48,40 @@ int takeInfo(const std::string& path) {
   return 0;
 }
 
+// Where the basis poses come from: captured frames, the rig, or still missing.
+void printBasis(const engine::Project& project) {
+  int captured = 0, from_rig = 0;
+  for (const auto& [name, frames] : project.basis_shapes) (frames.from_rig ? from_rig : captured)++;
+  const size_t missing = project.shapesWithoutPose().size();
+  std::printf("  basis: %d captured pose%s, %d from the rig, %zu missing; neutral %s frame %d\n", captured,
+              captured == 1 ? "" : "s", from_rig, missing, project.basis_neutral.take.filename().c_str(),
+              project.basis_neutral.first);
+}
+
+// The basis diagnostics, the marker-layout report and each take's head-marker fit.
+void diagnose(const engine::Project& project, const engine::RetargetSetup& setup, engine::TakeCache& cache,
+              std::vector<std::string>& warnings) {
+  const engine::BasisDiagnostics diagnostics = engine::setupDiagnostics(project, setup);
+  for (auto& w : engine::basisWarnings(diagnostics, setup.shape_names, setup.region_names)) warnings.push_back(w);
+  const auto layout = engine::observationReport(diagnostics, setup.shape_names, setup.region_names);
+  std::printf("  marker layout:%s\n", layout.empty() ? " every region observes every shape" : "");
+  for (const auto& line : layout) std::printf("    %s\n", line.c_str());
+  if (!setup.stabilizer.enabled()) return;
+  for (const auto& take_path : project.takes) {
+    engine::Status status;
+    const engine::Take* take = cache.get(take_path, status);
+    if (!take) continue;  // reported above
+    engine::RetargetSummary summary;
+    if (!engine::takeHeadFit(setup, *take, take_path.string(), summary.head_rms)) continue;
+    std::printf("  %s: %s\n", take_path.filename().c_str(),
+                engine::headFitSummary(engine::headFitStats(summary.head_rms)).c_str());
+    for (auto& w : engine::takeHeadWarnings(setup, *take, take_path.string(), summary)) warnings.push_back(w);
+  }
+}
+
 int projectInfo(const std::string& path) {
   std::vector<std::string> problems = engine::projectProblems(path);
+  std::vector<std::string> warnings;
   engine::Project project;
   const engine::Status read = engine::readProject(path, project);
   if (!read) {
@@ -96,8 +129,19 @@ int projectInfo(const std::string& path) {
       if (auto s = engine::bindTake(*take, take_path.string(), project.face_markers, project.head_markers, binding); !s)
         problems.push_back(s.text());
     }
+    printBasis(project);
+    // the solve set-up needs a pose for every shape; the missing ones are listed as problems already
     engine::RetargetSetup setup;
-    if (auto s = engine::prepareRetarget(project, {}, cache, setup); !s) problems.push_back(s.text());
+    if (project.shapesWithoutPose().empty()) {
+      if (auto s = engine::prepareRetarget(project, {}, cache, setup); !s)
+        problems.push_back(s.text());
+      else
+        diagnose(project, setup, cache, warnings);
+    }
+  }
+  if (!warnings.empty()) {
+    std::printf("  warnings (%zu):\n", warnings.size());
+    for (const auto& w : warnings) std::printf("    - %s\n", w.c_str());
   }
   // report each problem once
   std::set<std::string> seen;
@@ -105,7 +149,7 @@ int projectInfo(const std::string& path) {
   for (auto& p : problems)
     if (seen.insert(p).second) unique.push_back(p);
   if (unique.empty()) {
-    std::printf("  no problems found\n");
+    std::printf(warnings.empty() ? "  no problems found\n" : "  no problems found (but see the warnings)\n");
     return 0;
   }
   std::printf("  problems (%zu):\n", unique.size());

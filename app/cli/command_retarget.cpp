@@ -9,6 +9,7 @@
 #include "command.h"
 #include "engine/project.h"
 #include "engine/retarget.h"
+#include "engine/retarget_warnings.h"
 #include "progress_bar.h"
 #include "engine/take_output.h"
 
@@ -33,6 +34,7 @@ constexpr const char* kHelp =
     "      .anim           Maya animation (animImportExport), one curve per region/shape on blendShape1.weight,\n"
     "                      named <shape>_<region> like the OBJ targets of `mocapblend export-rig`\n"
     "      .json           the weights with their metadata (docs/EXPORT_FORMATS.md)\n"
+    "      .glb .gltf      a glTF rig with region-split morph targets and the take as its animation\n"
     "  --tolerance X       .anim and .json: drop keys that linear interpolation between the kept ones\n"
     "                      reproduces to within X (weight units); prints the kept/total ratio\n"
     "Options override the project's solver block.\n";
@@ -89,6 +91,7 @@ int runRetarget(const Words& words) {
   engine::TakeCache cache;
   engine::RetargetSetup setup;
   if (auto s = engine::prepareRetarget(project, overrides, cache, setup); !s) return fail(s);
+  for (const auto& w : engine::setupWarnings(project, setup)) warn(project.file.string() + ": " + w);
   engine::Status status;
   const engine::Take* take = cache.get(take_path, status);
   if (!take) return fail(status);
@@ -102,6 +105,9 @@ int runRetarget(const Words& words) {
   if (!status) return fail(status);
   for (const auto& w : warnings) warn(w);
   if (!report.empty()) std::printf("%s\n", report.c_str());
+  if (setup.stabilizer.enabled())
+    std::printf("%s: %s\n", take_path.filename().c_str(), engine::headFitSummary(engine::headFitStats(summary.head_rms)).c_str());
+  for (const auto& w : engine::takeHeadWarnings(setup, *take, take_path.string(), summary)) warn(w);
   const std::string of_frames = " of " + std::to_string(summary.frames) + " frames ";
   if (summary.too_few_head_frames > 0)
     warn(take_path.string() + ": " + std::to_string(summary.too_few_head_frames) + of_frames +

@@ -32,6 +32,7 @@ constexpr const char* kUsage =
     "  marker-weights PROJECT --out FILE   per-marker region weights m_k(q) from the masks\n"
     "  convert TAKE --out FILE.csv|.trc    marker trajectories of a C3D/TRC/CSV take\n"
     "  place-markers PROJECT               project marker positions onto the mesh and write their UVs\n"
+    "  suggest-basis PROJECT --take TAKE   find each rig shape's pose in a range-of-motion take\n"
     "  info PROJECT|TAKE                   a readable summary and every validation problem\n"
     "  make-sample DIR                     write the bundled sample project\n"
     "\n"
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
   if (command == "export-masks") return cli::runExportMasks(args);
   if (command == "import-masks") return cli::runImportMasks(args);
   if (command == "batch") return cli::runBatch(args);
+  if (command == "suggest-basis") return cli::runSuggestBasis(args);
 
   return cli::fail("unknown command \"" + command + "\" (see mocapblend --help)");
 }

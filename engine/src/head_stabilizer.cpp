@@ -1,6 +1,7 @@
 #include "engine/head_stabilizer.h"
 
 #include <cassert>
+#include <limits>
 
 namespace engine {
 
@@ -33,11 +34,12 @@ Status bindTake(const Take& take, const std::string& file, const std::vector<std
 
 StabilizeResult HeadStabilizer::stabilize(const Take& take, const TakeBinding& binding, int frame,
                                           Eigen::Ref<Eigen::VectorXd> t, std::uint8_t* present,
-                                          int* visible_head) const {
+                                          int* visible_head, double* head_rms) const {
   assert(frame >= 0 && frame < take.frameCount() && "frame out of range");
   assert(t.size() == 3 * static_cast<Eigen::Index>(binding.face.size()) && "t must hold the face markers");
   solver::RigidTransform transform;
   StabilizeResult result = StabilizeResult::ok;
+  if (head_rms) *head_rms = enabled() ? std::numeric_limits<double>::quiet_NaN() : 0.0;
   if (enabled()) {
     const int head_count = static_cast<int>(binding.head.size());
     Eigen::Matrix3Xd from(3, head_count);
@@ -63,9 +65,10 @@ StabilizeResult HeadStabilizer::stabilize(const Take& take, const TakeBinding& b
       result = StabilizeResult::too_few_head;
     } else {
       const auto aligned = solver::rigidAlign(from, reference_, flags);
-      if (aligned.ok())
+      if (aligned.ok()) {
         transform = aligned.transform;
-      else
+        if (head_rms) *head_rms = aligned.rms;
+      } else
         result = StabilizeResult::degenerate_head;
     }
   } else if (visible_head) {

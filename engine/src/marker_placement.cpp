@@ -120,10 +120,7 @@ Similarity fromMatrix(const Eigen::Matrix4d& m) {
   return s;
 }
 
-// Least-squares similarity (Umeyama) from src to dst columns.
-Similarity similarity(const Eigen::Matrix3Xd& src, const Eigen::Matrix3Xd& dst) {
-  return fromMatrix(Eigen::umeyama(src, dst, true));
-}
+Similarity similarity(const Eigen::Matrix3Xd& src, const Eigen::Matrix3Xd& dst) { return fitSimilarity(src, dst); }
 
 double icp(const Triangles& tris, const Eigen::Matrix3Xd& markers, Similarity& transform, int& iterations) {
   const Eigen::Index n = markers.cols();
@@ -145,6 +142,10 @@ double icp(const Triangles& tris, const Eigen::Matrix3Xd& markers, Similarity& t
 }
 
 }  // namespace
+
+Similarity fitSimilarity(const Eigen::Matrix3Xd& from, const Eigen::Matrix3Xd& to) {
+  return fromMatrix(Eigen::umeyama(from, to, true));
+}
 
 Eigen::Vector3d closestPointBarycentric(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                         const Eigen::Vector3d& c) {

@@ -104,7 +104,8 @@ class Reader {
   void basisFrames(const json* j, const std::string& key, BasisFrames& out) {
     if (!j) return;
     if (!j->is_object()) {
-      fail(key, "expected an object {\"take\": ..., \"frame\": N} or {\"take\": ..., \"frames\": [first, last]}");
+      fail(key, "expected an object {\"take\": ..., \"frame\": N} or {\"take\": ..., \"frames\": [first, last]}" +
+                    std::string(key == "basis.neutral" ? "" : ", or \"rig\""));
       return;
     }
     path(field(*j, "take", key + ".take", true), key + ".take", out.take);
@@ -208,14 +209,23 @@ void parseDocument(const json& root, Reader& r, Project& p) {
     }
   }
 
-  // basis
+  // basis: "shapes" may be missing or incomplete (the project is then set up with suggest-basis or the studio);
+  // "rig" takes a pose from the rig, for one shape or (as the whole value) for every shape
   if (const json* basis = r.field(root, "basis", "basis", true)) {
     r.basisFrames(r.field(*basis, "neutral", "basis.neutral", true), "basis.neutral", p.basis_neutral);
-    if (const json* shapes = r.field(*basis, "shapes", "basis.shapes", true)) {
-      if (!shapes->is_object()) r.fail("basis.shapes", "expected an object of shape: {take, frame}");
+    if (const json* shapes = r.field(*basis, "shapes", "basis.shapes", false)) {
+      if (shapes->is_string() && shapes->get<std::string>() == "rig") {
+        for (const auto& s : p.rig.shapes) p.basis_shapes[s.name] = BasisFrames::rig();
+      } else if (!shapes->is_object()) {
+        r.fail("basis.shapes", "expected \"rig\" or an object of shape: {take, frame} or \"rig\", got " +
+                                   typeName(*shapes));
+      }
       for (auto it = shapes->begin(); shapes->is_object() && it != shapes->end(); ++it) {
         BasisFrames frames;
-        r.basisFrames(&it.value(), "basis.shapes." + it.key(), frames);
+        if (it.value().is_string() && it.value().get<std::string>() == "rig")
+          frames = BasisFrames::rig();
+        else
+          r.basisFrames(&it.value(), "basis.shapes." + it.key(), frames);
         p.basis_shapes[it.key()] = frames;
       }
     }
@@ -277,8 +287,6 @@ void checkRules(const Project& p, std::vector<std::string>& problems) {
       fail("markers.uv." + name, "UV (" + std::to_string(uv.x()) + ", " + std::to_string(uv.y()) +
                                      ") is outside [0,1]^2");
   }
-  for (const auto& s : p.rig.shapes)
-    if (!p.basis_shapes.count(s.name)) fail("basis.shapes", "has no pose for rig shape \"" + s.name + "\"");
   for (const auto& [name, frames] : p.basis_shapes) {
     bool known = false;
     for (const auto& s : p.rig.shapes) known = known || s.name == name;
@@ -303,6 +311,7 @@ std::string relativePath(const fs::path& path, const fs::path& dir) {
 }
 
 json basisJson(const BasisFrames& frames, const fs::path& dir) {
+  if (frames.from_rig) return "rig";
   json j = {{"take", relativePath(frames.take, dir)}};
   if (frames.first == frames.last)
     j["frame"] = frames.first;
@@ -320,6 +329,19 @@ bool parseSolveMode(const std::string& text, SolveMode& out) {
   else if (text == "global") out = SolveMode::global;
   else return false;
   return true;
+}
+
+std::vector<std::string> Project::shapesWithoutPose() const {
+  std::vector<std::string> missing;
+  for (const auto& s : rig.shapes)
+    if (!basis_shapes.count(s.name)) missing.push_back(s.name);
+  return missing;
+}
+
+bool Project::anyPoseFromRig() const {
+  for (const auto& [name, frames] : basis_shapes)
+    if (frames.from_rig) return true;
+  return false;
 }
 
 bool Project::faceMarkerUvs(std::vector<Eigen::Vector2d>& out, std::string* missing) const {
@@ -352,6 +374,9 @@ std::vector<std::string> projectProblems(const std::filesystem::path& path) {
   parseDocument(root, reader, scratch);
   std::vector<std::string> problems = reader.problems;
   checkRules(scratch, problems);
+  for (const auto& name : scratch.shapesWithoutPose())
+    problems.push_back("basis.shapes: rig shape \"" + name +
+                       "\" has no pose (find one with `mocapblend suggest-basis`, or give it \"rig\")");
   return problems;
 }
 
@@ -433,11 +458,13 @@ Status writeProject(const std::filesystem::path& path, Project& project) {
   if (!basis.is_object()) basis = json::object();
   basis["neutral"] = basisJson(project.basis_neutral, dir);
   json basis_shapes = json::object();
+  bool all_rig = !project.rig.shapes.empty();
   for (const auto& s : project.rig.shapes) {
     auto it = project.basis_shapes.find(s.name);
+    all_rig = all_rig && it != project.basis_shapes.end() && it->second.from_rig;
     if (it != project.basis_shapes.end()) basis_shapes[s.name] = basisJson(it->second, dir);
   }
-  basis["shapes"] = basis_shapes;
+  basis["shapes"] = all_rig ? json("rig") : basis_shapes;
 
   json masks = json::array();
   for (const auto& m : project.masks) masks.push_back({{"name", m.region}, {"image", relativePath(m.path, dir)}});

@@ -8,6 +8,7 @@
 #include "engine/mask_set.h"
 #include "engine/obj_mesh_reader.h"
 #include "engine/paintable_faces.h"
+#include "engine/rig_marker_poses.h"
 #include "engine/take_io.h"
 
 namespace engine {
@@ -58,7 +59,7 @@ Status projectMarkerWeights(const Project& project, Eigen::MatrixXd& weights) {
 }
 
 Status buildBasis(const Project& project, TakeCache& cache, bool neutral_only, Eigen::MatrixXd& S,
-                  HeadStabilizer& stabilizer) {
+                  HeadStabilizer& stabilizer, const Rig* rig) {
   const std::string file = project.file.string();
   std::vector<std::string> shape_names;
   for (const auto& s : project.rig.shapes) shape_names.push_back(s.name);
@@ -68,7 +69,9 @@ Status buildBasis(const Project& project, TakeCache& cache, bool neutral_only, E
   for (const auto& name : shape_names) {
     if (neutral_only) break;
     auto it = project.basis_shapes.find(name);
-    if (it == project.basis_shapes.end()) return Status::failure(file, "basis.shapes: no pose for shape \"" + name + "\"");
+    if (it == project.basis_shapes.end())
+      return Status::failure(file, "basis.shapes: rig shape \"" + name +
+                                       "\" has no pose (find one with `mocapblend suggest-basis`, or give it \"rig\")");
     poses.push_back(&it->second);
   }
 
@@ -76,8 +79,13 @@ Status buildBasis(const Project& project, TakeCache& cache, bool neutral_only, E
   S.resize(3 * markers, static_cast<Eigen::Index>(poses.size()));
   Eigen::VectorXd t(3 * markers);
   std::vector<std::uint8_t> present(markers);
+  std::vector<int> rig_poses;
   for (size_t pose = 0; pose < poses.size(); ++pose) {
     const BasisFrames& frames = *poses[pose];
+    if (frames.from_rig) {
+      rig_poses.push_back(static_cast<int>(pose));  // filled in below, once the neutral column is known
+      continue;
+    }
     Status status;
     const Take* take = cache.get(frames.take, status);
     if (!take) return status;
@@ -118,7 +126,24 @@ Status buildBasis(const Project& project, TakeCache& cache, bool neutral_only, E
     }
     S.col(static_cast<Eigen::Index>(pose)) = sum / (frames.last - frames.first + 1);
   }
+  if (rig_poses.empty()) return Status::success();
 
+  // "rig" poses: the neutral's markers plus each shape's delta at the markers' surface points, mapped by the
+  // similarity that aligns the rig's neutral surface to the neutral markers
+  std::vector<Eigen::Vector2d> uvs;
+  std::string missing;
+  if (!project.faceMarkerUvs(uvs, &missing))
+    return Status::failure(file, "basis.shapes: a \"rig\" pose needs every face marker's UV, and \"" + missing +
+                                     "\" has none (run `mocapblend place-markers` first)");
+  Rig loaded;
+  if (!rig) {
+    if (Status s = loadRig(project.rig, loaded); !s) return s;
+    rig = &loaded;
+  }
+  RigMarkerPoses predicted;
+  if (Status s = rigMarkerPoses(*rig, uvs, S.col(0), predicted); !s)
+    return Status::failure(file, "basis.shapes: \"rig\" poses: " + s.message);
+  for (int pose : rig_poses) S.col(pose) = S.col(0) + predicted.D.col(pose - 1);
   return Status::success();
 }
 
@@ -173,6 +198,7 @@ Status retargetTake(const RetargetSetup& setup, const Take& take, const std::str
   Eigen::VectorXd last = Eigen::VectorXd::Zero(shapes * regions);  // the neutral, for leading unsolved frames
   RetargetSummary totals;
   totals.frames = frames;
+  if (setup.stabilizer.enabled()) totals.head_rms.reserve(static_cast<size_t>(frames));
   double fit_sum = 0.0;
   long fit_count = 0;
 
@@ -182,7 +208,10 @@ Status retargetTake(const RetargetSetup& setup, const Take& take, const std::str
     solvable.clear();
     for (int j = 0; j < count; ++j) {
       const int n = static_cast<int>(solvable.size());
-      const StabilizeResult result = setup.stabilizer.stabilize(take, binding, begin + j, T.col(n), present.col(n).data());
+      double head_rms = 0.0;
+      const StabilizeResult result =
+          setup.stabilizer.stabilize(take, binding, begin + j, T.col(n), present.col(n).data(), nullptr, &head_rms);
+      if (setup.stabilizer.enabled()) totals.head_rms.push_back(static_cast<float>(head_rms));
       if (result == StabilizeResult::ok) solvable.push_back(j);
       if (result == StabilizeResult::too_few_head) ++totals.too_few_head_frames;
       if (result == StabilizeResult::degenerate_head) ++totals.collinear_head_frames;

@@ -42,8 +42,10 @@ class HeadStabilizer {
   // @param[out] t        3*#face markers, stabilized positions (mm); NaN where a face marker is missing
   // @param[out] present  #face markers flags
   // @param[out] visible_head  head markers visible in this frame
+  // @param[out] head_rms      RMS distance (mm) of the aligned visible head markers to the reference: how rigid the
+  //                           head markers were in this frame (0 without stabilization, NaN when not aligned)
   StabilizeResult stabilize(const Take& take, const TakeBinding& binding, int frame, Eigen::Ref<Eigen::VectorXd> t,
-                            std::uint8_t* present, int* visible_head = nullptr) const;
+                            std::uint8_t* present, int* visible_head = nullptr, double* head_rms = nullptr) const;
 
  private:
   Eigen::Matrix3Xd reference_;

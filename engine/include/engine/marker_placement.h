@@ -19,6 +19,10 @@ struct Similarity {
   Eigen::Vector3d apply(const Eigen::Vector3d& x) const { return scale * (R * x) + t; }
 };
 
+// The least-squares similarity (Umeyama) mapping the columns of `from` onto those of `to` (3 by #points each, >= 3
+// points, not collinear).
+Similarity fitSimilarity(const Eigen::Matrix3Xd& from, const Eigen::Matrix3Xd& to);
+
 struct MarkerPlacement {
   Similarity transform;              // markers (mocap units) -> mesh units
   std::vector<Eigen::Vector2d> uv;   // #markers: UV of the closest paintable surface point

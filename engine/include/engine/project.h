@@ -15,11 +15,16 @@
 
 namespace engine {
 
-// One pose of the training session: a take and a 0-based frame, or an inclusive frame range to average.
+// One basis pose: a take and a 0-based frame, or an inclusive frame range to average; or, for a shape, taken from the
+// rig ("rig" in the file): the basis neutral frame's markers plus the rig's delta at each marker's surface point.
 struct BasisFrames {
-  std::filesystem::path take;
+  std::filesystem::path take;  // empty when from_rig
   int first = 0;
   int last = 0;  // == first for a single frame
+  bool from_rig = false;
+
+  static BasisFrames rig() { return {{}, 0, 0, true}; }
+  bool operator==(const BasisFrames&) const = default;
 };
 
 enum class SolveMode { localized, global };
@@ -48,12 +53,18 @@ struct Project {
 
   std::string document;  // the JSON as read (or last written): keys this version does not know are kept from it
 
+  // Rig shapes without a basis pose, in rig order. Such a project loads (to be completed in the studio or with
+  // `mocapblend suggest-basis`), but cannot be retargeted.
+  std::vector<std::string> shapesWithoutPose() const;
+  bool anyPoseFromRig() const;
+
   // UVs of the face markers in project order; false (and `missing` names the first) when one has none.
   bool faceMarkerUvs(std::vector<Eigen::Vector2d>& out, std::string* missing = nullptr) const;
 };
 
 // Reads and validates a project file: JSON syntax, format and version, types, and the rules of docs/PROJECT_FORMAT.md
-// that need no other file (marker lists, UV range, basis frames >= 0, solver settings, every rig shape has a pose).
+// that need no other file (marker lists, UV range, basis frames >= 0, solver settings). Rig shapes without a basis
+// pose are not an error here (see Project::shapesWithoutPose); projectProblems lists them.
 // @return ok, or a Status naming the project file and the first problem (with the JSON key path).
 Status readProject(const std::filesystem::path& path, Project& out);
 

@@ -12,6 +12,7 @@
 
 #include "engine/head_stabilizer.h"
 #include "engine/project.h"
+#include "engine/rig.h"
 #include "engine/status.h"
 #include "engine/take.h"
 #include "solver/blend_solver.h"
@@ -65,8 +66,10 @@ Status prepareRetarget(const Project& project, const RetargetOverrides& override
 // @param[in]  neutral_only  build only the neutral column (for marker placement)
 // @param[out] S             3*#face markers by (#shapes+1), or by 1 with neutral_only
 // @param[out] stabilizer    holds the neutral frame's head markers as the reference
+// @param[in]  rig           the loaded rig for "rig" poses; nullptr loads it when a pose needs it
+// A "rig" pose is S_0 + D_i (rig_marker_poses.h): the neutral column plus the shape's predicted displacement.
 Status buildBasis(const Project& project, TakeCache& cache, bool neutral_only, Eigen::MatrixXd& S,
-                  HeadStabilizer& stabilizer);
+                  HeadStabilizer& stabilizer, const Rig* rig = nullptr);
 
 // Per-marker region weights m_k(q) for the project's masks (the marker-weights command and the localized solve).
 // @param[out] weights  #face markers by #masks
@@ -80,6 +83,8 @@ struct RetargetSummary {
   int iteration_limit_solves = 0; // region-frames that stopped at the iteration limit
   double mean_fit_rms = 0.0;      // mean over solved region-frames of the weighted marker residual (mm)
   std::vector<int> unsolved_frame_indices;  // 0-based take frames that were not solved, ascending
+  // #frames head-marker RMS after rigid alignment (mm), NaN where not aligned; empty without head markers
+  std::vector<float> head_rms;
 };
 
 // Receives solved frames in order: W is (#shapes*#regions) by count, region-major (rows k*#shapes.. for region k);
