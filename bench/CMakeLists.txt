@@ -22,7 +22,7 @@ if(TARGET solver_bench)
   target_include_directories(solver_bench PRIVATE ${ALGLIB_INCLUDE_DIR})
 endif()
 # the engine's benchmarks
-foreach(name engine_bench paint_bench retarget_bench export_bench formats_bench studio_feedback_bench)
+foreach(name engine_bench paint_bench retarget_bench export_bench formats_bench studio_feedback_bench basis_bench)
   mocapblend_add_bench(${name})
   if(TARGET ${name})
     target_link_libraries(${name} PRIVATE mocapblend_engine)

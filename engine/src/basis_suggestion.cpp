@@ -13,21 +13,35 @@ int framesFor(double seconds, double rate, int at_least) {
   return std::max(at_least, static_cast<int>(std::lround(seconds * rate)));
 }
 
-// The plateau around `peak`: frames whose displacement stays within tolerance * |d_peak| of d_peak, cut to
-// max_frames centred on the peak.
-void holdAround(const Eigen::MatrixXd& displacement, const std::vector<char>& usable, int peak, double tolerance,
-                int max_frames, int& first, int& last) {
-  const auto column = displacement.col(peak);
-  const double reach2 = std::pow(tolerance * column.norm(), 2);
-  const int frames = static_cast<int>(displacement.cols());
+constexpr double kDirectionSlack = 0.1;      // a hold's frames keep the peak's cosine to within this (or 3 sigma)
+constexpr double kBetterShapeMargin = 0.05;  // a frame another shape explains this much better is that shape's
+
+// The noise level of a per-frame series, from its frame-to-frame changes: 1.4826 * median |x_{f+1} - x_f| / sqrt 2
+// (the median ignores the ramps, which are a minority of the frames).
+template <typename Series>
+double frameNoise(int frames, const std::vector<char>& usable, const Series& x) {
+  std::vector<double> steps;
+  for (int f = 0; f + 1 < frames; ++f)
+    if (usable[f] && usable[f + 1]) steps.push_back(std::abs(x(f + 1) - x(f)));
+  if (steps.empty()) return 0.0;
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+  return 1.4826 * steps[steps.size() / 2] / std::sqrt(2.0);
+}
+
+// The plateau around `peak`: the frames whose amplitude along the shape stays within `amplitude_reach` of the level
+// `a` around the peak and whose direction stays close to the peak's, cut to max_frames centred on the peak. The amplitude is the frame's projection on the shape, so marker noise averages out over all markers.
+template <typename Amplitude, typename Cosine>
+void holdAround(int frames, const std::vector<char>& usable, int peak, double a, double amplitude_reach,
+                double cosine_reach, int max_frames, const Amplitude& amplitude, const Cosine& cosine, int& first,
+                int& last) {
+  const double c = cosine(peak);
+  auto held = [&](int f) {
+    return usable[f] && std::abs(amplitude(f) - a) <= amplitude_reach && cosine(f) >= c - cosine_reach;
+  };
   const int half = max_frames / 2;
   first = last = peak;
-  while (first > 0 && peak - (first - 1) <= half && usable[first - 1] &&
-         (displacement.col(first - 1) - column).squaredNorm() <= reach2)
-    --first;
-  while (last + 1 < frames && (last + 1) - peak <= half && usable[last + 1] &&
-         (displacement.col(last + 1) - column).squaredNorm() <= reach2)
-    ++last;
+  while (first > 0 && peak - (first - 1) <= half && held(first - 1)) --first;
+  while (last + 1 < frames && (last + 1) - peak <= half && held(last + 1)) ++last;
 }
 
 }  // namespace
@@ -56,6 +70,20 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
     for (Eigen::Index q = 0; q < markers; ++q) largest = std::max(largest, d.segment<3>(3 * q).squaredNorm());
     moving[f] = std::sqrt(largest) > options.noise_mm;
   }
+  // the marker noise: per-coordinate variance from consecutive frames (the median ignores the ramps). It inflates
+  // |d_f|, so a small shape's cosine is computed against the frame's motion with the noise taken out.
+  std::vector<double> steps;
+  for (int f = 0; f + 1 < frames; ++f)
+    if (usable[f] && usable[f + 1]) steps.push_back((displacement.col(f + 1) - displacement.col(f)).squaredNorm());
+  double noise_variance = 0.0;
+  if (!steps.empty()) {
+    std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+    noise_variance = steps[steps.size() / 2] / (2.0 * static_cast<double>(displacement.rows()));
+  }
+  for (int f = 0; f < frames; ++f)
+    if (usable[f])
+      norm[f] = std::sqrt(std::max(norm[f] * norm[f] - static_cast<double>(displacement.rows()) * noise_variance,
+                                   0.25 * norm[f] * norm[f]));
   // all dot products at once: #shapes by #frames (non-finite columns are never read)
   Eigen::MatrixXd clean = displacement;
   for (int f = 0; f < frames; ++f)
@@ -63,20 +91,50 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
   Eigen::MatrixXd P(predicted.rows(), static_cast<Eigen::Index>(shapes.size()));
   for (size_t s = 0; s < shapes.size(); ++s) P.col(static_cast<Eigen::Index>(s)) = predicted.col(shapes[s]);
   const Eigen::MatrixXd dots = P.transpose() * clean;
+  // per frame, the best cosine of any predicted shape (all of them, not only the ones asked for)
+  const Eigen::VectorXd all_norms = predicted.colwise().norm().transpose();
+  const Eigen::MatrixXd all_dots = predicted.transpose() * clean;
+  Eigen::VectorXd best_cosine = Eigen::VectorXd::Zero(frames);
+  for (int f = 0; f < frames; ++f)
+    if (usable[f] && moving[f])
+      for (Eigen::Index i = 0; i < predicted.cols(); ++i)
+        if (all_norms[i] > 0.0) best_cosine[f] = std::max(best_cosine[f], all_dots(i, f) / (all_norms[i] * norm[f]));
 
   std::vector<ShapeSuggestion> out(shapes.size());
-  std::vector<double> value(frames);
+  std::vector<double> value(frames), raw(frames);
   for (size_t s = 0; s < shapes.size(); ++s) {
     ShapeSuggestion& suggestion = out[s];
     suggestion.shape = shapes[s];
     const double p2 = P.col(static_cast<Eigen::Index>(s)).squaredNorm();
     if (!(p2 > 0.0)) continue;  // the shape does not move any marker: nothing to match
     const double p = std::sqrt(p2);
-    auto cosine = [&](int f) { return moving[f] ? std::max(0.0, dots(s, f) / (norm[f] * p)) : 0.0; };
+    auto cosine = [&](int f) { return moving[f] ? std::clamp(dots(s, f) / (norm[f] * p), 0.0, 1.0) : 0.0; };
     auto amplitude = [&](int f) { return dots(s, f) / p2; };
+    // a frame counts for this shape when its motion points along it and no other shape explains it clearly better;
+    // the value is averaged over a hold's minimum length, so a plateau beats a noise spike
     for (int f = 0; f < frames; ++f)
-      value[f] = (usable[f] && moving[f] && dots(s, f) > 0.0) ? std::pow(cosine(f), 4) * amplitude(f) : 0.0;
+      raw[f] = (usable[f] && moving[f] && dots(s, f) > 0.0 && cosine(f) >= best_cosine[f] - kBetterShapeMargin)
+                   ? std::pow(cosine(f), 4) * amplitude(f)
+                   : 0.0;
+    const int half_window = min_hold / 2;
+    for (int f = 0; f < frames; ++f) {
+      double sum = 0.0;
+      int count = 0;
+      for (int g = std::max(0, f - half_window); g <= std::min(frames - 1, f + half_window); ++g, ++count) sum += raw[g];
+      value[f] = raw[f] > 0.0 ? sum / count : 0.0;
+    }
+    // the amplitude around a frame, averaged the same way: the level a hold is measured against
+    auto level = [&](int f) {
+      double sum = 0.0;
+      int count = 0;
+      for (int g = std::max(0, f - half_window); g <= std::min(frames - 1, f + half_window); ++g)
+        if (usable[g]) sum += amplitude(g), ++count;
+      return count ? sum / count : amplitude(f);
+    };
 
+    // holds are judged on the averaged amplitude, whose noise is the frames' noise over the square root of the window
+    const double level_noise = frameNoise(frames, usable, amplitude) / std::sqrt(2.0 * half_window + 1.0);
+    const double cosine_reach = std::max(kDirectionSlack, 3.0 * frameNoise(frames, moving, cosine));
     // candidates: the best frames at least `separation` apart, each judged by the hold around it
     std::vector<int> order;
     for (int f = 0; f < frames; ++f)
@@ -94,7 +152,10 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
       if (near) continue;
       Candidate c;
       c.hold.take = take;
-      holdAround(displacement, usable, f, options.hold_tolerance, max_hold, c.hold.first, c.hold.last);
+      const double reference = level(f);
+      const double amplitude_reach = std::max(options.hold_tolerance * reference, 2.0 * level_noise);
+      holdAround(frames, usable, f, reference, amplitude_reach, cosine_reach, max_hold, level, cosine, c.hold.first,
+                 c.hold.last);
       double score = 0.0, amp = 0.0, rank = 0.0;
       for (int g = c.hold.first; g <= c.hold.last; ++g) {
         score += cosine(g);

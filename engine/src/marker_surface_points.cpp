@@ -30,10 +30,18 @@ double segmentParameter(const Eigen::Vector2d& p, const Eigen::Vector2d& a, cons
 }  // namespace
 
 Status markerSurfacePoints(const Mesh& mesh, const std::vector<bool>& paintable, const std::vector<Eigen::Vector2d>& uvs,
-                           std::vector<MarkerSurfacePoint>& out) {
+                           std::vector<MarkerSurfacePoint>& out, const Eigen::Matrix3Xd* near) {
+  assert((!near || near->cols() == static_cast<Eigen::Index>(uvs.size())) && "one position per marker");
   assert((paintable.empty() || static_cast<int>(paintable.size()) == mesh.faceCount()) && "one flag per triangle");
   out.assign(uvs.size(), MarkerSurfacePoint{});
   std::vector<double> best(uvs.size(), std::numeric_limits<double>::infinity());
+  std::vector<double> best_distance(uvs.size(), std::numeric_limits<double>::infinity());
+  // the 3D point of a triangle at barycentric weights
+  auto point = [&](int f, const Eigen::Vector3d& bary) {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (int c = 0; c < 3; ++c) p += bary[c] * mesh.V.row(mesh.F(f, c)).cast<double>().transpose();
+    return p;
+  };
   bool any = false;
   // A brute-force scan: markers are few (tens) and this runs once per set-up.
   for (int f = 0; f < mesh.faceCount(); ++f) {
@@ -68,9 +76,18 @@ Status markerSurfacePoints(const Mesh& mesh, const std::vector<bool>& paintable,
           }
         }
       }
-      if (gap < best[q]) {
+      if (gap == 0.0 && best[q] == 0.0) {
+        // overlapping UV islands: both triangles hold the UV; the marker's own position decides
+        if (!near) continue;
+        const double d = (point(f, bary) - near->col(static_cast<Eigen::Index>(q))).squaredNorm();
+        if (d < best_distance[q]) {
+          best_distance[q] = d;
+          out[q] = {f, bary, gap};
+        }
+      } else if (gap < best[q]) {
         best[q] = gap;
         out[q] = {f, bary, gap};
+        if (near) best_distance[q] = (point(f, bary) - near->col(static_cast<Eigen::Index>(q))).squaredNorm();
       }
     }
   }

@@ -18,7 +18,7 @@ Status rigMarkerPoses(const Rig& rig, const std::vector<Eigen::Vector2d>& uvs, c
   if (!neutral.allFinite()) return Status::failure("", "the neutral frame has a missing face marker");
   std::vector<MarkerSurfacePoint> points;
   if (Status s = markerSurfacePoints(rig.neutral, rig.paintable_faces, uvs, points); !s) return s;
-  const Eigen::Matrix3Xd rest = atSurfacePoints(rig.neutral.V, rig.neutral, points);
+  Eigen::Matrix3Xd rest = atSurfacePoints(rig.neutral.V, rig.neutral, points);
   const Eigen::Map<const Eigen::Matrix3Xd> target(neutral.data(), 3, markers);
   // the similarity is undetermined for coincident or collinear points
   const Eigen::Vector3d centre = rest.rowwise().mean();
@@ -28,6 +28,12 @@ Status rigMarkerPoses(const Rig& rig, const std::vector<Eigen::Vector2d>& uvs, c
     return Status::failure("", "the face markers' surface points are collinear or coincident on the rig");
 
   RigMarkerPoses poses;
+  poses.transform = fitSimilarity(rest, target);
+  // where UV islands overlap, a UV names several surface points: take the one nearest the marker itself, then refit
+  const Similarity& T = poses.transform;
+  const Eigen::Matrix3Xd markers_in_rig = (T.R.transpose() * (target.colwise() - T.t)) / T.scale;
+  if (Status s = markerSurfacePoints(rig.neutral, rig.paintable_faces, uvs, points, &markers_in_rig); !s) return s;
+  rest = atSurfacePoints(rig.neutral.V, rig.neutral, points);
   poses.transform = fitSimilarity(rest, target);
   double sum = 0.0;
   for (Eigen::Index q = 0; q < markers; ++q) {

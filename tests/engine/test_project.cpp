@@ -99,6 +99,37 @@ TEST(Project, SyntaxErrorNamesTheLineAndColumn) {
   EXPECT_NE(message.find("line 3"), std::string::npos) << message;
 }
 
+TEST(Project, MissingOrIncompleteBasisShapesLoadAndAreListedAsProblems) {
+  TempDir dir;
+  const std::string p = kProject;
+  // no basis.shapes at all
+  const auto none = dir.write("none.json", replaced(p, R"(,
+            "shapes": {"eyeBlink": {"take": "takes/training.c3d", "frame": 40},
+                       "smile": {"take": "takes/training.c3d", "frames": [80, 84]}})", ""));
+  engine::Project project;
+  ASSERT_TRUE(engine::readProject(none, project).ok());
+  EXPECT_EQ(project.shapesWithoutPose(), (std::vector<std::string>{"eyeBlink", "smile"}));
+  const auto problems = engine::projectProblems(none);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0], "basis.shapes: rig shape \"eyeBlink\" has no pose (find one with `mocapblend "
+                         "suggest-basis`, or give it \"rig\")");
+  // one shape missing
+  const auto one = dir.write("one.json", replaced(p, "\"eyeBlink\": {\"take\": \"takes/training.c3d\", \"frame\": 40},", ""));
+  ASSERT_TRUE(engine::readProject(one, project).ok());
+  EXPECT_EQ(project.shapesWithoutPose(), std::vector<std::string>{"eyeBlink"});
+  // "rig" for every shape, and for one
+  const auto rig = dir.write("rig.json", replaced(p, R"({"eyeBlink": {"take": "takes/training.c3d", "frame": 40},
+                       "smile": {"take": "takes/training.c3d", "frames": [80, 84]}})", "\"rig\""));
+  ASSERT_TRUE(engine::readProject(rig, project).ok());
+  EXPECT_TRUE(project.basis_shapes.at("eyeBlink").from_rig && project.basis_shapes.at("smile").from_rig);
+  EXPECT_TRUE(project.anyPoseFromRig());
+  const auto mixed = dir.write("mixed.json", replaced(p, "{\"take\": \"takes/training.c3d\", \"frame\": 40}", "\"rig\""));
+  ASSERT_TRUE(engine::readProject(mixed, project).ok());
+  EXPECT_TRUE(project.basis_shapes.at("eyeBlink").from_rig);
+  EXPECT_FALSE(project.basis_shapes.at("smile").from_rig);
+  EXPECT_EQ(project.basis_shapes.at("smile").last, 84);
+}
+
 TEST(Project, MissingFileIsReported) {
   engine::Project p;
   const auto status = engine::readProject("/nonexistent/project.json", p);
@@ -115,7 +146,10 @@ TEST(Project, EveryRuleHasItsOwnMessage) {
             "markers.head: lists 2 head markers; stabilization needs none or at least 3");
   EXPECT_EQ(problemWith(replaced(p, "[0.69, 0.72]", "[1.5, 0.72]")),
             "markers.uv.F02: UV (1.500000, 0.720000) is outside [0,1]^2");
-  EXPECT_EQ(problemWith(replaced(p, "\"eyeBlink\": {", "\"wink\": {")), "basis.shapes: has no pose for rig shape \"eyeBlink\"");
+  EXPECT_EQ(problemWith(replaced(p, "\"eyeBlink\": {", "\"wink\": {")), "basis.shapes.wink: is not a rig shape");
+  EXPECT_EQ(problemWith(replaced(p, "{\"take\": \"takes/training.c3d\", \"frames\": [80, 84]}", "\"cig\"")),
+            "basis.shapes.smile: expected an object {\"take\": ..., \"frame\": N} or {\"take\": ..., \"frames\": "
+            "[first, last]}, or \"rig\"");
   EXPECT_EQ(problemWith(replaced(p, "\"frame\": 40", "\"frame\": -3")),
             "basis.shapes.eyeBlink.frame: frame -3 is out of range (frames are 0-based)");
   EXPECT_EQ(problemWith(replaced(p, "[80, 84]", "[84, 80]")),

@@ -4,11 +4,13 @@
 // Shape i's predicted marker displacement p_i (from the rig, see rig_marker_poses.h) is matched against every
 // stabilized frame's displacement d_f from the neutral frame. The actor's amplitude need not equal the rig's, so a
 // frame is judged by direction and by its own amplitude along p_i:
-//   cosine   c_f = d_f . p_i / (|d_f| |p_i|)        how much of the frame's motion is this shape's motion
+//   cosine   c_f = d_f . p_i / (|d_f| |p_i|)        how much of the frame's motion is this shape's motion, with the
+//                                                    marker noise (estimated from consecutive frames) taken out of |d_f|
 //   amplitude a_f = d_f . p_i / |p_i|^2              how far along the shape the actor is (1 = the rig's amplitude)
-// Candidates are the frames with the largest max(c_f, 0)^4 a_f. Around each, the hold is the run of frames whose
-// displacement stays within `hold_tolerance` * |d_f| of it (a plateau, not a ramp); a hold shorter than `min_hold_s`
-// counts half. The best hold wins; its score is the mean cosine over the hold, in [0, 1].
+// A frame that another rig shape explains clearly better (its cosine higher by 0.05) is not a candidate. Candidates are
+// the frames with the largest max(c_f, 0)^4 a_f. Around each, the hold is the run of frames whose amplitude stays
+// within `hold_tolerance` of the candidate's and whose cosine stays within 0.1 of it (a plateau, not a ramp); a hold
+// shorter than `min_hold_s` counts half. The best hold wins; its score is the mean cosine over the hold, in [0, 1].
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -19,7 +21,7 @@ struct BasisSuggestionOptions {
   double rate = 60.0;            // frames per second of the take (for the time-based settings below)
   double min_score = 0.7;        // a best hold scoring below this is not a confident match
   double noise_mm = 0.5;         // frames whose largest marker displacement is below this are rest frames
-  double hold_tolerance = 0.1;   // a hold's frames stay within this fraction of the peak displacement
+  double hold_tolerance = 0.05;  // a hold's frames stay within this fraction of the peak's amplitude
   double min_hold_s = 0.1;       // holds shorter than this count half (a ramp or a spike, not a held pose)
   double max_hold_s = 1.0;       // a hold is cut to this length, centred on its peak
   double min_separation_s = 0.5; // candidates (and the runner-ups) are at least this far apart

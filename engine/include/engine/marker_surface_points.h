@@ -18,14 +18,16 @@ struct MarkerSurfacePoint {
 };
 
 // For each UV, the paintable triangle whose UV image contains it (the closest one in UV when it lies in a gap of the
-// layout, as a UV on a seam or just outside the border may).
+// layout, as a UV on a seam or just outside the border may). Where UV islands overlap, several triangles contain the
+// UV: with `near`, the one whose point is closest to the marker's own position wins, else the first.
 // @param[in] mesh       the neutral mesh (UV, F, FUV)
 // @param[in] paintable  #F flags (Rig::paintable_faces); empty = every face
 // @param[in] uvs        #markers UVs in [0,1]^2
+// @param[in] near       optional 3 by #markers: each marker's position in mesh units, to choose among overlapping UVs
 // @param[out] out       #markers surface points
 // @return ok, or an error when the mesh has no paintable triangle with a non-degenerate UV image.
 Status markerSurfacePoints(const Mesh& mesh, const std::vector<bool>& paintable, const std::vector<Eigen::Vector2d>& uvs,
-                           std::vector<MarkerSurfacePoint>& out);
+                           std::vector<MarkerSurfacePoint>& out, const Eigen::Matrix3Xd* near = nullptr);
 
 // The per-vertex rows of `values` (#V by 3) interpolated at each surface point: 3 by #points.
 Eigen::Matrix3Xd atSurfacePoints(const Mesh::RowsX3f& values, const Mesh& mesh,
