@@ -55,6 +55,28 @@ bool isComment(std::string_view line) {
   return !t.empty() && t.front() == '#';
 }
 
+// Reads a "# rate=<Hz>" comment into `rate` (other comments are ignored). False on a rate that is not a positive
+// number, with `error` set.
+bool readRateComment(std::string_view line, int64_t line_number, double& rate, std::string& error) {
+  const std::string_view body = detail::trimBlanks(detail::trimBlanks(line).substr(1));
+  if (body.substr(0, 5) != "rate=") return true;
+  const std::string_view value = body.substr(5);
+  if (!detail::parseDouble(value, rate) || !std::isfinite(rate) || rate <= 0.0) {
+    error = "line " + std::to_string(line_number) + ": '# rate=' is " + detail::shownText(value) +
+            ", expected a positive number of frames per second";
+    return false;
+  }
+  return true;
+}
+
+// The rate from the time column's first and last of `rows` evenly spaced times. Times are written rounded (12
+// significant digits), so a rate within 1e-10 of a multiple of 1e-6 Hz (60, 59.94, 23.976) is taken as that multiple.
+double rateFromTimes(int64_t rows, double first_time, double last_time) {
+  const double rate = double(rows - 1) / (last_time - first_time);
+  const double snapped = std::round(rate * 1e6) / 1e6;
+  return std::abs(snapped - rate) <= 1e-10 * rate ? snapped : rate;
+}
+
 } // namespace
 
 Status readTakeCsv(const std::filesystem::path& path, Take& out) {
@@ -70,13 +92,7 @@ Status readTakeCsv(const std::filesystem::path& path, Take& out) {
   bool have_header = false;
   while (reader.next(line)) {
     if (isComment(line)) {
-      std::string_view body = detail::trimBlanks(detail::trimBlanks(line).substr(1));
-      if (body.substr(0, 5) == "rate=") {
-        const std::string_view value = body.substr(5);
-        if (!detail::parseDouble(value, comment_rate) || !std::isfinite(comment_rate) || comment_rate <= 0.0)
-          return fail("line " + std::to_string(reader.lineNumber()) + ": '# rate=' is " + detail::shownText(value) +
-                      ", expected a positive number of frames per second");
-      }
+      if (std::string error; !readRateComment(line, reader.lineNumber(), comment_rate, error)) return fail(error);
       continue;
     }
     if (detail::trimBlanks(line).empty()) continue;
@@ -140,7 +156,11 @@ Status readTakeCsv(const std::filesystem::path& path, Take& out) {
   double first_time = 0.0;
   double last_time = 0.0;
   while (row < row_count && reader.next(line)) {
-    if (detail::trimBlanks(line).empty() || isComment(line)) continue;
+    if (detail::trimBlanks(line).empty()) continue;
+    if (isComment(line)) {
+      if (std::string error; !readRateComment(line, reader.lineNumber(), comment_rate, error)) return fail(error);
+      continue;
+    }
     detail::splitFields(line, ',', fields);
     if (static_cast<int64_t>(fields.size()) != 2 + rows_per_frame)
       return fail("line " + std::to_string(reader.lineNumber()) + ": " + std::to_string(fields.size()) +
@@ -176,6 +196,10 @@ Status readTakeCsv(const std::filesystem::path& path, Take& out) {
     }
     ++row;
   }
+  // only blank lines and comments follow the last row (a short take's "# rate=" among them)
+  while (row == row_count && reader.next(line))
+    if (isComment(line))
+      if (std::string error; !readRateComment(line, reader.lineNumber(), comment_rate, error)) return fail(error);
   if (!reader.error().empty()) return fail(reader.error());
   if (row != row_count) return fail("the file changed while it was read");
 
@@ -183,7 +207,7 @@ Status readTakeCsv(const std::filesystem::path& path, Take& out) {
   if (comment_rate > 0.0) {
     take.rate = comment_rate;
   } else if (row_count >= 2 && last_time > first_time) {
-    take.rate = double(row_count - 1) / (last_time - first_time);
+    take.rate = rateFromTimes(row_count, first_time, last_time);
   } else {
     return fail("no frame rate: no '# rate=' comment and the time column of " + std::to_string(row_count) +
                 " row(s) cannot give one");

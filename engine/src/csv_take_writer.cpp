@@ -39,16 +39,23 @@ Status writeTakeCsv(const std::filesystem::path& path, const Take& take) {
   return writeFileAtomically(path, [&](std::ostream& stream) -> std::string {
     std::string text;
     text.reserve(size_t(1) << 20);
-    text += "# rate=";
-    detail::appendShortest(text, take.rate);
-    text += "\nframe,time";
+    // the header comes first (spreadsheets and pandas read it as the column names); frames are numbered from 0
+    text += "frame,time";
     for (int64_t m = 0; m < markers; ++m)
       for (const char* axis : {".x", ".y", ".z"}) {
         text += ',';
         text += csvField(take.labels[m] + axis);
       }
     text += '\n';
-    return detail::writeTakeRows(stream, text, take, ',', 12);
+    if (const std::string problem = detail::writeTakeRows(stream, text, take, ',', 12, 0); !problem.empty())
+      return problem;
+    // the time column gives the rate from 2 frames on; a shorter take keeps its rate in a comment after the rows
+    if (take.frameCount() >= 2) return std::string();
+    std::string rate = "# rate=";
+    detail::appendShortest(rate, take.rate);
+    rate += '\n';
+    stream.write(rate.data(), static_cast<std::streamsize>(rate.size()));
+    return stream ? std::string() : std::string("write failed (disk full?)");
   });
 }
 

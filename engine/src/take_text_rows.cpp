@@ -16,9 +16,10 @@ std::string takeRowsProblem(const Take& take) {
   return "";
 }
 
-void appendTakeRow(std::string& text, const Take& take, int64_t frame, char separator, int time_digits) {
+void appendTakeRow(std::string& text, const Take& take, int64_t frame, char separator, int time_digits,
+                   int64_t first_number) {
   const int64_t markers = take.markerCount();
-  appendInteger(text, int64_t(take.first_frame) + frame);
+  appendInteger(text, first_number + frame);
   text += separator;
   appendGeneral(text, double(frame) / take.rate, time_digits);
   const float* column = take.positions.data() + frame * 3 * markers;
@@ -36,11 +37,11 @@ void appendTakeRow(std::string& text, const Take& take, int64_t frame, char sepa
   text += '\n';
 }
 
-std::string writeTakeRows(std::ostream& stream, std::string& text, const Take& take, char separator,
-                          int time_digits) {
+std::string writeTakeRows(std::ostream& stream, std::string& text, const Take& take, char separator, int time_digits,
+                          int64_t first_number) {
   constexpr size_t kFlushBytes = size_t(1) << 20;
   for (int64_t f = 0; f < take.frameCount(); ++f) {
-    appendTakeRow(text, take, f, separator, time_digits);
+    appendTakeRow(text, take, f, separator, time_digits, first_number);
     if (text.size() >= kFlushBytes) {
       stream.write(text.data(), static_cast<std::streamsize>(text.size()));
       text.clear();

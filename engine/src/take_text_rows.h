@@ -12,13 +12,16 @@ namespace engine::detail {
 // or the rate is not a positive finite number). Label rules differ by format and are checked by each writer.
 std::string takeRowsProblem(const Take& take);
 
-// Appends the row of take frame `frame` (0-based; the row is numbered first_frame + frame), ending in '\n'.
-// @param[in] separator    ',' (CSV) or '\t' (TRC)
-// @param[in] time_digits  significant digits of the time column
-void appendTakeRow(std::string& text, const Take& take, int64_t frame, char separator, int time_digits);
+// Appends the row of take frame `frame` (0-based; the row is numbered first_number + frame), ending in '\n'.
+// @param[in] separator     ',' (CSV) or '\t' (TRC)
+// @param[in] time_digits   significant digits of the time column
+// @param[in] first_number  the number of frame 0's row: 0 (CSV) or the take's first_frame (TRC's Frame#)
+void appendTakeRow(std::string& text, const Take& take, int64_t frame, char separator, int time_digits,
+                   int64_t first_number);
 
 // Writes every row to `stream`, flushed about every megabyte after whatever `text` already holds (the header).
 // @return "" or the problem ("write failed at frame N")
-std::string writeTakeRows(std::ostream& stream, std::string& text, const Take& take, char separator, int time_digits);
+std::string writeTakeRows(std::ostream& stream, std::string& text, const Take& take, char separator, int time_digits,
+                          int64_t first_number);
 
 }  // namespace engine::detail

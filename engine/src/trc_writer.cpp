@@ -44,7 +44,7 @@ Status writeTrc(const std::filesystem::path& path, const Take& take) {
     }
     text += "\n\n";
 
-    return detail::writeTakeRows(stream, text, take, '\t', 10);
+    return detail::writeTakeRows(stream, text, take, '\t', 10, take.first_frame);
   });
 }
 

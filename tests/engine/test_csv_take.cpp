@@ -1,4 +1,4 @@
-// readTakeCsv / writeTakeCsv: exact round trips, the written layout, rate from "# rate=" or the time column, and
+// readTakeCsv / writeTakeCsv: exact round trips, the written layout, rate from the time column or "# rate=", and
 // errors with line and column.
 #include <gtest/gtest.h>
 
@@ -42,8 +42,8 @@ TEST(CsvTake, GeneratedTakeRoundTripsExactly) {
     ASSERT_TRUE(engine::writeTakeCsv(dir / "take.csv", take).ok());
     const Take back = readOk(dir / "take.csv");
     EXPECT_EQ(back.labels, take.labels);
-    EXPECT_EQ(back.rate, take.rate);
-    EXPECT_EQ(back.first_frame, -3);
+    EXPECT_EQ(back.rate, take.rate); // from the time column
+    EXPECT_EQ(back.first_frame, 0);  // rows are numbered from 0, whatever the take's own first frame number
     EXPECT_TRUE(take_test::sameBits(take, back));
   }
 }
@@ -56,9 +56,45 @@ TEST(CsvTake, WrittenLayout) {
   ASSERT_TRUE(engine::writeTakeCsv(dir / "layout.csv", take).ok());
   // Frame 0 of marker 0 is missing in the synthetic take.
   const std::string text = take_test::readText(dir / "layout.csv");
-  const std::string expected_start = "# rate=100\nframe,time,Nose.x,Nose.y,Nose.z,Chin.x,Chin.y,Chin.z\n5,0,,,,";
+  // the header first (no rate line: the time column gives the rate), frames from 0
+  const std::string expected_start = "frame,time,Nose.x,Nose.y,Nose.z,Chin.x,Chin.y,Chin.z\n0,0,,,,";
   EXPECT_EQ(text.substr(0, expected_start.size()), expected_start) << text;
-  EXPECT_NE(text.find("\n6,0.01,1.5,-2,3.25,0.100000001,1.00000001e-07,123456.781\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\n1,0.01,1.5,-2,3.25,0.100000001,1.00000001e-07,123456.781\n"), std::string::npos) << text;
+  EXPECT_EQ(text.find('#'), std::string::npos) << text;
+}
+
+TEST(CsvTake, OneFrameTakeKeepsItsRateInACommentAfterTheRows) {
+  TempDir dir;
+  const Take take = take_test::syntheticTake(2, 1, 59.94, 3);
+  ASSERT_TRUE(engine::writeTakeCsv(dir / "one.csv", take).ok());
+  const std::string text = take_test::readText(dir / "one.csv");
+  EXPECT_EQ(text.rfind("frame,time,", 0), 0u) << text;
+  EXPECT_NE(text.find("\n# rate=59.94\n"), std::string::npos) << text;
+  const Take back = readOk(dir / "one.csv");
+  EXPECT_EQ(back.rate, 59.94);
+  EXPECT_EQ(back.frameCount(), 1);
+  EXPECT_TRUE(take_test::sameBits(take, back));
+}
+
+TEST(CsvTake, OldFilesWithARateLineAndFramesFromOneStillRead) {
+  // what convert wrote before: "# rate=" first, frames numbered from the C3D's first frame (1); the rate line wins
+  TempDir dir;
+  take_test::writeText(dir / "old.csv", "# rate=60\n"
+                                        "frame,time,A.x,A.y,A.z\n"
+                                        "1,0,1,2,3\n"
+                                        "2,0.0166666666667,4,5,6\n"
+                                        "3,0.0333333333333,7,8,9\n");
+  const Take take = readOk(dir / "old.csv");
+  EXPECT_EQ(take.frameCount(), 3);
+  EXPECT_EQ(take.rate, 60.0);
+  EXPECT_EQ(take.first_frame, 1);
+  EXPECT_EQ(take.position(0, 0), Eigen::Vector3f(1, 2, 3)); // frame 0 is the first row
+  // the same rows without the rate line: the rounded time column gives exactly 60
+  take_test::writeText(dir / "bare.csv", "frame,time,A.x,A.y,A.z\n"
+                                         "1,0,1,2,3\n"
+                                         "2,0.0166666666667,4,5,6\n"
+                                         "3,0.0333333333333,7,8,9\n");
+  EXPECT_EQ(readOk(dir / "bare.csv").rate, 60.0);
 }
 
 TEST(CsvTake, LabelsWithCommasAndQuotesRoundTrip) {
@@ -108,6 +144,7 @@ TEST(CsvTake, Errors) {
               "line 4, column 9: A.y is '2x', expected a number");
   expectError("# rate=10\nframe,time,A.x,A.y,A.z\n1.5,0,1,2,3\n", "line 3, column 1: frame is '1.5'");
   expectError("frame,time,A.x,A.y,A.z\n1,0,1,2,3\n", "no frame rate");
+  expectError("frame,time,A.x,A.y,A.z\n0,0,1,2,3\n# rate=-5\n", "line 3: '# rate=' is '-5'");
 }
 
 TEST(CsvTake, RealC3dThroughCsv) {
@@ -120,7 +157,7 @@ TEST(CsvTake, RealC3dThroughCsv) {
   const Take back = readOk(dir / "vicon.csv");
   EXPECT_EQ(back.labels, take.labels);
   EXPECT_EQ(back.rate, take.rate);
-  EXPECT_EQ(back.first_frame, take.first_frame);
+  EXPECT_EQ(back.first_frame, 0);
   EXPECT_TRUE(take_test::sameBits(take, back));
 }
 

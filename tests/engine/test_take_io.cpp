@@ -7,6 +7,7 @@
 
 #include "engine/c3d_reader.h"
 #include "engine/take_io.h"
+#include "engine/take_output.h"
 #include "shared_data.h"
 #include "test_take_io_helpers.h"
 
@@ -28,7 +29,8 @@ TEST(TakeIo, WriteThenReadEveryFormat) {
     ASSERT_TRUE(read.ok()) << read.text();
     EXPECT_EQ(back.labels, take.labels);
     EXPECT_EQ(back.rate, take.rate);
-    EXPECT_EQ(back.first_frame, take.first_frame);
+    // CSV numbers its rows from 0; C3D and TRC keep the take's own first frame number
+    EXPECT_EQ(back.first_frame, engine::lowerExtension(dir / name) == ".csv" ? 0 : take.first_frame);
     EXPECT_TRUE(take_test::sameBits(take, back));
   }
 }

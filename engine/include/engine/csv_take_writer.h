@@ -8,11 +8,12 @@
 namespace engine {
 
 // Writes `take` to `path` through writeFileAtomically in the layout readTakeCsv() reads:
-//   # rate=<Hz>            the rate, shortest text that reads back as the same double (so the rate round-trips
-//                          exactly and 1-frame takes keep theirs)
-//   frame,time,<marker>.x,<marker>.y,<marker>.z,...
-//   <first_frame + i>,<i / rate>,<x>,<y>,<z>,...
-// Millimetres with 9 significant digits (%.9g, exact float round trip); a missing sample is three empty fields.
+//   frame,time,<marker>.x,<marker>.y,<marker>.z,...   the header, on the first line
+//   <i>,<i / rate>,<x>,<y>,<z>,...                    frame i, 0-based (take.first_frame is not written)
+//   # rate=<Hz>                                       only for a take of fewer than 2 frames, whose time column
+//                                                     cannot give the rate (shortest text of the double)
+// Times with 12 significant digits, millimetres with 9 (%.9g, exact float round trip); a missing sample is three
+// empty fields.
 // Labels containing a comma, a quote or surrounding spaces are quoted.
 //
 // @param[in] path  destination .csv file; its folder must exist
