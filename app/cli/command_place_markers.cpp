@@ -1,4 +1,5 @@
 // mocapblend place-markers PROJECT [--landmarks FILE.json] [--out PROJECT2]
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -14,9 +15,11 @@
 namespace cli {
 namespace {
 
-// Landmarks file: {"F01": 1234, "F07": 5678, ...}, face marker name -> neutral mesh vertex index (0-based).
+// Landmarks file: {"F01": 1234, "F07": 5678, ...}, marker name -> neutral mesh vertex index (0-based). A face marker
+// becomes its index, a head marker (a landmarks file may be made for all of a capture's markers) #face markers + its
+// index in the project's head markers; `head_names` lists those.
 engine::Status readLandmarks(const std::string& path, const engine::Project& project,
-                             std::vector<std::pair<int, int>>& out) {
+                             std::vector<std::pair<int, int>>& out, std::vector<std::string>& head_names) {
   std::ifstream in(path);
   if (!in) return engine::Status::failure(path, "no such file");
   nlohmann::json root;
@@ -27,11 +30,18 @@ engine::Status readLandmarks(const std::string& path, const engine::Project& pro
   }
   if (!root.is_object())
     return engine::Status::failure(path, "expected an object of marker name: vertex index");
+  const auto index = [](const std::vector<std::string>& names, const std::string& name) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+  };
   for (auto it = root.begin(); it != root.end(); ++it) {
-    int marker = -1;
-    for (size_t q = 0; q < project.face_markers.size(); ++q)
-      if (project.face_markers[q] == it.key()) marker = static_cast<int>(q);
-    if (marker < 0) return engine::Status::failure(path, "\"" + it.key() + "\" is not a face marker of the project");
+    int marker = index(project.face_markers, it.key());
+    if (const int head = index(project.head_markers, it.key()); marker < 0 && head >= 0) {
+      marker = static_cast<int>(project.face_markers.size()) + head;
+      head_names.push_back(it.key());
+    }
+    if (marker < 0)
+      return engine::Status::failure(path, "\"" + it.key() + "\" is not a face or head marker of the project");
     if (!it.value().is_number_integer())
       return engine::Status::failure(path, "\"" + it.key() + "\": expected a vertex index");
     out.emplace_back(marker, it.value().get<int>());
@@ -54,7 +64,8 @@ int runPlaceMarkers(const Words& words) {
         "landmarks, or from the markers' principal axes when none are given, refined by ICP), projects each\n"
         "marker to the closest paintable surface point, and writes that point's UV into the project\n"
         "(PROJECT itself, atomically, unless --out names another file).\n"
-        "  --landmarks FILE.json   {\"<face marker>\": <vertex index>, ...}, at least 3 pairs\n",
+        "  --landmarks FILE.json   {\"<marker>\": <vertex index>, ...}, at least 3 pairs; head markers may be\n"
+        "                          named too: they help the similarity start, ICP and the UVs use the face markers\n",
         stdout);
     return 0;
   }
@@ -62,8 +73,9 @@ int runPlaceMarkers(const Words& words) {
   engine::Project project;
   if (auto s = engine::readProject(args.positionals()[0], project); !s) return fail(s);
   std::vector<std::pair<int, int>> landmarks;
+  std::vector<std::string> head_landmarks;
   if (const auto path = args.value("--landmarks"))
-    if (auto s = readLandmarks(*path, project, landmarks); !s) return fail(s);
+    if (auto s = readLandmarks(*path, project, landmarks, head_landmarks); !s) return fail(s);
 
   engine::Mesh mesh;
   if (auto s = engine::readObjMesh(project.rig.neutral, mesh); !s) return fail(s);
@@ -77,8 +89,17 @@ int runPlaceMarkers(const Words& words) {
   const Eigen::Matrix3Xd markers = Eigen::Map<const Eigen::Matrix3Xd>(S.data(), 3, S.rows() / 3);
 
   engine::MarkerPlacement placement;
-  if (auto s = engine::placeMarkers(mesh, paintable, markers, landmarks, placement); !s)
+  // the stabilization reference holds the neutral frame's head markers in the face markers' space
+  if (auto s = engine::placeMarkers(mesh, paintable, markers, landmarks, placement, stabilizer.reference()); !s)
     return fail(project.file.string() + ": " + s.message);
+  if (!head_landmarks.empty()) {
+    std::string names;
+    for (const auto& name : head_landmarks)
+      names += (names.empty() ? "" : ", ") + name;
+    std::printf("note: head markers among the landmarks (%s) help the start only; ICP and the UVs use the face "
+                "markers\n",
+                names.c_str());
+  }
   for (size_t q = 0; q < project.face_markers.size(); ++q)
     project.marker_uv[project.face_markers[q]] = placement.uv[q];
   const std::string out = args.value("--out").value_or(project.file.string());

@@ -179,10 +179,12 @@ Eigen::Vector3d closestPointBarycentric(const Eigen::Vector3d& p, const Eigen::V
 }
 
 Status placeMarkers(const Mesh& mesh, const std::vector<bool>& paintable, const Eigen::Matrix3Xd& markers,
-                    const std::vector<std::pair<int, int>>& landmarks, MarkerPlacement& out) {
+                    const std::vector<std::pair<int, int>>& landmarks, MarkerPlacement& out,
+                    const Eigen::Matrix3Xd& head) {
   const Eigen::Index n = markers.cols();
   if (n < 3) return Status::failure("", "marker placement needs at least 3 face markers, got " + std::to_string(n));
-  if (!markers.allFinite()) return Status::failure("", "a basis neutral marker position is not finite");
+  if (!markers.allFinite() || !head.allFinite())
+    return Status::failure("", "a basis neutral marker position is not finite");
   const Triangles tris = paintableTriangles(mesh, paintable);
   if (tris.faces.empty()) return Status::failure("", "the mesh has no paintable triangles to place markers on");
 
@@ -192,14 +194,14 @@ Status placeMarkers(const Mesh& mesh, const std::vector<bool>& paintable, const 
     Eigen::Matrix3Xd src(3, static_cast<Eigen::Index>(landmarks.size())), dst(3, src.cols());
     for (size_t i = 0; i < landmarks.size(); ++i) {
       const auto [marker, vertex] = landmarks[i];
-      if (marker < 0 || marker >= n)
+      if (marker < 0 || marker >= n + head.cols())
         return Status::failure("", "landmark " + std::to_string(i) + ": marker index " + std::to_string(marker) +
-                                       " is out of range (0.." + std::to_string(n - 1) + ")");
+                                       " is out of range (0.." + std::to_string(n + head.cols() - 1) + ")");
       if (vertex < 0 || vertex >= mesh.vertexCount())
         return Status::failure("", "landmark " + std::to_string(i) + ": vertex " + std::to_string(vertex) +
                                        " is out of range (the mesh has " + std::to_string(mesh.vertexCount()) +
                                        " vertices)");
-      src.col(static_cast<Eigen::Index>(i)) = markers.col(marker);
+      src.col(static_cast<Eigen::Index>(i)) = marker < n ? markers.col(marker) : head.col(marker - n);
       dst.col(static_cast<Eigen::Index>(i)) = mesh.V.row(vertex).transpose().cast<double>();
     }
     const Eigen::Matrix3Xd centred = src.colwise() - src.rowwise().mean();

@@ -295,14 +295,33 @@ void checkRules(const Project& p, std::vector<std::string>& problems) {
   for (const auto& problem : solver::validateSettings(p.solver)) fail("solver", problem);
 }
 
-std::string relativePath(const fs::path& path, const fs::path& dir) {
+// Where writeProject writes: the project's folder, and the paths the document as read spelled absolute.
+struct ProjectFolder {
+  fs::path dir;
+  std::set<fs::path> absolute; // lexically normal
+};
+
+// Every absolute path among the document's strings (any key: what is not a path never matches a project path).
+void collectAbsolutePaths(const json& j, std::set<fs::path>& out) {
+  if (j.is_string()) {
+    const fs::path path(j.get<std::string>());
+    if (path.is_absolute()) out.insert(path.lexically_normal());
+  }
+  if (j.is_structured())
+    for (const auto& child : j)
+      collectAbsolutePaths(child, out);
+}
+
+// The path as written: absolute if the document as read had it absolute, else relative to the project's folder.
+std::string relativePath(const fs::path& path, const ProjectFolder& dir) {
+  if (dir.absolute.count(path.lexically_normal())) return path.generic_string();
   std::error_code ec;
-  fs::path rel = fs::relative(path, dir, ec);
+  fs::path rel = fs::relative(path, dir.dir, ec);
   if (ec || rel.empty()) return path.generic_string();
   return rel.generic_string();
 }
 
-json basisJson(const BasisFrames& frames, const fs::path& dir) {
+json basisJson(const BasisFrames& frames, const ProjectFolder& dir) {
   json j = {{"take", relativePath(frames.take, dir)}};
   if (frames.first == frames.last)
     j["frame"] = frames.first;
@@ -384,7 +403,6 @@ Status readProject(const std::filesystem::path& path, Project& out) {
 
 Status writeProject(const std::filesystem::path& path, Project& project) {
   const fs::path target = fs::absolute(path).lexically_normal();
-  const fs::path dir = target.parent_path();
   json root = json::object();
   if (!project.document.empty()) {
     try {
@@ -394,6 +412,8 @@ Status writeProject(const std::filesystem::path& path, Project& project) {
     }
     if (!root.is_object()) root = json::object();
   }
+  ProjectFolder dir{target.parent_path(), {}};
+  collectAbsolutePaths(root, dir.absolute);
   root["format"] = "mocapblend-project";
   root["version"] = 1;
 

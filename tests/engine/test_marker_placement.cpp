@@ -62,6 +62,33 @@ TEST(MarkerPlacement, LandmarksThenIcpRecoverTheKnownUvs) {
   expectRecovered(fx, placement);
 }
 
+TEST(MarkerPlacement, HeadMarkerLandmarksHelpTheStart) {
+  // markers 0-3 play the head markers: one face landmark and three head landmarks fix the start, and the face
+  // markers alone are placed
+  Placed fx;
+  const Eigen::Index n = fx.markers.cols() - 4;
+  const Eigen::Matrix3Xd head = fx.markers.leftCols(4), face = fx.markers.rightCols(n);
+  const int face_count = static_cast<int>(n);
+  std::vector<std::pair<int, int>> landmarks{{11, fx.vertices[15]},
+                                             {face_count + 0, fx.vertices[0]},
+                                             {face_count + 2, fx.vertices[2]},
+                                             {face_count + 3, fx.vertices[3]}};
+  engine::MarkerPlacement placement;
+  ASSERT_TRUE(engine::placeMarkers(fx.head.neutral, fx.paintable, face, landmarks, placement, head).ok());
+  EXPECT_TRUE(placement.used_landmarks);
+  ASSERT_EQ(placement.uv.size(), static_cast<size_t>(n));
+  EXPECT_NEAR(placement.transform.scale, fx.truth.scale, 1e-4);
+  for (Eigen::Index q = 0; q < n; ++q)
+    EXPECT_LE((placement.uv[q] - fx.uvs[q + 4]).norm(), 1e-3) << "marker " << q;
+  // an index past the head markers is named with the whole range
+  landmarks.push_back({face_count + 4, fx.vertices[4]});
+  const auto status = engine::placeMarkers(fx.head.neutral, fx.paintable, face, landmarks, placement, head);
+  EXPECT_NE(status.message.find("marker index " + std::to_string(face_count + 4) + " is out of range (0.." +
+                                std::to_string(face_count + 3) + ")"),
+            std::string::npos)
+      << status.message;
+}
+
 TEST(MarkerPlacement, AutomaticStartWithoutLandmarks) {
   Placed fx;
   engine::MarkerPlacement placement;

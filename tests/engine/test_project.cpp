@@ -93,6 +93,37 @@ TEST(Project, SavingKeepsUnknownKeysAndRelativePaths) {
   EXPECT_EQ(files, 1);
 }
 
+TEST(Project, SavingKeepsAbsolutePathsAbsolute) {
+  // the neutral, one shape's second mesh, a basis take and a mask were absolute in the file; the rest relative
+  TempDir dir;
+  const std::string root = dir.path().generic_string();
+  std::string text = replaced(kProject, "\"rig/neutral.obj\"", "\"" + root + "/rig/neutral.obj\"");
+  text = replaced(text, "\"rig/smile_R.obj\"", "\"" + root + "/rig/../rig/smile_R.obj\"");
+  text = replaced(text, "{\"take\": \"takes/training.c3d\", \"frame\": 40}",
+                  "{\"take\": \"" + root + "/takes/training.c3d\", \"frame\": 40}");
+  text = replaced(text, "\"masks/right.png\"", "\"" + root + "/masks/right.png\"");
+  const auto file = dir.write("project.json", text);
+  engine::Project p;
+  ASSERT_TRUE(engine::readProject(file, p).ok());
+  const auto moved = dir / "sub/copy.json";
+  std::filesystem::create_directories(moved.parent_path());
+  ASSERT_TRUE(engine::writeProject(moved, p).ok());
+  const std::string saved = test_support::readText(moved);
+  EXPECT_NE(saved.find("\"" + root + "/rig/neutral.obj\""), std::string::npos) << saved;
+  EXPECT_NE(saved.find("\"" + root + "/rig/smile_R.obj\""), std::string::npos) << saved; // normalized
+  EXPECT_NE(saved.find("\"" + root + "/masks/right.png\""), std::string::npos) << saved;
+  EXPECT_NE(saved.find("\"" + root + "/takes/training.c3d\""), std::string::npos) << saved;
+  // the relative ones stay relative, to the new folder
+  EXPECT_NE(saved.find("\"../rig/eyeBlink.obj\""), std::string::npos) << saved;
+  EXPECT_NE(saved.find("\"../masks/left.png\""), std::string::npos) << saved;
+  EXPECT_NE(saved.find("\"../takes/performance.c3d\""), std::string::npos) << saved;
+  engine::Project again;
+  ASSERT_TRUE(engine::readProject(moved, again).ok());
+  EXPECT_EQ(again.rig.neutral, p.rig.neutral);
+  EXPECT_EQ(again.rig.shapes[1].meshes[1], p.rig.shapes[1].meshes[1]);
+  EXPECT_EQ(again.basis_shapes.at("eyeBlink").take, p.basis_shapes.at("eyeBlink").take);
+}
+
 TEST(Project, SyntaxErrorNamesTheLineAndColumn) {
   const std::string message = problemWith("{\n  \"format\": \"mocapblend-project\",\n  \"version\": 1,,\n}");
   EXPECT_NE(message.find("not valid JSON"), std::string::npos) << message;

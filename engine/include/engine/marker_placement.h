@@ -32,12 +32,16 @@ struct MarkerPlacement {
 // @param[in] mesh        the neutral mesh (positions, UVs, faces)
 // @param[in] paintable   #F flags: the triangles markers may land on
 // @param[in] markers     3 by #markers: the basis neutral frame's stabilized face markers (>= 3, finite)
-// @param[in] landmarks   (marker index, vertex index) pairs; >= 3 to use them, else the automatic start
+// @param[in] landmarks   (marker index, vertex index) pairs; >= 3 to use them, else the automatic start. A marker
+//                        index below #markers names a face marker, #markers + h names column h of `head`.
 // @param[out] out        the placement
+// @param[in] head        3 by #head markers: the basis neutral frame's head markers, in the space of `markers`
+//                        (finite). They only help the landmark start; ICP and the UVs use the face markers alone.
 // @return ok, or an error (too few markers, no paintable triangles, a landmark index out of range, degenerate
 //         landmarks).
 Status placeMarkers(const Mesh& mesh, const std::vector<bool>& paintable, const Eigen::Matrix3Xd& markers,
-                    const std::vector<std::pair<int, int>>& landmarks, MarkerPlacement& out);
+                    const std::vector<std::pair<int, int>>& landmarks, MarkerPlacement& out,
+                    const Eigen::Matrix3Xd& head = Eigen::Matrix3Xd());
 
 // The closest point of triangle (a, b, c) to p, as barycentric coordinates (Ericson, Real-Time Collision Detection).
 Eigen::Vector3d closestPointBarycentric(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,

@@ -1,6 +1,7 @@
 #pragma once
 // Project: the JSON project file (format "mocapblend-project", version 1). See docs/PROJECT_FORMAT.md.
-// Paths are stored relative to the project file and held here as absolute paths. Unknown keys survive a save.
+// Paths are stored relative to the project file (or absolute) and held here as absolute paths. Unknown keys survive a
+// save.
 #include <Eigen/Core>
 #include <filesystem>
 #include <map>
@@ -60,8 +61,9 @@ Status readProject(const std::filesystem::path& path, Project& out);
 // Every problem readProject would find in the file, not just the first (for `mocapblend info`).
 std::vector<std::string> projectProblems(const std::filesystem::path& path);
 
-// Writes the project to `path` atomically, with paths relative to `path`'s folder. Keys in project.document that this
-// version does not know are kept. Updates project.file and project.document on success.
+// Writes the project to `path` atomically, with paths relative to `path`'s folder, except those that project.document
+// (the file as read) spelled absolute: they stay absolute. Keys in project.document that this version does not know
+// are kept. Updates project.file and project.document on success.
 Status writeProject(const std::filesystem::path& path, Project& project);
 
 }  // namespace engine
