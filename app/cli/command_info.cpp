@@ -78,9 +78,11 @@ int projectInfo(const std::string& path) {
       else
         std::printf("  masks: %d x %d\n", masks.width(), masks.height());
     }
+    bool missing_uv = false;
     for (const auto& name : project.face_markers)
       if (!project.marker_uv.count(name)) {
         problems.push_back(path + ": markers.uv: face marker \"" + name + "\" has no UV (run place-markers)");
+        missing_uv = true;
       }
     engine::TakeCache cache;
     for (const auto& take_path : project.takes) {
@@ -96,8 +98,11 @@ int projectInfo(const std::string& path) {
       if (auto s = engine::bindTake(*take, take_path.string(), project.face_markers, project.head_markers, binding); !s)
         problems.push_back(s.text());
     }
+    // the missing UVs are listed above: check the rest of the set-up with the global solve, which needs none
+    engine::RetargetOverrides overrides;
+    if (missing_uv) overrides.mode = engine::SolveMode::global;
     engine::RetargetSetup setup;
-    if (auto s = engine::prepareRetarget(project, {}, cache, setup); !s) problems.push_back(s.text());
+    if (auto s = engine::prepareRetarget(project, overrides, cache, setup); !s) problems.push_back(s.text());
   }
   // report each problem once
   std::set<std::string> seen;

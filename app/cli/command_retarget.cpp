@@ -33,6 +33,8 @@ constexpr const char* kHelp =
     "      .anim           Maya animation (animImportExport), one curve per region/shape on blendShape1.weight,\n"
     "                      named <shape>_<region> like the OBJ targets of `mocapblend export-rig`\n"
     "      .json           the weights with their metadata (docs/EXPORT_FORMATS.md)\n"
+    "      .glb, .gltf     a glTF rig (the neutral with region-split morph targets) and the take's animation,\n"
+    "                      binary or JSON with an external .bin (docs/GLTF_EXPORT.md)\n"
     "  --tolerance X       .anim and .json: drop keys that linear interpolation between the kept ones\n"
     "                      reproduces to within X (weight units); prints the kept/total ratio\n"
     "Options override the project's solver block.\n";

@@ -87,8 +87,8 @@ Status buildBasis(const Project& project, TakeCache& cache, bool neutral_only, E
     const std::string where = "basis pose " + poseName(static_cast<int>(pose), shape_names) + " (" +
                               frames.take.filename().string() + " " + framesText(frames) + ")";
     if (frames.last >= take->frameCount())
-      return Status::failure(file, where + ": frame " + std::to_string(frames.last) + " is out of range, the take has " +
-                                       std::to_string(take->frameCount()) + " frames");
+      return Status::failure(file, where + ": " + framesText(frames) + (frames.first == frames.last ? " is" : " are") +
+                                       " out of range, the take has " + std::to_string(take->frameCount()) + " frames");
     if (pose == 0 && !project.head_markers.empty()) {
       // the stabilization reference: the head markers of the neutral's (first) frame
       Eigen::Matrix3Xd reference(3, static_cast<Eigen::Index>(binding.head.size()));

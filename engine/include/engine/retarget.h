@@ -56,7 +56,7 @@ struct RetargetSetup {
 // Builds the basis (averaging frame ranges, stabilizing every basis frame), the per-marker region weights from the
 // masks and the neutral mesh's paintable UVs, and the solver settings (project values, then overrides).
 // @return ok, or an error naming the file and the problem (a missing face marker in a basis frame names the pose and
-//         the marker; a frame out of range names the pose, the frame and the take's frame count).
+//         the marker; a frame out of range names the pose, the frame or the whole range, and the take's frame count).
 Status prepareRetarget(const Project& project, const RetargetOverrides& overrides, TakeCache& cache,
                        RetargetSetup& out);
 
