@@ -1,5 +1,5 @@
 // mocapblend-studio: paint region masks and play localized blendshape solves.
-//   mocapblend-studio [PROJECT] [--frame N] [--screenshot FILE.png] [--size WxH]
+//   mocapblend-studio [PROJECT] [--take NAME] [--frame N] [--screenshot FILE.png] [--size WxH]
 #include <GLFW/glfw3.h>
 #include <chrono>
 #include <cstdio>
@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <imgui.h>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -18,16 +19,21 @@
 
 namespace {
 
-constexpr const char* kUsage = "usage: mocapblend-studio [PROJECT] [--frame N] [--screenshot FILE.png] [--size WxH]\n"
-                               "\n"
-                               "  PROJECT              a mocapblend project.json to open\n"
-                               "  --frame N            show frame N of the first take\n"
-                               "  --screenshot FILE    render the UI, write the window to FILE (PNG) and exit\n"
-                               "  --size WxH           window size in screen coordinates (default 1600x960)\n";
+constexpr const char* kUsage =
+    "usage: mocapblend-studio [PROJECT] [--take NAME] [--frame N] [--screenshot FILE.png] [--size WxH]\n"
+    "\n"
+    "  PROJECT              a mocapblend project.json to open\n"
+    "  --take NAME          the take to show: the file name or path of one of the project's takes (default: the\n"
+    "                       first)\n"
+    "  --frame N            show frame N (0-based) of the take; past its end is an error\n"
+    "  --screenshot FILE    render the UI, write the window to FILE (PNG) and exit; exits 1 when the project does\n"
+    "                       not open or its take cannot be solved\n"
+    "  --size WxH           window size in screen coordinates (default 1600x960)\n";
 
 struct Arguments {
   std::optional<std::filesystem::path> project;
-  int frame = 0;
+  std::optional<std::string> take;
+  std::optional<int> frame;
   std::optional<std::filesystem::path> screenshot;
   int width = 1600, height = 960;
 };
@@ -49,8 +55,14 @@ std::string parse(int argc, char** argv, Arguments& out) {
     if (arg == "--frame") {
       const char* v = value("--frame");
       char* end = nullptr;
-      if (v == nullptr || (out.frame = static_cast<int>(std::strtol(v, &end, 10)), *end != '\0') || out.frame < 0)
+      const long frame = v == nullptr ? -1 : std::strtol(v, &end, 10);
+      if (v == nullptr || *v == '\0' || *end != '\0' || frame < 0 || frame > std::numeric_limits<int>::max())
         return "--frame needs a frame number >= 0";
+      out.frame = static_cast<int>(frame);
+    } else if (arg == "--take") {
+      const char* v = value("--take");
+      if (v == nullptr || *v == '\0') return "--take needs a take's file name or path";
+      out.take = v;
     } else if (arg == "--screenshot") {
       const char* v = value("--screenshot");
       if (v == nullptr) return "--screenshot needs a file name";
@@ -67,6 +79,42 @@ std::string parse(int argc, char** argv, Arguments& out) {
       return "more than one project given (\"" + out.project->string() + "\" and \"" + arg + "\")";
     }
   }
+  if ((out.take || out.frame) && !out.project) return std::string(out.take ? "--take" : "--frame") + " needs a PROJECT";
+  return {};
+}
+
+// The index of the project's take that `name` names: its path (absolute, or relative to the working folder or to
+// the project's folder), or else its file name when only one take has it. -1 with `error` set when none does.
+int findTake(const engine::Project& project, const std::string& name, std::string& error) {
+  namespace fs = std::filesystem;
+  const auto& takes = project.takes;
+  const fs::path given(name);
+  for (const fs::path& candidate :
+       {fs::absolute(given).lexically_normal(), (project.file.parent_path() / given).lexically_normal()})
+    for (size_t i = 0; i < takes.size(); ++i)
+      if (takes[i] == candidate) return static_cast<int>(i);
+  int found = -1, matches = 0;
+  for (size_t i = 0; i < takes.size(); ++i)
+    if (takes[i].filename() == given.filename() && given.filename() == given) found = static_cast<int>(i), ++matches;
+  if (matches == 1) return found;
+  std::string listed;
+  for (const auto& take : takes)
+    listed += (listed.empty() ? "" : ", ") + take.filename().string();
+  error = project.file.string() + ": --take \"" + name + "\": " +
+          (matches > 1 ? "several takes have that file name, give its path"
+                       : "not one of the project's takes (" + (listed.empty() ? "none" : listed) + ")");
+  return -1;
+}
+
+// Once the take's solve is in: its problem, or "" when it solved and the requested frame is in the take.
+std::string solvedTakeProblem(const studio::Studio& app, const std::optional<int>& frame) {
+  const auto& solve = app.solve();
+  if (!solve) return "the take was not solved";
+  if (!solve->status) return solve->status.text();
+  if (frame && *frame >= solve->frame_count)
+    return solve->take_file.string() + ": --frame " + std::to_string(*frame) +
+           " is past the end of the take, which has " + std::to_string(solve->frame_count) + " frames (0-" +
+           std::to_string(solve->frame_count - 1) + ")";
   return {};
 }
 
@@ -99,14 +147,28 @@ int main(int argc, char** argv) {
     // openProject printed "mocapblend-studio: error: <file>: <problem>"; the UI shows it too.
     if (args.screenshot) return 1;
   }
+  if (args.take && app.document()) {
+    const int index = findTake(app.document()->project, *args.take, error);
+    if (index < 0) return fail(error);
+    app.selectTake(index);
+  }
+  // the take and frame asked for on the command line wait for the take's solve (the clock learns its length then)
+  bool start_pending = app.document() && !app.document()->project.takes.empty();
+  if (args.frame && app.document() && !start_pending)
+    return fail(app.document()->project.file.string() + ": --frame: the project lists no takes");
 
   if (args.screenshot) {
     // Wait for the take's solve so the screenshot shows the solved frame, then let the layout settle.
-    app.waitForSolve(120.0);
+    if (start_pending && !app.waitForSolve(120.0)) return fail("the take's solve did not finish within 120 s");
     for (int i = 0; i < 6; ++i) {
       window.beginFrame();
       app.frameTick(1.0 / 60.0);
-      if (i == 0) app.clock().seek(args.frame);
+      if (i == 0 && start_pending) {
+        // a solve that failed has printed its error already; a frame past the end has not
+        const std::string problem = solvedTakeProblem(app, args.frame);
+        if (!problem.empty()) return app.solve() && !app.solve()->status ? 1 : fail(problem);
+        app.clock().seek(args.frame.value_or(0));
+      }
       window.renderUi();
       if (i < 5) window.swap();
     }
@@ -121,6 +183,14 @@ int main(int argc, char** argv) {
     const double seconds = std::chrono::duration<double>(now - last).count();
     last = now;
     app.frameTick(seconds);
+    if (start_pending && app.solve()) {
+      start_pending = false;
+      if (const std::string problem = solvedTakeProblem(app, args.frame); !problem.empty()) {
+        if (app.solve()->status) fail(problem); // a failed solve has shown its own error
+      } else if (args.frame) {
+        app.clock().seek(*args.frame);
+      }
+    }
     window.renderUi();
     window.swap();
   }

@@ -133,6 +133,65 @@ TEST(StudioScreenshot, BadProjectExitsWithTheError) {
   EXPECT_NE(text.find("mocapblend-studio: error: " + bad.string() + ": "), std::string::npos) << text;
 }
 
+// Runs `mocapblend-studio <args> --size 640x400 --screenshot DIR/x.png`; returns the exit code, stderr in `err`.
+int studioScreenshot(const test_support::TempDir& dir, const std::string& args, std::string& err) {
+  const auto log = dir / "stderr.txt";
+  std::filesystem::remove(dir / "x.png");
+  const std::string command = std::string("\"") + MOCAPBLEND_STUDIO_EXE + "\" " + args +
+                              " --size 640x400 --screenshot \"" + (dir / "x.png").string() + "\" 2> \"" + log.string() +
+                              "\"";
+  const int status = std::system(command.c_str());
+  err = test_support::readText(log);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(StudioScreenshot, FailedSolveExitsWithTheError) {
+  // the project reads, but its basis neutral range runs past the training take: the solve fails
+  MOCAPBLEND_REQUIRE_GL();
+  test_support::TempDir dir;
+  const auto file = test_support::writeSample(dir);
+  engine::Project project;
+  ASSERT_TRUE(engine::readProject(file, project).ok());
+  project.basis_neutral.last = 100000;
+  ASSERT_TRUE(engine::writeProject(file, project).ok());
+  std::string err;
+  EXPECT_EQ(studioScreenshot(dir, "\"" + file.string() + "\"", err), 1);
+  EXPECT_NE(err.find("mocapblend-studio: error: "), std::string::npos) << err;
+  EXPECT_NE(err.find("frames 0-100000 are out of range"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
+}
+
+TEST(StudioScreenshot, TakePicksTheTakeAndFramePastItsEndIsAnError) {
+  // the training take (one frame per pose, far shorter than the performance) added to the sample's takes
+  MOCAPBLEND_REQUIRE_GL();
+  test_support::TempDir dir;
+  const auto file = test_support::writeSample(dir);
+  engine::Project project;
+  ASSERT_TRUE(engine::readProject(file, project).ok());
+  project.takes.push_back(project.basis_neutral.take);
+  ASSERT_TRUE(engine::writeProject(file, project).ok());
+  const std::string quoted = "\"" + file.string() + "\"";
+  std::string err;
+  // frame 100 is in the performance (the first take) but past the end of the training take
+  EXPECT_EQ(studioScreenshot(dir, quoted + " --frame 100", err), 0) << err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "x.png"));
+  EXPECT_EQ(studioScreenshot(dir, quoted + " --take training.c3d --frame 100", err), 1);
+  EXPECT_NE(err.find("training.c3d: --frame 100 is past the end of the take"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
+  EXPECT_EQ(studioScreenshot(dir, quoted + " --take training.c3d --frame 3", err), 0) << err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "x.png"));
+  // by path too, relative to the project's folder
+  EXPECT_EQ(studioScreenshot(dir, quoted + " --take takes/performance.trc --frame 599", err), 0) << err;
+  EXPECT_EQ(studioScreenshot(dir, quoted + " --frame 600", err), 1);
+  EXPECT_NE(err.find("--frame 600 is past the end of the take, which has 600 frames (0-599)"), std::string::npos)
+      << err;
+  EXPECT_EQ(studioScreenshot(dir, quoted + " --take nosuch.c3d", err), 1);
+  EXPECT_NE(err.find("--take \"nosuch.c3d\": not one of the project's takes (performance.c3d, performance.trc, "
+                     "training.c3d)"),
+            std::string::npos)
+      << err;
+}
+
 TEST(StudioGl, MarkersShowTheirRegionColourInTheViewport) {
   MOCAPBLEND_REQUIRE_GL();
   test_support::TempDir dir;
