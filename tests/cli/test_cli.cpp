@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -24,7 +26,7 @@ std::vector<std::vector<std::string>> readCsv(const std::filesystem::path& path)
   std::ifstream in(path);
   std::string line;
   while (std::getline(in, line)) {
-    if (!line.empty() && line[0] == '#') continue;  // comment lines (the take CSV's "# rate=")
+    if (!line.empty() && line[0] == '#') continue; // comment lines
     std::vector<std::string> fields;
     std::stringstream s(line);
     std::string field;
@@ -33,6 +35,23 @@ std::vector<std::vector<std::string>> readCsv(const std::filesystem::path& path)
     rows.push_back(fields);
   }
   return rows;
+}
+
+nlohmann::json readJson(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+void writeJson(const std::filesystem::path& path, const nlohmann::json& j) {
+  std::ofstream(path) << j.dump(2) << "\n";
+}
+
+// How often `part` occurs in `text`.
+int countOf(const std::string& text, const std::string& part) {
+  int n = 0;
+  for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + part.size()))
+    ++n;
+  return n;
 }
 
 // One sample per test binary run: make-sample is itself under test, and the rest use its output.
@@ -151,9 +170,20 @@ TEST_F(Cli, ConvertWritesCsvAndTrcThatReadBack) {
   const auto csv = scratch_ / "p.csv", trc = scratch_ / "p.trc";
   ASSERT_EQ(mocapblend("convert " + take + " --out '" + csv.string() + "'", scratch_).code, 0);
   ASSERT_EQ(mocapblend("convert " + take + " --out '" + trc.string() + "'", scratch_).code, 0);
+  // the header is the first line (no rate line), and frames count from 0 like retarget's and the basis's
+  const std::string text = test_support::readText(csv);
+  EXPECT_EQ(text.rfind("frame,time,", 0), 0u) << text.substr(0, 200);
+  EXPECT_EQ(text.find('#'), std::string::npos);
   const auto rows = readCsv(csv);
   ASSERT_EQ(rows.size(), 601u);
   EXPECT_EQ(rows[0][0], "frame");
+  EXPECT_EQ(rows[1][0], "0");
+  EXPECT_EQ(rows[1][1], "0");
+  EXPECT_EQ(rows[600][0], "599");
+  // and it reads back at the take's rate (from the time column)
+  const CliRun csv_info = mocapblend("info '" + csv.string() + "'", scratch_);
+  EXPECT_EQ(csv_info.code, 0) << csv_info.err;
+  EXPECT_NE(csv_info.out.find("frames:  600 at 60 fps"), std::string::npos) << csv_info.out;
   EXPECT_EQ(rows[0].size(), 2u + 3u * 47u);
   // BrowOuter_R is occluded over frames 100-130: empty fields there
   const size_t column = static_cast<size_t>(std::find(rows[0].begin(), rows[0].end(), "BrowOuter_R.x") - rows[0].begin());
@@ -180,6 +210,136 @@ TEST_F(Cli, PlaceMarkersRecoversTheSampleUvs) {
   for (size_t r = 1; r < ra.size(); ++r) {
     EXPECT_NEAR(std::stod(ra[r][1]), std::stod(rb[r][1]), 2e-3) << ra[r][0];
     EXPECT_NEAR(std::stod(ra[r][2]), std::stod(rb[r][2]), 2e-3) << ra[r][0];
+  }
+}
+
+TEST_F(Cli, PlaceMarkersLandmarksMayNameHeadMarkers) {
+  // landmarks for 4 face and 2 head markers: the neutral mesh vertex nearest to each marker in the training take's
+  // frame 0 (the basis neutral: millimetres of the centimetre mesh, the head a little off its rest pose)
+  const auto sample = dir_->path() / "sample";
+  using Point = std::array<double, 3>;
+  std::vector<Point> vertices;
+  {
+    std::ifstream obj(sample / "rig/neutral.obj");
+    std::string line;
+    while (std::getline(obj, line))
+      if (line.rfind("v ", 0) == 0) {
+        std::istringstream in(line.substr(2));
+        Point v;
+        in >> v[0] >> v[1] >> v[2];
+        vertices.push_back(v);
+      }
+  }
+  const auto distance2 = [](const Point& a, const Point& b) {
+    return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+  };
+  ASSERT_GT(vertices.size(), 100u);
+  const auto csv = scratch_ / "training.csv";
+  ASSERT_EQ(
+      mocapblend("convert '" + (sample / "takes/training.c3d").string() + "' --out '" + csv.string() + "'", scratch_)
+          .code,
+      0);
+  const auto rows = readCsv(csv);
+  nlohmann::json landmarks = nlohmann::json::object();
+  for (const std::string name : {"NoseTip_M", "Chin_M", "MouthCorner_L", "CheekOuter_R", "HeadFront_M", "HeadTop_M"}) {
+    const size_t c = static_cast<size_t>(std::find(rows[0].begin(), rows[0].end(), name + ".x") - rows[0].begin());
+    ASSERT_LT(c, rows[0].size()) << name;
+    const Point p{std::stod(rows[1][c]) / 10, std::stod(rows[1][c + 1]) / 10, std::stod(rows[1][c + 2]) / 10};
+    size_t best = 0;
+    for (size_t v = 1; v < vertices.size(); ++v)
+      if (distance2(vertices[v], p) < distance2(vertices[best], p)) best = v;
+    landmarks[name] = best;
+  }
+  const auto file = scratch_ / "landmarks.json";
+  writeJson(file, landmarks);
+  const auto copy = sample / "landmarked.json";
+  const CliRun run = mocapblend(
+      "place-markers " + project() + " --landmarks '" + file.string() + "' --out '" + copy.string() + "'", scratch_);
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_NE(run.out.find("placed 43 markers (landmark start"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("note: head markers among the landmarks (HeadFront_M, HeadTop_M) help the start only"),
+            std::string::npos)
+      << run.out;
+  // the UVs come back as the sample has them
+  const auto uv = readJson(copy)["markers"]["uv"], truth = readJson(sample / "project.json")["markers"]["uv"];
+  ASSERT_EQ(uv.size(), truth.size());
+  for (auto it = truth.begin(); it != truth.end(); ++it) {
+    EXPECT_NEAR(uv[it.key()][0].get<double>(), it.value()[0].get<double>(), 2e-3) << it.key();
+    EXPECT_NEAR(uv[it.key()][1].get<double>(), it.value()[1].get<double>(), 2e-3) << it.key();
+  }
+  // a name that is no marker of the project is still an error
+  landmarks["Nowhere"] = 1;
+  writeJson(file, landmarks);
+  const CliRun bad = mocapblend(
+      "place-markers " + project() + " --landmarks '" + file.string() + "' --out '" + copy.string() + "'", scratch_);
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("\"Nowhere\" is not a face or head marker of the project"), std::string::npos) << bad.err;
+}
+
+TEST_F(Cli, PlaceMarkersKeepsAbsolutePathsAbsolute) {
+  // a copy of the sample project beside it, with the neutral mesh and the first take given as absolute paths
+  const auto sample = dir_->path() / "sample";
+  nlohmann::json doc = readJson(sample / "project.json");
+  const std::string neutral = (sample / "rig/neutral.obj").generic_string();
+  const std::string take = (sample / "takes/performance.c3d").generic_string();
+  doc["rig"]["neutral"] = neutral;
+  doc["takes"][0] = take;
+  const std::string relative_take = doc["takes"][1].get<std::string>();
+  const std::string relative_mask = doc["masks"][0]["image"].get<std::string>();
+  ASSERT_FALSE(std::filesystem::path(relative_take).is_absolute());
+  const auto copy = sample / "absolute.json";
+  writeJson(copy, doc);
+  const CliRun run = mocapblend("place-markers '" + copy.string() + "'", scratch_);
+  ASSERT_EQ(run.code, 0) << run.err;
+  const nlohmann::json saved = readJson(copy);
+  EXPECT_EQ(saved["rig"]["neutral"], neutral);
+  EXPECT_EQ(saved["takes"][0], take);
+  EXPECT_EQ(saved["takes"][1], relative_take);
+  EXPECT_EQ(saved["masks"][0]["image"], relative_mask);
+  EXPECT_EQ(saved["rig"]["shapes"][0]["mesh"], doc["rig"]["shapes"][0]["mesh"]);
+}
+
+TEST_F(Cli, InfoReportsEachMissingUvOnce) {
+  const auto sample = dir_->path() / "sample";
+  nlohmann::json doc = readJson(sample / "project.json");
+  const std::string first = doc["markers"]["face"][0], second = doc["markers"]["face"][5];
+  doc["markers"]["uv"].erase(first);
+  doc["markers"]["uv"].erase(second);
+  const auto copy = sample / "missing_uv.json";
+  writeJson(copy, doc);
+  const CliRun run = mocapblend("info '" + copy.string() + "'", scratch_);
+  EXPECT_EQ(run.code, 1);
+  EXPECT_EQ(countOf(run.out, "\"" + first + "\" has no UV"), 1) << run.out;
+  EXPECT_EQ(countOf(run.out, "\"" + second + "\" has no UV"), 1) << run.out;
+  EXPECT_NE(run.out.find("problems (2):"), std::string::npos) << run.out;
+}
+
+TEST_F(Cli, FrameRangeErrorNamesTheWholeRange) {
+  const auto sample = dir_->path() / "sample";
+  nlohmann::json doc = readJson(sample / "project.json");
+  const std::string shape = doc["rig"]["shapes"][1]["name"];
+  nlohmann::json& pose = doc["basis"]["shapes"][shape];
+  pose.erase("frame");
+  pose["frames"] = {3, 5000};
+  const auto copy = sample / "range.json";
+  writeJson(copy, doc);
+  const auto out = scratch_ / "w.csv";
+  const CliRun run = mocapblend("retarget '" + copy.string() + "' --out '" + out.string() + "'", scratch_);
+  EXPECT_EQ(run.code, 1);
+  EXPECT_NE(run.err.find("basis pose \"" + shape +
+                         "\" (training.c3d frames 3-5000): frames 3-5000 are out of range, "
+                         "the take has "),
+            std::string::npos)
+      << run.err;
+}
+
+TEST_F(Cli, RetargetHelpAndUsageListEveryOutputFormat) {
+  const CliRun help = mocapblend("retarget --help", scratch_), usage = mocapblend("--help", scratch_);
+  ASSERT_EQ(help.code, 0);
+  ASSERT_EQ(usage.code, 0);
+  for (const char* ext : {".csv", ".anim", ".json", ".glb", ".gltf"}) {
+    EXPECT_NE(help.out.find(ext), std::string::npos) << ext << "\n" << help.out;
+    EXPECT_NE(usage.out.find(ext), std::string::npos) << ext << "\n" << usage.out;
   }
 }
 
