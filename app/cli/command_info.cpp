@@ -111,9 +111,11 @@ int projectInfo(const std::string& path) {
       else
         std::printf("  masks: %d x %d\n", masks.width(), masks.height());
     }
+    bool missing_uv = false;
     for (const auto& name : project.face_markers)
       if (!project.marker_uv.count(name)) {
         problems.push_back(path + ": markers.uv: face marker \"" + name + "\" has no UV (run place-markers)");
+        missing_uv = true;
       }
     engine::TakeCache cache;
     for (const auto& take_path : project.takes) {
@@ -130,10 +132,13 @@ int projectInfo(const std::string& path) {
         problems.push_back(s.text());
     }
     printBasis(project);
-    // the solve set-up needs a pose for every shape; the missing ones are listed as problems already
+    // the solve set-up needs a pose for every shape (the missing ones are listed as problems already); the missing
+    // UVs are listed above, so the rest of the set-up is checked with the global solve, which needs none
+    engine::RetargetOverrides overrides;
+    if (missing_uv) overrides.mode = engine::SolveMode::global;
     engine::RetargetSetup setup;
     if (project.shapesWithoutPose().empty()) {
-      if (auto s = engine::prepareRetarget(project, {}, cache, setup); !s)
+      if (auto s = engine::prepareRetarget(project, overrides, cache, setup); !s)
         problems.push_back(s.text());
       else
         diagnose(project, setup, cache, warnings);
