@@ -26,4 +26,8 @@ int fail(const std::string& text);
 int fail(const engine::Status& status);
 void warn(const std::string& text);
 
+// Test hook for the catch-alls: throws std::runtime_error when the environment variable MOCAPBLEND_TEST_FAULT
+// equals `where` ("main", or "batch:<take file name>"); does nothing otherwise (and in normal use).
+void testFault(const std::string& where);
+
 }  // namespace cli

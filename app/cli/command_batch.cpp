@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -14,6 +15,7 @@
 
 #include "arguments.h"
 #include "command.h"
+#include "engine/printable.h"
 #include "engine/project.h"
 #include "engine/retarget.h"
 #include "engine/take_io.h"
@@ -174,10 +176,9 @@ int runBatch(const Words& words) {
     bar->update(sum / take_count);
   };
 
-  const auto runTake = [&](int t) {
+  const auto solveAndWrite = [&](int t, std::vector<std::filesystem::path>& written) {
     TakeResult& r = results[static_cast<size_t>(t)];
-    r.take = takes[static_cast<size_t>(t)];
-    r.base = bases[static_cast<size_t>(t)];
+    testFault("batch:" + r.take.filename().string());
     engine::Take take;
     if (auto s = engine::readTake(r.take, take); !s) {
       r.error = s.text();
@@ -192,7 +193,6 @@ int runBatch(const Words& words) {
       return;
     }
     r.summary = weights.summary;
-    std::vector<std::filesystem::path> written;
     for (const Format& f : formats) {
       engine::TakeOutputOptions options;
       options.livelink = f.livelink;
@@ -202,14 +202,36 @@ int runBatch(const Words& words) {
       std::string line;
       if (auto s = engine::writeWeightsOutput(project, weights, file, options, line, &r.warnings); !s) {
         r.error = s.text();
-        for (const auto& w : written)
-          std::filesystem::remove(w, ec); // no half-exported take
         return;
       }
       written.push_back(file);
       if (!line.empty()) r.reports.push_back(file.filename().string() + ": " + line);
     }
     r.ok = true;
+  };
+  // One take's failure, whatever it is (a bad file, an exception, no memory), fails that take alone.
+  const auto runTake = [&](int t) {
+    TakeResult& r = results[static_cast<size_t>(t)];
+    r.take = takes[static_cast<size_t>(t)];
+    r.base = bases[static_cast<size_t>(t)];
+    std::vector<std::filesystem::path> written;
+    try {
+      solveAndWrite(t, written);
+    } catch (const std::bad_alloc&) {
+      r.ok = false;
+      r.error = r.take.string() + ": out of memory";
+    } catch (const std::exception& e) {
+      r.ok = false;
+      r.error = r.take.string() + ": internal error: " + e.what();
+    } catch (...) {
+      r.ok = false;
+      r.error = r.take.string() + ": internal error: unknown exception";
+    }
+    if (!r.ok) {
+      std::error_code remove_error;
+      for (const auto& w : written)
+        std::filesystem::remove(w, remove_error); // no half-exported take
+    }
     report(t, 1.0);
   };
 
@@ -234,26 +256,28 @@ int runBatch(const Words& words) {
       warn(w);
     if (!r.ok) {
       ++failed;
-      std::fprintf(stderr, "mocapblend: error: %s (skipped)\n", r.error.c_str());
+      std::fprintf(stderr, "mocapblend: error: %s (skipped)\n", engine::printable(r.error).c_str());
     }
   }
   for (const auto& r : results)
     for (const auto& line : r.reports)
-      std::printf("%s\n", line.c_str());
+      std::printf("%s\n", engine::printable(line).c_str());
   size_t width = 4;
   for (const auto& r : results)
-    width = std::max(width, r.take.filename().string().size());
+    width = std::max(width, engine::printable(r.take.filename().string()).size());
   std::printf("%-*s  %8s  %8s  %13s  %s\n", static_cast<int>(width), "take", "frames", "unsolved", "residual (mm)",
               "result");
   for (const auto& r : results) {
-    const std::string name = r.take.filename().string();
+    const std::string name = engine::printable(r.take.filename().string());
     if (r.ok)
       std::printf("%-*s  %8d  %8d  %13.4f  ok: %s.*\n", static_cast<int>(width), name.c_str(), r.summary.frames,
-                  r.summary.unsolved_frames, r.summary.mean_fit_rms, (out_dir / r.base).string().c_str());
+                  r.summary.unsolved_frames, r.summary.mean_fit_rms,
+                  engine::printable((out_dir / r.base).string()).c_str());
     else
       std::printf("%-*s  %8s  %8s  %13s  FAILED\n", static_cast<int>(width), name.c_str(), "-", "-", "-");
   }
-  std::printf("%d of %d takes written to %s\n", take_count - failed, take_count, out_dir.string().c_str());
+  std::printf("%d of %d takes written to %s\n", take_count - failed, take_count,
+              engine::printable(out_dir.string()).c_str());
   return failed > 0 ? 1 : 0;
 }
 

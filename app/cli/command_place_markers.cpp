@@ -1,10 +1,12 @@
 // mocapblend place-markers PROJECT [--landmarks FILE.json] [--out PROJECT2]
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "arguments.h"
 #include "command.h"
+#include "engine/input_file.h"
 #include "engine/marker_placement.h"
 #include "engine/obj_mesh_reader.h"
 #include "engine/paintable_faces.h"
@@ -17,8 +19,10 @@ namespace {
 // Landmarks file: {"F01": 1234, "F07": 5678, ...}, face marker name -> neutral mesh vertex index (0-based).
 engine::Status readLandmarks(const std::string& path, const engine::Project& project,
                              std::vector<std::pair<int, int>>& out) {
+  if (const engine::InputFile input = engine::inputFile(path); !input.error.empty())
+    return engine::Status::failure(path, input.error);
   std::ifstream in(path);
-  if (!in) return engine::Status::failure(path, "no such file");
+  if (!in) return engine::Status::failure(path, "cannot open for reading: " + engine::systemReason());
   nlohmann::json root;
   try {
     root = nlohmann::json::parse(in);
@@ -32,9 +36,14 @@ engine::Status readLandmarks(const std::string& path, const engine::Project& pro
     for (size_t q = 0; q < project.face_markers.size(); ++q)
       if (project.face_markers[q] == it.key()) marker = static_cast<int>(q);
     if (marker < 0) return engine::Status::failure(path, "\"" + it.key() + "\" is not a face marker of the project");
-    if (!it.value().is_number_integer())
-      return engine::Status::failure(path, "\"" + it.key() + "\": expected a vertex index");
-    out.emplace_back(marker, it.value().get<int>());
+    // an index beyond int (18446744073709551615) is refused as written, not wrapped to -1
+    const nlohmann::json& index = it.value();
+    if (!index.is_number_integer() || (index.is_number_unsigned() ? index.get<uint64_t>() > uint64_t(INT32_MAX)
+                                                                  : index.get<int64_t>() < 0 ||
+                                                                        index.get<int64_t>() > INT32_MAX))
+      return engine::Status::failure(path, "\"" + it.key() + "\": expected a vertex index (0 to 2147483647), got " +
+                                               index.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+    out.emplace_back(marker, static_cast<int>(index.get<int64_t>()));
   }
   if (out.size() < 3)
     return engine::Status::failure(path, "needs at least 3 landmarks, got " + std::to_string(out.size()));

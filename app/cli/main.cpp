@@ -1,18 +1,31 @@
 // mocapblend: the command line. Every subcommand has --help; bad input exits 1 with one error line on stderr.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <exception>
+#include <new>
+#include <stdexcept>
 #include <string>
 
 #include "command.h"
+#include "engine/printable.h"
 
 namespace cli {
 
 int fail(const std::string& text) {
-  std::fprintf(stderr, "mocapblend: error: %s\n", text.c_str());
+  // control characters and invalid UTF-8 from a bad file are spelled out, so the message stays one readable line
+  std::fprintf(stderr, "mocapblend: error: %s\n", engine::printable(text).c_str());
   return 1;
 }
 int fail(const engine::Status& status) { return fail(status.text()); }
-void warn(const std::string& text) { std::fprintf(stderr, "mocapblend: warning: %s\n", text.c_str()); }
+void warn(const std::string& text) {
+  std::fprintf(stderr, "mocapblend: warning: %s\n", engine::printable(text).c_str());
+}
+
+void testFault(const std::string& where) {
+  const char* fault = std::getenv("MOCAPBLEND_TEST_FAULT");
+  if (fault != nullptr && where == fault) throw std::runtime_error("test fault at " + where);
+}
 
 }  // namespace cli
 
@@ -40,7 +53,27 @@ constexpr const char* kUsage =
 
 }  // namespace
 
+int runCommand(int argc, char** argv);
+
+} // namespace
+
+// No exception leaves main: whatever a command lets through (an allocation failure, a library's exception) ends as
+// one `mocapblend: error:` line and exit 1, never std::terminate.
 int main(int argc, char** argv) {
+  try {
+    return runCommand(argc, argv);
+  } catch (const std::bad_alloc&) {
+    return cli::fail("out of memory");
+  } catch (const std::exception& e) {
+    return cli::fail(std::string("internal error: ") + e.what());
+  } catch (...) {
+    return cli::fail("internal error: unknown exception");
+  }
+}
+
+namespace {
+
+int runCommand(int argc, char** argv) {
   if (argc < 2) {
     std::fputs(kUsage, stderr);
     return 1;
@@ -55,6 +88,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   const cli::Words args(argv + 2, argv + argc);
+  cli::testFault("main");
   if (command == "retarget") return cli::runRetarget(args);
   if (command == "marker-weights") return cli::runMarkerWeights(args);
   if (command == "convert") return cli::runConvert(args);
@@ -68,3 +102,5 @@ int main(int argc, char** argv) {
 
   return cli::fail("unknown command \"" + command + "\" (see mocapblend --help)");
 }
+
+} // namespace

@@ -1,8 +1,11 @@
 #include "engine/atomic_file.h"
 
+#include <cerrno>
 #include <fstream>
 #include <system_error>
 #include <unistd.h>
+
+#include "engine/input_file.h"
 
 namespace engine {
 
@@ -14,11 +17,21 @@ Status writeFileAtomically(const std::filesystem::path& path, const std::functio
   tmp += ".tmp-" + std::to_string(::getpid());
   std::string problem;
   {
+    errno = 0;
     std::ofstream out(tmp, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc);
-    if (!out) return Status::failure(path.string(), "cannot open for writing");
+    // the reason (read-only file system, permission denied, no such folder) is what the user can act on
+    if (!out) return Status::failure(path.string(), "cannot open for writing: " + systemReason());
     problem = write(out);
     out.flush();
-    if (problem.empty() && !out) problem = "write failed (disk full?)";
+    if (!out) {
+      const std::string reason = systemReason(); // before close() can change errno
+      if (problem.empty() || problem == "write failed (disk full?)")
+        problem = "write failed: " + reason;
+      else if (problem.rfind("write failed", 0) == 0)
+        problem += ": " + reason;
+    }
+    out.close();
+    if (problem.empty() && !out) problem = "write failed when closing the file: " + systemReason();
   }
   std::error_code ec;
   if (problem.empty()) {

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "c3d_codec.h"
+#include "engine/input_file.h"
 #include "c3d_parameters.h"
 #include "take_labels.h"
 #include "take_units.h"
@@ -53,7 +54,7 @@ bool usableScale(double scale) {
   return std::isfinite(scale) && scale != 0.0;
 }
 bool usableRate(double rate) {
-  return std::isfinite(rate) && rate > 0.0;
+  return usableTakeRate(rate); // rejects zero, negative, denormal, absurd and non-finite rates
 }
 
 // A parameter value usable as a count, a frame or a block number: finite and within [0, limit].
@@ -155,13 +156,12 @@ Status readC3d(const fs::path& path, Take& out, C3dReadInfo* info_out) {
   C3dReadInfo info;
 
   // [SECTION] Header
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return fail("cannot open: no such file");
-  if (fs::is_directory(path, ec)) return fail("cannot read: it is a folder, not a C3D file");
-  const uintmax_t file_size = fs::file_size(path, ec);
-  if (ec) return fail("cannot read the file size: " + ec.message());
+  // stat first: a folder gets a clear message and a FIFO is never opened (it would block)
+  const InputFile input = inputFile(path);
+  if (!input.error.empty()) return fail("cannot read: " + input.error);
+  const uintmax_t file_size = input.size;
   std::ifstream in(path, std::ios::binary);
-  if (!in) return fail("cannot open for reading");
+  if (!in) return fail("cannot open for reading: " + systemReason());
   if (file_size == 0) return fail("the file is empty (0 bytes)");
   if (file_size < kC3dBlockBytes)
     return fail("the file is " + std::to_string(file_size) + " bytes, shorter than the 512-byte C3D header");
@@ -247,6 +247,8 @@ Status readC3d(const fs::path& path, Take& out, C3dReadInfo* info_out) {
   // [SECTION] Frames
   int64_t first_frame = header_first;
   int64_t last_frame = header_last;
+  const char* frames_field = "the header's first and last frame (words 4-5)"; // where the count came from
+
   auto trial_word = [&](const char* name, size_t index) {
     return wholeValue(parameters.number("TRIAL", name, index), 65535.0);
   };
@@ -266,11 +268,15 @@ Status readC3d(const fs::path& path, Take& out, C3dReadInfo* info_out) {
                                 ".." + std::to_string(header_last) + ")");
       first_frame = start;
       last_frame = end;
+      frames_field = "TRIAL:ACTUAL_START_FIELD/ACTUAL_END_FIELD";
     }
   } else if (header_last == 65535) {
     // POINT:FRAMES is an unsigned int16 or, for long takes, a float.
     const std::optional<int64_t> frames = wholeValue(parameters.number("POINT", "FRAMES"), 2147483647.0);
-    if (frames && *frames > header_count) last_frame = first_frame + *frames - 1;
+    if (frames && *frames > header_count) {
+      last_frame = first_frame + *frames - 1;
+      frames_field = "POINT:FRAMES";
+    }
   }
   if (last_frame < first_frame && !(header_first == 0 && header_last == 0))
     return fail("the header's last frame " + std::to_string(last_frame) + " comes before its first frame " +
@@ -318,7 +324,13 @@ Status readC3d(const fs::path& path, Take& out, C3dReadInfo* info_out) {
   }
   // Prefer the layout whose size matches the data block (up to the padding of the last block); MotionMonitorC3D.c3d
   // has a wrong analog count in its header, the parameters match its data.
-  auto need = [&](const Layout& l) { return l.frameBytes() * declared_frames; };
+  // Overflow-safe: 65535 analog channels x 65535 samples x 2e9 frames does not fit in int64; a product that
+  // overflows saturates, so it is simply "more than the file holds".
+  auto need = [&](const Layout& l) {
+    int64_t bytes = 0;
+    if (__builtin_mul_overflow(l.frameBytes(), declared_frames, &bytes)) return std::numeric_limits<int64_t>::max();
+    return bytes;
+  };
   auto fits_exactly = [&](const Layout& l) { return need(l) <= available && available - need(l) < kC3dBlockBytes; };
   Layout layout = from_header;
   if (!(from_header == from_parameters)) {
@@ -343,6 +355,12 @@ Status readC3d(const fs::path& path, Take& out, C3dReadInfo* info_out) {
   // [SECTION] Frames present
   const int64_t frame_bytes = layout.frameBytes();
   int64_t frames = declared_frames;
+  // A frame of 0 points and 0 analog words takes no bytes, so the data section cannot bound the count; more
+  // frames than the file has bytes is a corrupt count (1 KB claiming 2e9 frames), not an empty take to stream.
+  if (frame_bytes == 0 && declared_frames > size)
+    return fail(std::string(frames_field) + " declares " + std::to_string(declared_frames) +
+                " frames of 0 points and 0 analog words in a " + std::to_string(size) +
+                "-byte file (corrupt frame count)");
   if (frame_bytes > 0 && declared_frames > 0 && data_beyond_end)
     return fail("the file is truncated: it ends at byte " + std::to_string(size) +
                 ", before the data section that starts at byte " + std::to_string(data_offset) + " (block " +
@@ -409,6 +427,21 @@ Status readC3d(const fs::path& path, Take& out, C3dReadInfo* info_out) {
                     std::to_string(data_offset + f * frame_bytes));
       decodeFrames(processor, layout.float_storage, buffer.data(), n, layout.points, frame_bytes, count_factor,
                    take.positions.data() + f * rows);
+    }
+    // An infinite coordinate (in the file, or a huge one times the unit factor) is an error, not a value to write
+    // into a converted file; a NaN in any coordinate makes the whole sample missing.
+    for (int64_t f = 0; f < frames; ++f) {
+      float* column = take.positions.data() + f * rows;
+      for (int64_t m = 0; m < layout.points; ++m) {
+        float* xyz = column + 3 * m;
+        if (std::isinf(xyz[0]) || std::isinf(xyz[1]) || std::isinf(xyz[2]))
+          return fail("point " + std::to_string(m + 1) + " ('" + take.labels[static_cast<size_t>(m)] + "') of frame " +
+                      std::to_string(first_frame + f) + " (byte " + std::to_string(data_offset + f * frame_bytes) +
+                      ") has an infinite coordinate" +
+                      (layout.float_storage && factor != 1.0 ? " after conversion to mm" : std::string()));
+        if (std::isnan(xyz[0]) || std::isnan(xyz[1]) || std::isnan(xyz[2]))
+          xyz[0] = xyz[1] = xyz[2] = std::numeric_limits<float>::quiet_NaN();
+      }
     }
   }
 

@@ -73,9 +73,11 @@ Status readTakeCsv(const std::filesystem::path& path, Take& out) {
       std::string_view body = detail::trimBlanks(detail::trimBlanks(line).substr(1));
       if (body.substr(0, 5) == "rate=") {
         const std::string_view value = body.substr(5);
-        if (!detail::parseDouble(value, comment_rate) || !std::isfinite(comment_rate) || comment_rate <= 0.0)
+        // zero, negative, denormal (1e-320 gives an infinite end time) and absurd rates are all refused
+        if (!detail::parseDouble(value, comment_rate) || !std::isfinite(comment_rate) ||
+            !usableTakeRate(comment_rate))
           return fail("line " + std::to_string(reader.lineNumber()) + ": '# rate=' is " + detail::shownText(value) +
-                      ", expected a positive number of frames per second");
+                      ", expected frames per second between 0.001 and 1000000");
       }
       continue;
     }
@@ -152,7 +154,10 @@ Status readTakeCsv(const std::filesystem::path& path, Take& out) {
     if (!detail::parseDouble(fields[1], time) || !std::isfinite(time))
       return fail(at(fields[1]) + ": time is " + detail::shownText(fields[1]) + ", expected a number");
     if (row == 0) {
-      take.first_frame = static_cast<int>(std::clamp<int64_t>(frame, INT32_MIN, INT32_MAX));
+      if (frame < INT32_MIN || frame > INT32_MAX)
+        return fail(at(fields[0]) + ": frame " + std::to_string(frame) +
+                    " is out of range (a take's frame numbers fit in 32 bits)");
+      take.first_frame = static_cast<int>(frame);
       first_time = time;
     }
     last_time = time;
@@ -184,6 +189,10 @@ Status readTakeCsv(const std::filesystem::path& path, Take& out) {
     take.rate = comment_rate;
   } else if (row_count >= 2 && last_time > first_time) {
     take.rate = double(row_count - 1) / (last_time - first_time);
+    if (!usableTakeRate(take.rate))
+      return fail("the time column gives a rate of " + std::to_string(take.rate) +
+                  " frames per second (from " + std::to_string(row_count) + " rows over " +
+                  std::to_string(last_time - first_time) + " s), outside 0.001 to 1000000; add a '# rate=' comment");
   } else {
     return fail("no frame rate: no '# rate=' comment and the time column of " + std::to_string(row_count) +
                 " row(s) cannot give one");

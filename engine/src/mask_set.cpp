@@ -23,6 +23,15 @@ Status loadMaskSet(const std::vector<MaskSource>& sources, MaskSet& out) {
   MaskSet result;
   for (size_t k = 0; k < sources.size(); ++k) {
     MaskPng png;
+    if (k > 0) {
+      // the header first: a mask of the wrong size is refused before it is decoded
+      if (Status s = readMaskPngSize(sources[k].path, png.width, png.height); !s) return s;
+      if (png.width != result.image.width || png.height != result.image.height)
+        return Status::failure(sources[k].path.string(),
+                               "is " + std::to_string(png.width) + "x" + std::to_string(png.height) + ", but " +
+                                   sources[0].path.string() + " is " + std::to_string(result.image.width) + "x" +
+                                   std::to_string(result.image.height) + "; all masks must have the same size");
+    }
     if (Status s = readMaskPng(sources[k].path, png); !s) return s;
     if (k == 0) {
       result.image = MaskImage(png.width, png.height, static_cast<int>(sources.size()));

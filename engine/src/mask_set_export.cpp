@@ -7,6 +7,7 @@
 #include <set>
 
 #include "engine/atomic_file.h"
+#include "engine/input_file.h"
 #include "engine/mask_png_reader.h"
 #include "engine/mask_png_writer.h"
 #include "engine/region_palette.h"
@@ -44,6 +45,15 @@ Status exportMaskSet(const std::vector<MaskSource>& masks, const std::filesystem
   std::set<std::string> taken;
   for (size_t k = 0; k < masks.size(); ++k) {
     MaskPng png;
+    if (k > 0) {
+      // the header first: a mask of the wrong size is refused before it is decoded
+      if (Status s = readMaskPngSize(masks[k].path, png.width, png.height); !s) return s;
+      if (png.width != result.width || png.height != result.height)
+        return Status::failure(masks[k].path.string(),
+                               "is " + std::to_string(png.width) + "x" + std::to_string(png.height) + ", but " +
+                                   masks[0].path.string() + " is " + std::to_string(result.width) + "x" +
+                                   std::to_string(result.height));
+    }
     if (Status s = readMaskPng(masks[k].path, png); !s) return s;
     if (k == 0) {
       result.width = png.width;
@@ -107,13 +117,18 @@ Status exportMaskSet(const std::vector<MaskSource>& masks, const std::filesystem
 Status readMaskSetManifest(const std::filesystem::path& dir, MaskSetManifest& out) {
   using nlohmann::json;
   const std::string file = (dir / kManifest).string();
+  // stat first: a FIFO named masks.json must not block, a folder gets a clear message
+  if (const InputFile input = inputFile(dir / kManifest); !input.error.empty())
+    return Status::failure(file, input.error + (input.error == "no such file"
+                                                    ? " (is this a mask set exported by `mocapblend export-masks`?)"
+                                                    : ""));
   std::ifstream in(dir / kManifest, std::ios::binary);
-  if (!in) return Status::failure(file, "no such file (is this a mask set exported by `mocapblend export-masks`?)");
+  if (!in) return Status::failure(file, "cannot open for reading: " + systemReason());
   const json doc = json::parse(in, nullptr, false);
   if (doc.is_discarded() || !doc.is_object()) return Status::failure(file, "is not valid JSON");
   if (doc.value("format", json()) != "mocapblend-masks")
     return Status::failure(file, "format: expected \"mocapblend-masks\"");
-  if (!doc.contains("version") || !doc["version"].is_number_integer() || doc["version"].get<int>() != 1)
+  if (!doc.contains("version") || !doc["version"].is_number_integer() || doc["version"] != 1)
     return Status::failure(file, "version: expected 1");
   MaskSetManifest result;
   for (const char* key : {"width", "height"}) {

@@ -43,7 +43,10 @@ Status importMaskSet(const std::filesystem::path& project_file, const std::files
   for (size_t k = 0; k < manifest.regions.size(); ++k) {
     const fs::path image = dir / manifest.regions[k].image;
     MaskPng png;
-    if (Status s = readMaskPng(image, png); !s) return s;
+    // the header first: a PNG of the wrong size is refused before it is decoded
+    if (Status s = readMaskPngSize(image, png.width, png.height); !s) return s;
+    if (png.width == manifest.width && png.height == manifest.height)
+      if (Status s = readMaskPng(image, png); !s) return s;
     if (png.width != manifest.width || png.height != manifest.height)
       return Status::failure(image.string(), "is " + std::to_string(png.width) + "x" + std::to_string(png.height) +
                                                  ", but masks.json says " + std::to_string(manifest.width) + "x" +

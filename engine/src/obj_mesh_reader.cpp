@@ -2,11 +2,13 @@
 
 #include <tiny_obj_loader.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <unordered_map>
 
+#include "engine/input_file.h"
 #include "obj_mesh_parse.h"
 
 namespace engine {
@@ -127,18 +129,21 @@ Status parseObjMesh(const std::filesystem::path& path, const ObjParseOptions& op
                     ObjParseExtras* extras) {
   out = Mesh{};
   const std::string name = path.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return Status::failure(name, "no such file");
+  // stat first: a folder or a FIFO is refused without opening it; the size bounds everything allocated below
+  // (each vertex, UV and face corner takes at least two bytes of text, so the arrays stay a small multiple of it)
+  const InputFile input = inputFile(path);
+  if (!input.error.empty()) return Status::failure(name, input.error);
+  constexpr uintmax_t kMaxObjBytes = uintmax_t(1) << 30;
+  if (input.size > kMaxObjBytes)
+    return Status::failure(name, "is " + std::to_string(input.size) + " bytes; an OBJ mesh is at most 1 GiB");
   // Reading the whole file first is faster than letting the parser pull characters from an ifstream.
   std::string text;
   {
     std::ifstream in(path, std::ios::binary);
-    if (!in) return Status::failure(name, "cannot open for reading");
-    in.seekg(0, std::ios::end);
-    const std::streamoff size = in.tellg();
-    in.seekg(0, std::ios::beg);
-    text.resize(static_cast<size_t>(size > 0 ? size : 0));
-    if (size > 0 && !in.read(text.data(), size)) return Status::failure(name, "read failed");
+    if (!in) return Status::failure(name, "cannot open for reading: " + systemReason());
+    text.resize(static_cast<size_t>(input.size));
+    if (!text.empty() && !in.read(text.data(), static_cast<std::streamsize>(text.size())))
+      return Status::failure(name, "read failed: " + systemReason());
   }
   if (text.find('\0') != std::string::npos) return Status::failure(name, "is a binary file, not an OBJ text file");
 
@@ -162,6 +167,14 @@ Status parseObjMesh(const std::filesystem::path& path, const ObjParseOptions& op
     return Status::failure(name, c.error + (line > 0 ? " (line " + std::to_string(line) + ")" : ""));
   }
   if (c.positions.empty()) return Status::failure(name, "has no vertices (`v` lines): not an OBJ mesh");
+  for (size_t i = 0; i < c.positions.size(); ++i)
+    if (!std::isfinite(c.positions[i]))
+      return Status::failure(name, "vertex " + std::to_string(i / 3 + 1) + " has a non-finite coordinate (" +
+                                       std::to_string(c.positions[i]) + ")");
+  for (size_t i = 0; i < c.uvs.size(); ++i)
+    if (!std::isfinite(c.uvs[i]))
+      return Status::failure(name, "UV " + std::to_string(i / 2 + 1) + " has a non-finite coordinate (" +
+                                       std::to_string(c.uvs[i]) + ")");
   if (c.corners_v.empty()) return Status::failure(name, "has no faces (`f` lines): not an OBJ mesh");
 
   const Eigen::Index nv = static_cast<Eigen::Index>(c.positions.size() / 3);

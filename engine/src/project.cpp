@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "engine/atomic_file.h"
+#include "engine/input_file.h"
 
 namespace engine {
 namespace {
@@ -70,12 +71,14 @@ class Reader {
       fail(key, "expected an integer, got " + typeName(*j));
       return false;
     }
-    const auto value = j->get<long long>();
-    if (value < 0 || value > 1'000'000'000) {
-      fail(key, "frame " + std::to_string(value) + " is out of range (frames are 0-based)");
+    // an unsigned JSON integer above INT64_MAX (18446744073709551615) must not wrap to a negative frame
+    const bool in_range = j->is_number_unsigned() ? j->get<uint64_t>() <= 1'000'000'000u
+                                                  : j->get<int64_t>() >= 0 && j->get<int64_t>() <= 1'000'000'000;
+    if (!in_range) {
+      fail(key, "frame " + j->dump() + " is out of range (frames are 0-based, at most 1000000000)");
       return false;
     }
-    out = static_cast<int>(value);
+    out = static_cast<int>(j->get<int64_t>());
     return true;
   }
   bool number(const json* j, const std::string& key, double& out) {
@@ -148,12 +151,11 @@ void parseDocument(const json& root, Reader& r, Project& p) {
   std::string format;
   if (r.string(r.field(root, "format", "format", true), "format", format) && format != "mocapblend-project")
     r.fail("format", "expected \"mocapblend-project\", got \"" + format + "\"");
-  int version = 0;
   if (const json* v = r.field(root, "version", "version", true)) {
     if (!v->is_number_integer())
       r.fail("version", "expected an integer, got " + typeName(*v));
-    else if ((version = v->get<int>()) != 1)
-      r.fail("version", "version " + std::to_string(version) + " is not supported (this mocapblend reads version 1)");
+    else if (!(v->is_number_unsigned() ? v->get<uint64_t>() == 1u : v->get<int64_t>() == 1)) // 4294967297 is not 1
+      r.fail("version", "version " + v->dump() + " is not supported (this mocapblend reads version 1)");
   }
 
   // rig
@@ -255,6 +257,15 @@ void parseDocument(const json& root, Reader& r, Project& p) {
   }
 }
 
+// parseDocument, with any json exception a get<> could still raise turned into a problem (the engine never throws).
+void parseDocumentSafely(const json& root, Reader& r, Project& p) {
+  try {
+    parseDocument(root, r, p);
+  } catch (const json::exception& e) {
+    r.fail("(document)", std::string("unexpected JSON value: ") + e.what());
+  }
+}
+
 // The rules that relate fields to each other.
 void checkRules(const Project& p, std::vector<std::string>& problems) {
   auto fail = [&](const std::string& key, const std::string& what) { problems.push_back(key + ": " + what); };
@@ -295,11 +306,70 @@ void checkRules(const Project& p, std::vector<std::string>& problems) {
   for (const auto& problem : solver::validateSettings(p.solver)) fail("solver", problem);
 }
 
+// `path` relative to `dir`, lexically: a symlinked rig or take path stays the link's path, not its target's
+// (fs::relative would resolve symlinks). Both are absolute and normalized (Reader::path, writeProject).
 std::string relativePath(const fs::path& path, const fs::path& dir) {
-  std::error_code ec;
-  fs::path rel = fs::relative(path, dir, ec);
-  if (ec || rel.empty()) return path.generic_string();
+  const fs::path rel = path.lexically_relative(dir);
+  if (rel.empty()) return path.generic_string();
   return rel.generic_string();
+}
+
+constexpr uintmax_t kMaxProjectBytes = uintmax_t(64) << 20;
+constexpr int kMaxJsonDepth = 64;
+
+// The nesting depth of `text`'s arrays and objects, scanned without parsing; the line where it first passes
+// `limit`, or 0 when it stays within it. Bounds the recursion of json::dump when unknown keys are saved back.
+int64_t lineBeyondDepth(const std::string& text, int limit) {
+  int depth = 0;
+  int64_t line = 1;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') ++line;
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > limit) return line;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return 0;
+}
+
+// Reads the project file into `text` after checking it is a regular file (not a folder, not a FIFO) within the
+// size limit and nested at most kMaxJsonDepth deep, then parses it. Any nlohmann exception (parse_error, and
+// out_of_range for a number like 1e400 or a 400-digit integer) becomes the returned message.
+std::string loadJson(const fs::path& path, std::string& text, json& root) {
+  const InputFile input = inputFile(path);
+  if (!input.error.empty()) return input.error;
+  if (input.size > kMaxProjectBytes)
+    return "the file is " + std::to_string(input.size) + " bytes; a project file is at most " +
+           std::to_string(kMaxProjectBytes) + " bytes (64 MiB)";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "cannot open for reading: " + systemReason();
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  text = buffer.str();
+  if (text.size() > kMaxProjectBytes) return "the file grew past 64 MiB while it was read";
+  if (const int64_t line = lineBeyondDepth(text, kMaxJsonDepth))
+    return "line " + std::to_string(line) + ": arrays and objects nest more than " + std::to_string(kMaxJsonDepth) +
+           " levels deep (the most a project file may nest)";
+  try {
+    root = json::parse(text);
+  } catch (const json::exception& e) {
+    // nlohmann's message names the line and column ("parse error at line 3, column 7: ...")
+    std::string what = e.what();
+    const auto pos = what.find("parse error");
+    if (pos != std::string::npos) return "not valid JSON: " + what.substr(pos);
+    const auto number = what.find("number overflow");
+    if (number != std::string::npos) return "not a usable JSON number: " + what.substr(number) + " (out of range)";
+    return "not valid JSON: " + what;
+  }
+  return "";
 }
 
 json basisJson(const BasisFrames& frames, const fs::path& dir) {
@@ -336,44 +406,26 @@ bool Project::faceMarkerUvs(std::vector<Eigen::Vector2d>& out, std::string* miss
 }
 
 std::vector<std::string> projectProblems(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {fs::exists(path) ? "cannot read the file" : "no such file"};
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+  std::string text;
   json root;
-  try {
-    root = json::parse(buffer.str());
-  } catch (const json::exception& e) {
-    return {std::string("not valid JSON: ") + e.what()};
-  }
+  if (std::string problem = loadJson(path, text, root); !problem.empty()) return {problem};
   Project scratch;
   scratch.file = fs::absolute(path).lexically_normal();
   Reader reader(scratch.file.parent_path());
-  parseDocument(root, reader, scratch);
+  parseDocumentSafely(root, reader, scratch);
   std::vector<std::string> problems = reader.problems;
   checkRules(scratch, problems);
   return problems;
 }
 
 Status readProject(const std::filesystem::path& path, Project& out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::failure(path.string(), fs::exists(path) ? "cannot read the file" : "no such file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
   Project p;
-  p.file = fs::absolute(path).lexically_normal();
-  p.document = buffer.str();
   json root;
-  try {
-    root = json::parse(p.document);
-  } catch (const json::parse_error& e) {
-    // nlohmann's message names the line and column
-    std::string what = e.what();
-    const auto pos = what.find("parse error");
-    return Status::failure(path.string(), "not valid JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
-  }
+  if (std::string problem = loadJson(path, p.document, root); !problem.empty())
+    return Status::failure(path.string(), problem);
+  p.file = fs::absolute(path).lexically_normal();
   Reader reader(p.file.parent_path());
-  parseDocument(root, reader, p);
+  parseDocumentSafely(root, reader, p);
   if (!reader.problems.empty()) return Status::failure(path.string(), reader.problems.front());
   std::vector<std::string> problems;
   checkRules(p, problems);
@@ -454,7 +506,15 @@ Status writeProject(const std::filesystem::path& path, Project& project) {
   for (const auto& t : project.takes) takes.push_back(relativePath(t, dir));
   root["takes"] = takes;
 
-  const std::string text = root.dump(2) + "\n";
+  std::string text;
+  try {
+    text = root.dump(2) + "\n";
+  } catch (const json::exception& e) {
+    // type_error.316: a path or name that is not UTF-8 (a folder with a Latin-1 name, reached from --out elsewhere)
+    return Status::failure(target.string(), std::string("cannot save: a path or name is not valid UTF-8, and JSON "
+                                                        "holds UTF-8 only (") +
+                                                e.what() + ")");
+  }
   Status status = writeFileAtomically(target, [&](std::ostream& out) {
     out << text;
     return std::string();

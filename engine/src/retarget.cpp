@@ -225,6 +225,7 @@ Status retargetTake(const RetargetSetup& setup, const Take& take, const std::str
 Status retargetToCsv(const RetargetSetup& setup, const Take& take, const std::string& take_file,
                      const std::filesystem::path& out, RetargetSummary* summary, const Progress& progress) {
   Status solve_status;
+  bool write_failed = false;
   Status write_status = writeFileAtomically(out, [&](std::ostream& stream) -> std::string {
     std::string line = "frame,time";
     for (const auto& region : setup.region_names)
@@ -247,11 +248,14 @@ Status retargetToCsv(const RetargetSetup& setup, const Take& take, const std::st
             line.push_back('\n');
             stream << line;
           }
+          if (!stream) write_failed = true;
           return stream ? std::string() : std::string("write failed (disk full?)");
         },
         summary, progress);
     return solve_status ? std::string() : solve_status.message;
   });
+  // a failed write is the output's problem (full disk, file size limit), not the take's: name the output
+  if (write_failed) return write_status;
   if (!solve_status) return solve_status;
   return write_status;
 }

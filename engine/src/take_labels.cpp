@@ -1,5 +1,6 @@
 #include "take_labels.h"
 
+#include <unordered_map>
 #include <unordered_set>
 
 namespace engine::detail {
@@ -7,6 +8,8 @@ namespace engine::detail {
 LabelFixes fixLabels(std::vector<std::string>& labels) {
   LabelFixes fixes;
   std::unordered_set<std::string> seen;
+  // The next suffix to try per repeated label: 20,000 copies of one label take linear time, not quadratic.
+  std::unordered_map<std::string, int> next_suffix;
   for (size_t i = 0; i < labels.size(); ++i) {
     if (labels[i].empty()) {
       labels[i] = "uname*" + std::to_string(i + 1);
@@ -14,10 +17,12 @@ LabelFixes fixLabels(std::vector<std::string>& labels) {
     }
     if (seen.insert(labels[i]).second) continue;
     const std::string base = labels[i];
-    for (int k = 2;; ++k) {
+    int& k = next_suffix.try_emplace(base, 2).first->second;
+    for (;; ++k) {
       labels[i] = base + "_" + std::to_string(k);
       if (seen.insert(labels[i]).second) break;
     }
+    ++k;
     ++fixes.renamed;
   }
   return fixes;

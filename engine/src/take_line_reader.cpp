@@ -2,22 +2,21 @@
 
 #include <cstring>
 
+#include "engine/input_file.h"
+
 namespace engine::detail {
 
 bool TakeLineReader::open(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) {
-    error_ = "cannot open: no such file";
+  // stat first: a folder gets a clear message, and a FIFO named .trc/.csv is never opened (it would block)
+  const InputFile input = inputFile(path);
+  if (!input.error.empty()) {
+    error_ = "cannot read: " + input.error;
     return false;
   }
-  if (std::filesystem::is_directory(path, ec)) {
-    error_ = "cannot read: it is a folder";
-    return false;
-  }
-  file_size_ = std::filesystem::file_size(path, ec);
+  file_size_ = input.size;
   in_.open(path, std::ios::binary);
-  if (!in_ || ec) {
-    error_ = "cannot open for reading";
+  if (!in_) {
+    error_ = "cannot open for reading: " + systemReason();
     return false;
   }
   return true;

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <system_error>
 
+#include "engine/printable.h"
+
 namespace engine::detail {
 
 namespace {
@@ -67,7 +69,8 @@ std::string shownText(std::string_view text) {
   std::string out;
   out.reserve(48);
   out += '\'';
-  out.append(text.substr(0, 40));
+  // control characters and invalid UTF-8 (also a sequence cut at 40 bytes) are spelled out as \xNN
+  out.append(printable(text.substr(0, 40)));
   if (text.size() > 40) out += "...";
   out += '\'';
   return out;

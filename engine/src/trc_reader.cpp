@@ -77,6 +77,12 @@ Status readTrc(const std::filesystem::path& path, Take& out) {
   if (!marker_text) return fail("line 2: the header has no NumMarkers value");
   if (!detail::parseInteger(*marker_text, marker_count) || marker_count < 0)
     return fail(column_of(*marker_text) + ": NumMarkers is " + detail::shownText(*marker_text) + ", expected a count");
+  // Checked before any arithmetic on it (3 * 6148914691236517206 overflows): every marker takes at least one
+  // byte of the file (its name or the tabs of its columns).
+  if (uintmax_t(marker_count) > reader.fileSize())
+    return fail(column_of(*marker_text) + ": NumMarkers = " + std::to_string(marker_count) +
+                " markers cannot fit in this " + std::to_string(reader.fileSize()) +
+                "-byte file (corrupt header)");
   int64_t declared_frames = -1;
   if (const std::optional<std::string_view> frames_text = value_of("NumFrames")) {
     if (!detail::parseInteger(*frames_text, declared_frames) || declared_frames < 0)
@@ -89,7 +95,7 @@ Status readTrc(const std::filesystem::path& path, Take& out) {
   double rate = 0.0;
   for (const char* name : {"DataRate", "CameraRate"}) {
     const std::optional<std::string_view> text = value_of(name);
-    if (text && detail::parseDouble(*text, rate) && std::isfinite(rate) && rate > 0.0) break;
+    if (text && detail::parseDouble(*text, rate) && usableTakeRate(rate)) break;
     rate = 0.0;
   }
   double factor = 1.0;
@@ -149,12 +155,23 @@ Status readTrc(const std::filesystem::path& path, Take& out) {
       return fail((fields.size() < 2 ? "line " + std::to_string(reader.lineNumber()) : at(fields[1])) + ": Time is " +
                   detail::shownText(fields.size() < 2 ? std::string_view() : fields[1]) + ", expected a number");
     if (rows == 0) {
-      take.first_frame = static_cast<int>(std::clamp<int64_t>(frame, INT32_MIN, INT32_MAX));
+      if (frame < INT32_MIN || frame > INT32_MAX)
+        return fail(at(fields[0]) + ": Frame# " + std::to_string(frame) +
+                    " is out of range (a take's frame numbers fit in 32 bits)");
+      take.first_frame = static_cast<int>(frame);
       time0 = time;
     } else if (rows == 1) {
       time1 = time;
     }
     if (rows == take.positions.cols()) {
+      // Rows beyond NumFrames grow the take; bound the growth by the file, as the first allocation is, so that a
+      // short row cannot stand for megabytes of missing markers (NumMarkers far above the columns present).
+      const double grown_bytes = double(rows_per_frame) * double(std::max<int64_t>(16, 2 * rows)) * sizeof(float);
+      if (grown_bytes > 64.0 * double(reader.fileSize()) + double(64 << 20))
+        return fail("line " + std::to_string(reader.lineNumber()) + ": " + std::to_string(rows + 1) + " rows of " +
+                    std::to_string(marker_count) + " markers (NumMarkers, line 3) would need " +
+                    std::to_string(int64_t(grown_bytes / 1e6)) + " MB for a " + std::to_string(reader.fileSize()) +
+                    "-byte file (corrupt NumMarkers or NumFrames)");
       try {
         take.positions.conservativeResize(Eigen::NoChange, std::max<int64_t>(16, 2 * rows));
       } catch (const std::bad_alloc&) {
@@ -190,11 +207,11 @@ Status readTrc(const std::filesystem::path& path, Take& out) {
 
   // [SECTION] Rate
   if (rate == 0.0) {
-    if (rows >= 2 && time1 > time0) {
+    if (rows >= 2 && time1 > time0 && usableTakeRate(1.0 / (time1 - time0))) {
       rate = 1.0 / (time1 - time0);
     } else {
-      return fail("line 3: no frame rate: DataRate and CameraRate are missing or not positive, and the Time column "
-                  "cannot give one");
+      return fail("line 3: no frame rate: DataRate and CameraRate are missing or outside 0.001 to 1000000 frames "
+                  "per second, and the Time column cannot give one");
     }
   }
   take.rate = rate;

@@ -21,7 +21,17 @@ struct MaskPng {
 //
 // @param[in]  path  a PNG file (checked by its 8-byte signature, not by its extension)
 // @param[out] out   the mask; left empty on failure
-// @return ok, or a failure naming `path`: no such file, not a PNG file (wrong signature), or the decoder's reason.
+// @return ok, or a failure naming `path`: no such file (or a folder, a FIFO), not a PNG file (wrong signature), a
+//         size above 16384x16384 (refused from the header, before decoding), or the decoder's reason.
 Status readMaskPng(const std::filesystem::path& path, MaskPng& out);
+
+// The width and height of a mask PNG from its header (IHDR), without decoding it: callers that know the size a
+// mask must have check it first, so a wrong-sized 20000x20000 PNG is refused at once instead of decoded (7.8 GB).
+//
+// @param[in]  path    a PNG file
+// @param[out] width   pixels (> 0)
+// @param[out] height  pixels (> 0); width*height <= 16384^2
+// @return ok, or the same failures as readMaskPng (but no decoder error: the pixels are not read)
+Status readMaskPngSize(const std::filesystem::path& path, int& width, int& height);
 
 } // namespace engine

@@ -8,6 +8,12 @@
 
 namespace engine {
 
+// The frame rates a reader accepts (frames per second): below, the times of an hour-long take overflow or a take
+// is a handful of frames; above, no mocap system records. Zero, negative, denormal and non-finite rates are errors.
+constexpr double kMinTakeRate = 1e-3;
+constexpr double kMaxTakeRate = 1e6;
+inline bool usableTakeRate(double rate) { return rate >= kMinTakeRate && rate <= kMaxTakeRate; }
+
 struct Take {
   std::vector<std::string> labels;  // #markers labels, in file order (subject prefixes kept as in the file)
   double rate = 0.0;                // frames per second (> 0 for a valid take)
