@@ -193,6 +193,7 @@ int runBatch(const Words& words) {
       return;
     }
     r.summary = weights.summary;
+    take = engine::Take(); // freed before the writers build their output: the peak stays near the solve's
     for (const Format& f : formats) {
       engine::TakeOutputOptions options;
       options.livelink = f.livelink;

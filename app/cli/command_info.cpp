@@ -6,6 +6,7 @@
 #include "arguments.h"
 #include "command.h"
 #include "engine/mask_set.h"
+#include "engine/printable.h"
 #include "engine/project.h"
 #include "engine/retarget.h"
 #include "engine/rig.h"
@@ -33,7 +34,7 @@ void printTake(const engine::Take& take, const std::string& indent) {
     }
     if (missing == 0) continue;
     if (with_gaps++ == 0) std::printf("%sgaps per marker:\n", indent.c_str());
-    std::printf("%s  %-24s %6d missing samples in %d gap%s\n", indent.c_str(), take.labels[m].c_str(), missing, gaps,
+    std::printf("%s  %-24s %6d missing samples in %d gap%s\n", indent.c_str(), engine::printable(take.labels[m]).c_str(), missing, gaps,
                 gaps == 1 ? "" : "s");
   }
   if (with_gaps == 0) std::printf("%sgaps: none\n", indent.c_str());
@@ -42,7 +43,7 @@ void printTake(const engine::Take& take, const std::string& indent) {
 int takeInfo(const std::string& path) {
   engine::Take take;
   if (auto s = engine::readTake(path, take); !s) return fail(s);
-  std::printf("take %s\n", path.c_str());
+  std::printf("take %s\n", engine::printable(path).c_str());
   printTake(take, "  ");
   return 0;
 }
@@ -52,15 +53,15 @@ int projectInfo(const std::string& path) {
   engine::Project project;
   const engine::Status read = engine::readProject(path, project);
   if (!read) {
-    std::printf("project %s\n", path.c_str());
+    std::printf("project %s\n", engine::printable(path).c_str());
   } else {
-    std::printf("project %s\n", project.file.c_str());
+    std::printf("project %s\n", engine::printable(project.file.string()).c_str());
     std::printf("  shapes (%zu):", project.rig.shapes.size());
-    for (const auto& s : project.rig.shapes) std::printf(" %s", s.name.c_str());
+    for (const auto& s : project.rig.shapes) std::printf(" %s", engine::printable(s.name).c_str());
     std::printf("\n  face markers: %zu, head markers: %zu (%s)\n", project.face_markers.size(),
                 project.head_markers.size(), project.head_markers.empty() ? "no stabilization" : "stabilized");
     std::printf("  regions (%zu):", project.masks.size());
-    for (const auto& m : project.masks) std::printf(" %s", m.region.c_str());
+    for (const auto& m : project.masks) std::printf(" %s", engine::printable(m.region).c_str());
     std::printf("\n  solver: %s, %s, damping %g, smoothing %g\n", engine::solveModeName(project.mode),
                 solver::constraintName(project.solver.constraint), project.solver.damping, project.solver.smoothing);
 
@@ -86,7 +87,7 @@ int projectInfo(const std::string& path) {
     for (const auto& take_path : project.takes) {
       engine::Status status;
       const engine::Take* take = cache.get(take_path, status);
-      std::printf("  take %s\n", take_path.c_str());
+      std::printf("  take %s\n", engine::printable(take_path.string()).c_str());
       if (!take) {
         problems.push_back(status.text());
         continue;
@@ -109,7 +110,7 @@ int projectInfo(const std::string& path) {
     return 0;
   }
   std::printf("  problems (%zu):\n", unique.size());
-  for (const auto& p : unique) std::printf("    - %s\n", p.c_str());
+  for (const auto& p : unique) std::printf("    - %s\n", engine::printable(p).c_str());
   return fail(path + ": " + std::to_string(unique.size()) + " problem" + (unique.size() == 1 ? "" : "s") + " found");
 }
 

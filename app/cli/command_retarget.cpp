@@ -11,6 +11,7 @@
 #include "engine/retarget.h"
 #include "progress_bar.h"
 #include "engine/take_output.h"
+#include "engine/take_weights.h"
 
 namespace cli {
 namespace {
@@ -97,8 +98,23 @@ int runRetarget(const Words& words) {
   ProgressBar bar("retarget");
   std::string report;
   std::vector<std::string> warnings;
-  status = engine::writeTakeOutput(project, setup, *take, take_path.string(), out_path, output, summary, report,
-                           [&](double f) { bar.update(f); }, &warnings);
+  if (engine::lowerExtension(out_path) == ".csv" && !output.livelink) {
+    // streamed: the weights of an hour-long take never sit in memory
+    status = engine::writeTakeOutput(project, setup, *take, take_path.string(), out_path, output, summary, report,
+                                     [&](double f) { bar.update(f); }, &warnings);
+  } else {
+    // the whole take's weights in memory, then the take freed before the writer builds its output (a glTF buffer,
+    // the JSON curves), so the peak stays near the CSV path's (docs/RELIABILITY.md)
+    engine::TakeWeights weights;
+    status = engine::solveTakeWeights(setup, project, *take, take_path.string(), weights,
+                                      [&](double f) { bar.update(f); });
+    cache.release(take_path);
+    take = nullptr;
+    if (status) {
+      summary = weights.summary;
+      status = engine::writeWeightsOutput(project, weights, out_path, output, report, &warnings);
+    }
+  }
   if (!status) return fail(status);
   for (const auto& w : warnings) warn(w);
   if (!report.empty()) std::printf("%s\n", report.c_str());

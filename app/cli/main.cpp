@@ -51,11 +51,9 @@ constexpr const char* kUsage =
     "  mocapblend <command> --help         options of one command\n"
     "  mocapblend --version\n";
 
-}  // namespace
-
 int runCommand(int argc, char** argv);
 
-} // namespace
+}  // namespace
 
 // No exception leaves main: whatever a command lets through (an allocation failure, a library's exception) ends as
 // one `mocapblend: error:` line and exit 1, never std::terminate.

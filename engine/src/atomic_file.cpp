@@ -23,13 +23,7 @@ Status writeFileAtomically(const std::filesystem::path& path, const std::functio
     if (!out) return Status::failure(path.string(), "cannot open for writing: " + systemReason());
     problem = write(out);
     out.flush();
-    if (!out) {
-      const std::string reason = systemReason(); // before close() can change errno
-      if (problem.empty() || problem == "write failed (disk full?)")
-        problem = "write failed: " + reason;
-      else if (problem.rfind("write failed", 0) == 0)
-        problem += ": " + reason;
-    }
+    if (problem.empty() && !out) problem = writeFailure();
     out.close();
     if (problem.empty() && !out) problem = "write failed when closing the file: " + systemReason();
   }
@@ -44,5 +38,7 @@ Status writeFileAtomically(const std::filesystem::path& path, const std::functio
   }
   return Status::success();
 }
+
+std::string writeFailure() { return "write failed: " + systemReason(); }
 
 }  // namespace engine

@@ -365,6 +365,15 @@ Status readC3d(const fs::path& path, Take& out, C3dReadInfo* info_out) {
     return fail("the file is truncated: it ends at byte " + std::to_string(size) +
                 ", before the data section that starts at byte " + std::to_string(data_offset) + " (block " +
                 std::to_string(data_block) + ")");
+  // A short file reads the frames it holds (Optotrak.c3d: 29 of 1149), but a count whose data would be over 1024
+  // times the whole file is a corrupt header (1 KB claiming 2e9 frames), reported with the field it came from.
+  if (frame_bytes > 0 && need(layout) / 1024 > size)
+    return fail(std::string(frames_field) + " declares " + std::to_string(declared_frames) + " frames of " +
+                std::to_string(frame_bytes) + " bytes" +
+                (need(layout) == std::numeric_limits<int64_t>::max()
+                     ? std::string(" (more bytes than 64 bits count)")
+                     : " (" + std::to_string(need(layout)) + " bytes)") +
+                ", far beyond this " + std::to_string(size) + "-byte file (corrupt frame count or layout)");
   if (frame_bytes > 0 && need(layout) > available) {
     const int64_t whole = available / frame_bytes;
     const int64_t partial = available % frame_bytes;

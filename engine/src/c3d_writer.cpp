@@ -265,7 +265,7 @@ Status writeC3d(const std::filesystem::path& path, const Take& take, const C3dWr
             }
           }
           stream.write(reinterpret_cast<const char*>(buffer.data()), static_cast<std::streamsize>(buffer.size()));
-          if (!stream) return "write failed in frame " + std::to_string(f0);
+          if (!stream) return writeFailure() + " (in frame " + std::to_string(f0) + ")";
         }
         // Pad the data to whole blocks, as most writers do.
         const int64_t data_bytes = frames * frame_bytes;

@@ -47,7 +47,7 @@ Status writeLiveLinkCsv(const std::filesystem::path& path, const TakeWeights& we
       line += zeros;
       line.push_back('\n');
       stream << line;
-      if (!stream) return "write failed (disk full?)";
+      if (!stream) return writeFailure();
     }
     return "";
   });

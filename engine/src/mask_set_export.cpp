@@ -103,7 +103,7 @@ Status exportMaskSet(const std::vector<MaskSource>& masks, const std::filesystem
   if (Status s = writeFileAtomically(staged.stage(kManifest),
                                      [&](std::ostream& stream) -> std::string {
                                        stream << doc.dump(2, ' ', false, json::error_handler_t::replace) << '\n';
-                                       return stream ? "" : "write failed (disk full?)";
+                                       return stream ? "" : writeFailure();
                                      });
       !s) {
     s.file = (dir / kManifest).string();

@@ -84,7 +84,7 @@ Status importMaskSet(const std::filesystem::path& project_file, const std::files
               target,
               [&](std::ostream& out) -> std::string {
                 out.write(data.data(), static_cast<std::streamsize>(data.size()));
-                return out ? "" : "write failed (disk full?)";
+                return out ? "" : writeFailure();
               },
               true);
           !s) {

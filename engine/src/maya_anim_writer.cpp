@@ -83,7 +83,7 @@ Status writeMayaAnim(const std::filesystem::path& path, const TakeWeights& weigh
       }
       text += "  }\n}\n";
       stream << text;
-      if (!stream) return "write failed (disk full?)";
+      if (!stream) return writeFailure();
     }
     return "";
   });

@@ -249,7 +249,7 @@ Status retargetToCsv(const RetargetSetup& setup, const Take& take, const std::st
             stream << line;
           }
           if (!stream) write_failed = true;
-          return stream ? std::string() : std::string("write failed (disk full?)");
+          return stream ? std::string() : writeFailure();
         },
         summary, progress);
     return solve_status ? std::string() : solve_status.message;

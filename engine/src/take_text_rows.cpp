@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "engine/atomic_file.h"
 #include "take_text_numbers.h"
 
 namespace engine::detail {
@@ -44,11 +45,11 @@ std::string writeTakeRows(std::ostream& stream, std::string& text, const Take& t
     if (text.size() >= kFlushBytes) {
       stream.write(text.data(), static_cast<std::streamsize>(text.size()));
       text.clear();
-      if (!stream) return "write failed at frame " + std::to_string(f);
+      if (!stream) return writeFailure() + " (at frame " + std::to_string(f) + ")";
     }
   }
   stream.write(text.data(), static_cast<std::streamsize>(text.size()));
-  return stream ? std::string() : std::string("write failed (disk full?)");
+  return stream ? std::string() : writeFailure();
 }
 
 }  // namespace engine::detail

@@ -29,7 +29,7 @@ Status writeWeightsCsv(const std::filesystem::path& path, const TakeWeights& wei
       }
       line.push_back('\n');
       stream << line;
-      if (!stream) return "write failed (disk full?)";
+      if (!stream) return writeFailure();
     }
     return "";
   });

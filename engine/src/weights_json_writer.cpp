@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <string_view>
 
 #include "engine/atomic_file.h"
 #include "engine/region_shape_targets.h"
@@ -40,43 +41,51 @@ Status writeWeightsJson(const std::filesystem::path& path, const TakeWeights& we
                     {"mean_fit_rms_mm", s.mean_fit_rms}};
   doc["key_reduction"] = nullptr;
 
+  // The curves are streamed one at a time instead of built into one document and dumped (which held every value
+  // as a json node plus the whole text: 3.6x the CSV path's peak on an hour-long take). The output is the same
+  // bytes as doc.dump(): keys in sorted order ("curves" first), compact separators.
+  const std::vector<RegionShapeTarget> targets =
+      allRegionShapeTargets(weights.region_names, weights.shape_names, global);
   KeyCount count;
-  json curves = json::array();
   std::vector<double> curve(static_cast<size_t>(frames));
-  for (const auto& t : allRegionShapeTargets(weights.region_names, weights.shape_names, global)) {
-    const Eigen::Index row = static_cast<Eigen::Index>(t.region) * weights.shapeCount() + t.shape;
-    for (int j = 0; j < frames; ++j) {
-      curve[static_cast<size_t>(j)] = weights.W(row, j);
-      if (!std::isfinite(curve[static_cast<size_t>(j)]))
-        return Status::failure(path.string(),
-                               "curve \"" + t.name + "\" has a non-finite weight at frame " + std::to_string(j));
-    }
-    json entry = {{"region", weights.region_names[static_cast<size_t>(t.region)]},
-                  {"shape", weights.shape_names[static_cast<size_t>(t.shape)]},
-                  {"name", t.name}};
-    count.total += frames;
-    if (tolerance) {
-      const std::vector<int> kept = reduceKeys(curve, *tolerance);
-      json values = json::array();
-      for (int j : kept)
-        values.push_back(curve[static_cast<size_t>(j)]);
-      entry["frames"] = kept;
-      entry["values"] = std::move(values);
-      count.kept += static_cast<long>(kept.size());
-    } else {
-      entry["values"] = curve;
-      count.kept += frames;
-    }
-    curves.push_back(std::move(entry));
-  }
-  if (tolerance)
-    doc["key_reduction"] = {{"tolerance", *tolerance}, {"kept_keys", count.kept}, {"total_keys", count.total}};
-  doc["curves"] = std::move(curves);
-
+  const auto dump = [](const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); };
   const Status status = writeFileAtomically(path, [&](std::ostream& stream) -> std::string {
-    // replace, not throw, on names that are not UTF-8 (the engine never throws)
-    stream << doc.dump(-1, ' ', false, json::error_handler_t::replace) << '\n';
-    return stream ? "" : "write failed (disk full?)";
+    stream << "{\"curves\":[";
+    for (size_t index = 0; index < targets.size(); ++index) {
+      const RegionShapeTarget& t = targets[index];
+      const Eigen::Index row = static_cast<Eigen::Index>(t.region) * weights.shapeCount() + t.shape;
+      for (int j = 0; j < frames; ++j) {
+        curve[static_cast<size_t>(j)] = weights.W(row, j);
+        if (!std::isfinite(curve[static_cast<size_t>(j)]))
+          return "curve \"" + t.name + "\" has a non-finite weight at frame " + std::to_string(j);
+      }
+      json entry = {{"region", weights.region_names[static_cast<size_t>(t.region)]},
+                    {"shape", weights.shape_names[static_cast<size_t>(t.shape)]},
+                    {"name", t.name}};
+      count.total += frames;
+      if (tolerance) {
+        const std::vector<int> kept = reduceKeys(curve, *tolerance);
+        json values = json::array();
+        for (int j : kept)
+          values.push_back(curve[static_cast<size_t>(j)]);
+        entry["frames"] = kept;
+        entry["values"] = std::move(values);
+        count.kept += static_cast<long>(kept.size());
+      } else {
+        entry["values"] = curve;
+        count.kept += frames;
+      }
+      if (index > 0) stream << ',';
+      stream << dump(entry);
+      if (!stream) return writeFailure();
+    }
+    stream << ']';
+    if (tolerance)
+      doc["key_reduction"] = {{"tolerance", *tolerance}, {"kept_keys", count.kept}, {"total_keys", count.total}};
+    // the other keys all sort after "curves": the rest of the document without its opening brace
+    const std::string rest = dump(doc);
+    stream << ',' << std::string_view(rest).substr(1) << '\n';
+    return stream ? "" : writeFailure();
   });
   if (!status) return status;
   if (keys) *keys = count;

@@ -17,4 +17,8 @@ namespace engine {
 Status writeFileAtomically(const std::filesystem::path& path, const std::function<std::string(std::ostream&)>& write,
                            bool binary = false);
 
+// "write failed: <strerror(errno)>" ("No space left on device", "File too large"), for a `write` callback to return
+// right after its stream fails, while errno still holds the reason.
+std::string writeFailure();
+
 }  // namespace engine

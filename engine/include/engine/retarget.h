@@ -31,6 +31,8 @@ class TakeCache {
  public:
   // @return the take, or nullptr with `status` set.
   const Take* get(const std::filesystem::path& path, Status& status);
+  // Frees the take read from `path` (pointers from get() to it become invalid); nothing when it is not cached.
+  void release(const std::filesystem::path& path) { takes_.erase(path); }
 
  private:
   std::map<std::filesystem::path, std::unique_ptr<Take>> takes_;
