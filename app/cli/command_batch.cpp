@@ -1,6 +1,7 @@
 // mocapblend batch PROJECT [TAKE...] --out DIR [-j N] [--format csv,anim,json,...] [solver options]
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -17,12 +18,12 @@
 #include "command.h"
 #include "engine/printable.h"
 #include "engine/project.h"
+#include "engine/region_rig_cache.h"
 #include "engine/retarget.h"
 #include "engine/take_io.h"
+#include "engine/take_output.h"
 #include "engine/take_weights.h"
 #include "progress_bar.h"
-#include "engine/region_rig_cache.h"
-#include "engine/take_output.h"
 
 namespace cli {
 namespace {
@@ -126,8 +127,9 @@ int runBatch(const Words& words) {
       !args.number("-j", jobs_value, problem))
     return fail("batch: " + problem);
   if (tolerance && *tolerance < 0.0) return fail("batch: --tolerance must be >= 0");
-  if (jobs_value && (*jobs_value < 1.0 || *jobs_value != static_cast<int>(*jobs_value)))
-    return fail("batch: -j expects a whole number >= 1");
+  // range first: casting 1e10 or 18446744073709551615 to int is undefined
+  if (jobs_value && (*jobs_value < 1.0 || *jobs_value > 1024.0 || *jobs_value != std::floor(*jobs_value)))
+    return fail("batch: -j expects a whole number from 1 to 1024");
   if (const auto mode = args.value("--mode")) {
     engine::SolveMode parsed;
     if (!engine::parseSolveMode(*mode, parsed))

@@ -34,8 +34,8 @@ void printTake(const engine::Take& take, const std::string& indent) {
     }
     if (missing == 0) continue;
     if (with_gaps++ == 0) std::printf("%sgaps per marker:\n", indent.c_str());
-    std::printf("%s  %-24s %6d missing samples in %d gap%s\n", indent.c_str(), engine::printable(take.labels[m]).c_str(), missing, gaps,
-                gaps == 1 ? "" : "s");
+    std::printf("%s  %-24s %6d missing samples in %d gap%s\n", indent.c_str(),
+                engine::printable(take.labels[m]).c_str(), missing, gaps, gaps == 1 ? "" : "s");
   }
   if (with_gaps == 0) std::printf("%sgaps: none\n", indent.c_str());
 }
@@ -57,11 +57,13 @@ int projectInfo(const std::string& path) {
   } else {
     std::printf("project %s\n", engine::printable(project.file.string()).c_str());
     std::printf("  shapes (%zu):", project.rig.shapes.size());
-    for (const auto& s : project.rig.shapes) std::printf(" %s", engine::printable(s.name).c_str());
+    for (const auto& s : project.rig.shapes)
+      std::printf(" %s", engine::printable(s.name).c_str());
     std::printf("\n  face markers: %zu, head markers: %zu (%s)\n", project.face_markers.size(),
                 project.head_markers.size(), project.head_markers.empty() ? "no stabilization" : "stabilized");
     std::printf("  regions (%zu):", project.masks.size());
-    for (const auto& m : project.masks) std::printf(" %s", engine::printable(m.region).c_str());
+    for (const auto& m : project.masks)
+      std::printf(" %s", engine::printable(m.region).c_str());
     std::printf("\n  solver: %s, %s, damping %g, smoothing %g\n", engine::solveModeName(project.mode),
                 solver::constraintName(project.solver.constraint), project.solver.damping, project.solver.smoothing);
 
@@ -110,7 +112,8 @@ int projectInfo(const std::string& path) {
     return 0;
   }
   std::printf("  problems (%zu):\n", unique.size());
-  for (const auto& p : unique) std::printf("    - %s\n", engine::printable(p).c_str());
+  for (const auto& p : unique)
+    std::printf("    - %s\n", engine::printable(p).c_str());
   return fail(path + ": " + std::to_string(unique.size()) + " problem" + (unique.size() == 1 ? "" : "s") + " found");
 }
 

@@ -38,9 +38,9 @@ engine::Status readLandmarks(const std::string& path, const engine::Project& pro
     if (marker < 0) return engine::Status::failure(path, "\"" + it.key() + "\" is not a face marker of the project");
     // an index beyond int (18446744073709551615) is refused as written, not wrapped to -1
     const nlohmann::json& index = it.value();
-    if (!index.is_number_integer() || (index.is_number_unsigned() ? index.get<uint64_t>() > uint64_t(INT32_MAX)
-                                                                  : index.get<int64_t>() < 0 ||
-                                                                        index.get<int64_t>() > INT32_MAX))
+    if (!index.is_number_integer() ||
+        (index.is_number_unsigned() ? index.get<uint64_t>() > uint64_t(INT32_MAX)
+                                    : index.get<int64_t>() < 0 || index.get<int64_t>() > INT32_MAX))
       return engine::Status::failure(path, "\"" + it.key() + "\": expected a vertex index (0 to 2147483647), got " +
                                                index.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
     out.emplace_back(marker, static_cast<int>(index.get<int64_t>()));

@@ -9,9 +9,9 @@
 #include "command.h"
 #include "engine/project.h"
 #include "engine/retarget.h"
-#include "progress_bar.h"
 #include "engine/take_output.h"
 #include "engine/take_weights.h"
+#include "progress_bar.h"
 
 namespace cli {
 namespace {
@@ -100,14 +100,15 @@ int runRetarget(const Words& words) {
   std::vector<std::string> warnings;
   if (engine::lowerExtension(out_path) == ".csv" && !output.livelink) {
     // streamed: the weights of an hour-long take never sit in memory
-    status = engine::writeTakeOutput(project, setup, *take, take_path.string(), out_path, output, summary, report,
-                                     [&](double f) { bar.update(f); }, &warnings);
+    status = engine::writeTakeOutput(
+        project, setup, *take, take_path.string(), out_path, output, summary, report, [&](double f) { bar.update(f); },
+        &warnings);
   } else {
     // the whole take's weights in memory, then the take freed before the writer builds its output (a glTF buffer,
     // the JSON curves), so the peak stays near the CSV path's (docs/RELIABILITY.md)
     engine::TakeWeights weights;
-    status = engine::solveTakeWeights(setup, project, *take, take_path.string(), weights,
-                                      [&](double f) { bar.update(f); });
+    status =
+        engine::solveTakeWeights(setup, project, *take, take_path.string(), weights, [&](double f) { bar.update(f); });
     cache.release(take_path);
     take = nullptr;
     if (status) {

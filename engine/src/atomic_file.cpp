@@ -39,6 +39,8 @@ Status writeFileAtomically(const std::filesystem::path& path, const std::functio
   return Status::success();
 }
 
-std::string writeFailure() { return "write failed: " + systemReason(); }
+std::string writeFailure() {
+  return "write failed: " + systemReason();
+}
 
 }  // namespace engine

@@ -9,8 +9,8 @@
 #include <optional>
 
 #include "c3d_codec.h"
-#include "engine/input_file.h"
 #include "c3d_parameters.h"
+#include "engine/input_file.h"
 #include "take_labels.h"
 #include "take_units.h"
 

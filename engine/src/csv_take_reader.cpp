@@ -74,8 +74,7 @@ Status readTakeCsv(const std::filesystem::path& path, Take& out) {
       if (body.substr(0, 5) == "rate=") {
         const std::string_view value = body.substr(5);
         // zero, negative, denormal (1e-320 gives an infinite end time) and absurd rates are all refused
-        if (!detail::parseDouble(value, comment_rate) || !std::isfinite(comment_rate) ||
-            !usableTakeRate(comment_rate))
+        if (!detail::parseDouble(value, comment_rate) || !std::isfinite(comment_rate) || !usableTakeRate(comment_rate))
           return fail("line " + std::to_string(reader.lineNumber()) + ": '# rate=' is " + detail::shownText(value) +
                       ", expected frames per second between 0.001 and 1000000");
       }
@@ -190,9 +189,9 @@ Status readTakeCsv(const std::filesystem::path& path, Take& out) {
   } else if (row_count >= 2 && last_time > first_time) {
     take.rate = double(row_count - 1) / (last_time - first_time);
     if (!usableTakeRate(take.rate))
-      return fail("the time column gives a rate of " + std::to_string(take.rate) +
-                  " frames per second (from " + std::to_string(row_count) + " rows over " +
-                  std::to_string(last_time - first_time) + " s), outside 0.001 to 1000000; add a '# rate=' comment");
+      return fail("the time column gives a rate of " + std::to_string(take.rate) + " frames per second (from " +
+                  std::to_string(row_count) + " rows over " + std::to_string(last_time - first_time) +
+                  " s), outside 0.001 to 1000000; add a '# rate=' comment");
   } else {
     return fail("no frame rate: no '# rate=' comment and the time column of " + std::to_string(row_count) +
                 " row(s) cannot give one");

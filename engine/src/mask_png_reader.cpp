@@ -41,13 +41,13 @@ Status readPngBytes(const std::filesystem::path& path, std::string& bytes) {
 }
 
 // The size from the PNG header (IHDR), without decoding the pixels; rejects empty and absurd sizes.
-Status headerSize(const std::filesystem::path& path, const std::string& bytes, int& width, int& height,
-                  int& channels) {
+Status headerSize(const std::filesystem::path& path, const std::string& bytes, int& width, int& height, int& channels) {
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int length = static_cast<int>(std::min<size_t>(bytes.size(), INT32_MAX));
   if (!stbi_info_from_memory(data, length, &width, &height, &channels)) {
     const char* reason = stbi_failure_reason();
-    return Status::failure(path.string(), std::string("cannot read the PNG header: ") + (reason ? reason : "corrupt"));
+    return Status::failure(path.string(),
+                           std::string("cannot decode the PNG header: ") + (reason ? reason : "corrupt"));
   }
   if (width <= 0 || height <= 0 || channels <= 0)
     return Status::failure(path.string(),

@@ -75,7 +75,7 @@ class Reader {
     const bool in_range = j->is_number_unsigned() ? j->get<uint64_t>() <= 1'000'000'000u
                                                   : j->get<int64_t>() >= 0 && j->get<int64_t>() <= 1'000'000'000;
     if (!in_range) {
-      fail(key, "frame " + j->dump() + " is out of range (frames are 0-based, at most 1000000000)");
+      fail(key, "frame " + j->dump() + " is out of range (frames are 0-based)");
       return false;
     }
     out = static_cast<int>(j->get<int64_t>());
@@ -327,8 +327,10 @@ int64_t lineBeyondDepth(const std::string& text, int limit) {
     const char c = text[i];
     if (c == '\n') ++line;
     if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
     } else if (c == '"') {
       in_string = true;
     } else if (c == '[' || c == '{') {

@@ -81,8 +81,7 @@ Status readTrc(const std::filesystem::path& path, Take& out) {
   // byte of the file (its name or the tabs of its columns).
   if (uintmax_t(marker_count) > reader.fileSize())
     return fail(column_of(*marker_text) + ": NumMarkers = " + std::to_string(marker_count) +
-                " markers cannot fit in this " + std::to_string(reader.fileSize()) +
-                "-byte file (corrupt header)");
+                " markers cannot fit in this " + std::to_string(reader.fileSize()) + "-byte file (corrupt header)");
   int64_t declared_frames = -1;
   if (const std::optional<std::string_view> frames_text = value_of("NumFrames")) {
     if (!detail::parseInteger(*frames_text, declared_frames) || declared_frames < 0)

@@ -299,8 +299,10 @@ TEST_F(CliExports, BatchSolvesEveryTakeReportsABadOneAndMatchesRetarget) {
   run = mocapblend("batch " + project() + " --out " + quoted(out) + " --format csv,fbx", scratch_);
   EXPECT_EQ(run.code, 1);
   EXPECT_NE(run.err.find("--format: \"fbx\": unsupported output format \".fbx\""), std::string::npos) << run.err;
-  run = mocapblend("batch " + project() + " --out " + quoted(out) + " -j 0", scratch_);
-  EXPECT_EQ(run.err, "mocapblend: error: batch: -j expects a whole number >= 1\n");
+  for (const char* jobs : {"0", "1e10", "18446744073709551615", "2.5"}) { // 1e10 was cast to int (undefined)
+    run = mocapblend("batch " + project() + " --out " + quoted(out) + " -j " + jobs, scratch_);
+    EXPECT_EQ(run.err, "mocapblend: error: batch: -j expects a whole number from 1 to 1024\n") << jobs;
+  }
 }
 
 } // namespace

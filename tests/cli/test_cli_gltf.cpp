@@ -135,7 +135,7 @@ TEST(CliGltf, UnwritableOutputIsOneLineError) {
   const fs::path out = dir / "no-such-folder" / "take.glb";
   const CliRun run = mocapblend("retarget " + sampleProject() + " --out " + quoted(out), dir);
   EXPECT_EQ(run.code, 1);
-  EXPECT_EQ(run.err, "mocapblend: error: " + out.string() + ": cannot open for writing\n");
+  EXPECT_EQ(run.err, "mocapblend: error: " + out.string() + ": cannot open for writing: No such file or directory\n");
   EXPECT_FALSE(fs::exists(out.parent_path()));
 }
 

@@ -29,7 +29,9 @@ CliRun mocapblendWith(const std::string& prefix, const std::string& args, const 
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readText(out), readText(err)};
 }
 
-int lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+int lines(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
 
 void expectOneErrorLine(const CliRun& run, const std::string& part) {
   EXPECT_EQ(run.code, 1) << run.err;
@@ -40,7 +42,7 @@ void expectOneErrorLine(const CliRun& run, const std::string& part) {
 }
 
 class CliHostile : public ::testing::Test {
- protected:
+protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir();
     const CliRun run = mocapblend("make-sample " + quoted(sample()), *dir_);
@@ -74,10 +76,9 @@ TEST_F(CliHostile, OutOfRangeNumbersInTheProjectAreOneErrorLine) {
   const std::string digits = projectWith("digits.json", R"("studio": {"zoom": )" + std::string(400, '9') + "},");
   const auto out = scratch_ / "out.csv";
   for (const std::string& p : {huge, digits}) {
-    for (const std::string& command : {"info " + p, "retarget " + p + " --out " + quoted(out),
-                                       "marker-weights " + p + " --out " + quoted(out),
-                                       "batch " + p + " --out " + quoted(scratch_ / "batch"),
-                                       "place-markers " + p}) {
+    for (const std::string& command :
+         {"info " + p, "retarget " + p + " --out " + quoted(out), "marker-weights " + p + " --out " + quoted(out),
+          "batch " + p + " --out " + quoted(scratch_ / "batch"), "place-markers " + p}) {
       SCOPED_TRACE(command);
       expectOneErrorLine(mocapblend(command, scratch_), "out of range");
     }
@@ -134,8 +135,8 @@ TEST_F(CliHostile, WriteFailureNamesTheOutputAndTheReason) {
   for (const char* name : {"weights.csv", "weights.json", "weights.anim"}) {
     SCOPED_TRACE(name);
     const fs::path out = scratch_ / name;
-    const CliRun run = mocapblendWith("trap '' XFSZ; ulimit -f 16;", "retarget " + project() + " --out " + quoted(out),
-                                      scratch_);
+    const CliRun run =
+        mocapblendWith("trap '' XFSZ; ulimit -f 16;", "retarget " + project() + " --out " + quoted(out), scratch_);
     expectOneErrorLine(run, "mocapblend: error: " + out.string() + ": write failed");
     EXPECT_NE(run.err.find("File too large"), std::string::npos) << run.err;
     EXPECT_FALSE(fs::exists(out));
@@ -171,8 +172,8 @@ TEST_F(CliHostile, PlaceMarkersKeepsSymlinkedPathsAndRefusesNonUtf8Ones) {
   EXPECT_NE(text.find("\"rig/neutral.obj\""), std::string::npos);
   EXPECT_EQ(text.find("real_rig"), std::string::npos);
   const fs::path other = scratch_ / "other.json";
-  const CliRun moved = mocapblend("place-markers " + quoted(copy / "project.json") + " --out " + quoted(other),
-                                  scratch_);
+  const CliRun moved =
+      mocapblend("place-markers " + quoted(copy / "project.json") + " --out " + quoted(other), scratch_);
   expectOneErrorLine(moved, "not valid UTF-8");
   EXPECT_EQ(moved.err.find('\xE9'), std::string::npos) << "the message escapes the Latin-1 byte";
   EXPECT_FALSE(fs::exists(other));

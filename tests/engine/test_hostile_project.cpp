@@ -74,8 +74,7 @@ TEST(HostileProject, FrameBeyondIntIsReportedAsWritten) {
   for (const std::string frame : {"18446744073709551615", "4294967296", "-1"}) {
     const engine::Status s = readText(dir, projectText("", "1", frame), p);
     ASSERT_FALSE(s.ok());
-    EXPECT_EQ(s.message, "basis.neutral.frame: frame " + frame +
-                             " is out of range (frames are 0-based, at most 1000000000)");
+    EXPECT_EQ(s.message, "basis.neutral.frame: frame " + frame + " is out of range (frames are 0-based)");
   }
 }
 
@@ -158,10 +157,10 @@ TEST(Printable, EscapesControlCharactersAndInvalidUtf8) {
   EXPECT_EQ(engine::printable("caf\xC3\xA9 \xE2\x82\xAC"), "caf\xC3\xA9 \xE2\x82\xAC"); // é and € are valid UTF-8
   EXPECT_EQ(engine::printable("a\x1B[31mb\n\x7F"), "a\\x1B[31mb\\x0A\\x7F");
   EXPECT_EQ(engine::printable(std::string("nul\0", 4)), "nul\\x00");
-  EXPECT_EQ(engine::printable("caf\xE9"), "caf\\xE9");               // Latin-1
-  EXPECT_EQ(engine::printable("\xC0\xAF"), "\\xC0\\xAF");           // overlong '/'
-  EXPECT_EQ(engine::printable("\xED\xA0\x80"), "\\xED\\xA0\\x80");  // a surrogate
-  EXPECT_EQ(engine::printable("\xE2\x82"), "\\xE2\\x82");           // cut sequence
+  EXPECT_EQ(engine::printable("caf\xE9"), "caf\\xE9");             // Latin-1
+  EXPECT_EQ(engine::printable("\xC0\xAF"), "\\xC0\\xAF");          // overlong '/'
+  EXPECT_EQ(engine::printable("\xED\xA0\x80"), "\\xED\\xA0\\x80"); // a surrogate
+  EXPECT_EQ(engine::printable("\xE2\x82"), "\\xE2\\x82");          // cut sequence
   const std::string once = engine::printable("x\x01\xFF\\y");
   EXPECT_EQ(engine::printable(once), once);
   EXPECT_TRUE(engine::isValidUtf8(once));

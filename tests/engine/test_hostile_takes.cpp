@@ -39,8 +39,12 @@ void expectError(const engine::Status& status, const fs::path& file, const std::
 std::string trcHeader(const std::string& frames, const std::string& markers, const std::string& names) {
   return "PathFileType\t4\t(X/Y/Z)\tt.trc\n"
          "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\n"
-         "100\t100\t" + frames + "\t" + markers + "\tmm\n"
-         "Frame#\tTime\t" + names + "\n"
+         "100\t100\t" +
+         frames + "\t" + markers +
+         "\tmm\n"
+         "Frame#\tTime\t" +
+         names +
+         "\n"
          "\t\tX1\tY1\tZ1\n";
 }
 

@@ -9,7 +9,7 @@ namespace engine {
 
 // What `path` is, for a reader: a regular file (size known) or the reason it cannot be read.
 struct InputFile {
-  std::string error; // empty when `path` is a readable regular file
+  std::string error;  // empty when `path` is a readable regular file
   uintmax_t size = 0; // bytes, when error is empty
 };
 

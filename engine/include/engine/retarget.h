@@ -34,7 +34,7 @@ class TakeCache {
   // Frees the take read from `path` (pointers from get() to it become invalid); nothing when it is not cached.
   void release(const std::filesystem::path& path) { takes_.erase(path); }
 
- private:
+private:
   std::map<std::filesystem::path, std::unique_ptr<Take>> takes_;
 };
 

@@ -12,7 +12,9 @@ namespace engine {
 // is a handful of frames; above, no mocap system records. Zero, negative, denormal and non-finite rates are errors.
 constexpr double kMinTakeRate = 1e-3;
 constexpr double kMaxTakeRate = 1e6;
-inline bool usableTakeRate(double rate) { return rate >= kMinTakeRate && rate <= kMaxTakeRate; }
+inline bool usableTakeRate(double rate) {
+  return rate >= kMinTakeRate && rate <= kMaxTakeRate;
+}
 
 struct Take {
   std::vector<std::string> labels;  // #markers labels, in file order (subject prefixes kept as in the file)
