@@ -307,9 +307,12 @@ void checkRules(const Project& p, std::vector<std::string>& problems) {
 }
 
 // `path` relative to `dir`, lexically: a symlinked rig or take path stays the link's path, not its target's
-// (fs::relative would resolve symlinks). Both are absolute and normalized (Reader::path, writeProject).
+// (fs::relative would resolve symlinks). `dir` is absolute and normalized (writeProject); a relative `path` (one
+// the studio added) is taken relative to the working folder, as fs::relative did.
 std::string relativePath(const fs::path& path, const fs::path& dir) {
-  const fs::path rel = path.lexically_relative(dir);
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(path, ec);
+  const fs::path rel = (ec ? path : absolute).lexically_normal().lexically_relative(dir);
   if (rel.empty()) return path.generic_string();
   return rel.generic_string();
 }
