@@ -1,10 +1,12 @@
 // mocapblend batch PROJECT [TAKE...] --out DIR [-j N] [--format csv,anim,json,...] [solver options]
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -14,14 +16,15 @@
 
 #include "arguments.h"
 #include "command.h"
+#include "engine/printable.h"
 #include "engine/project.h"
+#include "engine/region_rig_cache.h"
 #include "engine/retarget.h"
 #include "engine/retarget_warnings.h"
 #include "engine/take_io.h"
+#include "engine/take_output.h"
 #include "engine/take_weights.h"
 #include "progress_bar.h"
-#include "engine/region_rig_cache.h"
-#include "engine/take_output.h"
 
 namespace cli {
 namespace {
@@ -125,8 +128,9 @@ int runBatch(const Words& words) {
       !args.number("-j", jobs_value, problem))
     return fail("batch: " + problem);
   if (tolerance && *tolerance < 0.0) return fail("batch: --tolerance must be >= 0");
-  if (jobs_value && (*jobs_value < 1.0 || *jobs_value != static_cast<int>(*jobs_value)))
-    return fail("batch: -j expects a whole number >= 1");
+  // range first: casting 1e10 or 18446744073709551615 to int is undefined
+  if (jobs_value && (*jobs_value < 1.0 || *jobs_value > 1024.0 || *jobs_value != std::floor(*jobs_value)))
+    return fail("batch: -j expects a whole number from 1 to 1024");
   if (const auto mode = args.value("--mode")) {
     engine::SolveMode parsed;
     if (!engine::parseSolveMode(*mode, parsed))
@@ -154,7 +158,6 @@ int runBatch(const Words& words) {
   engine::TakeCache cache;
   engine::RetargetSetup setup;
   if (auto s = engine::prepareRetarget(project, overrides, cache, setup); !s) return fail(s);
-  for (const auto& w : engine::setupWarnings(project, setup)) warn(project.file.string() + ": " + w);
 
   const int take_count = static_cast<int>(takes.size());
   const int hardware = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -176,10 +179,9 @@ int runBatch(const Words& words) {
     bar->update(sum / take_count);
   };
 
-  const auto runTake = [&](int t) {
+  const auto solveAndWrite = [&](int t, std::vector<std::filesystem::path>& written) {
     TakeResult& r = results[static_cast<size_t>(t)];
-    r.take = takes[static_cast<size_t>(t)];
-    r.base = bases[static_cast<size_t>(t)];
+    testFault("batch:" + r.take.filename().string());
     engine::Take take;
     if (auto s = engine::readTake(r.take, take); !s) {
       r.error = s.text();
@@ -195,7 +197,7 @@ int runBatch(const Words& words) {
     }
     r.summary = weights.summary;
     for (auto& w : engine::takeHeadWarnings(setup, take, r.take.string(), r.summary)) r.warnings.push_back(w);
-    std::vector<std::filesystem::path> written;
+    take = engine::Take(); // freed before the writers build their output: the peak stays near the solve's
     for (const Format& f : formats) {
       engine::TakeOutputOptions options;
       options.livelink = f.livelink;
@@ -205,14 +207,36 @@ int runBatch(const Words& words) {
       std::string line;
       if (auto s = engine::writeWeightsOutput(project, weights, file, options, line, &r.warnings); !s) {
         r.error = s.text();
-        for (const auto& w : written)
-          std::filesystem::remove(w, ec); // no half-exported take
         return;
       }
       written.push_back(file);
       if (!line.empty()) r.reports.push_back(file.filename().string() + ": " + line);
     }
     r.ok = true;
+  };
+  // One take's failure, whatever it is (a bad file, an exception, no memory), fails that take alone.
+  const auto runTake = [&](int t) {
+    TakeResult& r = results[static_cast<size_t>(t)];
+    r.take = takes[static_cast<size_t>(t)];
+    r.base = bases[static_cast<size_t>(t)];
+    std::vector<std::filesystem::path> written;
+    try {
+      solveAndWrite(t, written);
+    } catch (const std::bad_alloc&) {
+      r.ok = false;
+      r.error = r.take.string() + ": out of memory";
+    } catch (const std::exception& e) {
+      r.ok = false;
+      r.error = r.take.string() + ": internal error: " + e.what();
+    } catch (...) {
+      r.ok = false;
+      r.error = r.take.string() + ": internal error: unknown exception";
+    }
+    if (!r.ok) {
+      std::error_code remove_error;
+      for (const auto& w : written)
+        std::filesystem::remove(w, remove_error); // no half-exported take
+    }
     report(t, 1.0);
   };
 
@@ -231,25 +255,26 @@ int runBatch(const Words& words) {
   }
   bar.reset(); // ends the bar's line before the table
 
+  for (const auto& w : engine::setupWarnings(project, setup)) warn(project.file.string() + ": " + w);
   int failed = 0;
   for (const auto& r : results) {
     for (const auto& w : r.warnings)
       warn(w);
     if (!r.ok) {
       ++failed;
-      std::fprintf(stderr, "mocapblend: error: %s (skipped)\n", r.error.c_str());
+      std::fprintf(stderr, "mocapblend: error: %s (skipped)\n", engine::printable(r.error).c_str());
     }
   }
   for (const auto& r : results)
     for (const auto& line : r.reports)
-      std::printf("%s\n", line.c_str());
+      std::printf("%s\n", engine::printable(line).c_str());
   size_t width = 4;
   for (const auto& r : results)
-    width = std::max(width, r.take.filename().string().size());
+    width = std::max(width, engine::printable(r.take.filename().string()).size());
   std::printf("%-*s  %8s  %8s  %13s  %17s  %s\n", static_cast<int>(width), "take", "frames", "unsolved",
               "residual (mm)", "head fit (mm)", "result");
   for (const auto& r : results) {
-    const std::string name = r.take.filename().string();
+    const std::string name = engine::printable(r.take.filename().string());
     // the head-marker RMS after alignment, median/max over the take's frames ("-" without head markers)
     std::string head = "-";
     if (r.ok && !r.summary.head_rms.empty()) {
@@ -260,12 +285,14 @@ int runBatch(const Words& words) {
     }
     if (r.ok)
       std::printf("%-*s  %8d  %8d  %13.4f  %17s  ok: %s.*\n", static_cast<int>(width), name.c_str(), r.summary.frames,
-                  r.summary.unsolved_frames, r.summary.mean_fit_rms, head.c_str(), (out_dir / r.base).string().c_str());
+                  r.summary.unsolved_frames, r.summary.mean_fit_rms, head.c_str(),
+                  engine::printable((out_dir / r.base).string()).c_str());
     else
       std::printf("%-*s  %8s  %8s  %13s  %17s  FAILED\n", static_cast<int>(width), name.c_str(), "-", "-", "-", "-");
   }
   std::printf("(head fit: the head markers' RMS distance after rigid alignment, median/max over the frames)\n");
-  std::printf("%d of %d takes written to %s\n", take_count - failed, take_count, out_dir.string().c_str());
+  std::printf("%d of %d takes written to %s\n", take_count - failed, take_count,
+              engine::printable(out_dir.string()).c_str());
   return failed > 0 ? 1 : 0;
 }
 

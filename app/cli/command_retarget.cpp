@@ -10,8 +10,9 @@
 #include "engine/project.h"
 #include "engine/retarget.h"
 #include "engine/retarget_warnings.h"
-#include "progress_bar.h"
 #include "engine/take_output.h"
+#include "engine/take_weights.h"
+#include "progress_bar.h"
 
 namespace cli {
 namespace {
@@ -92,7 +93,6 @@ int runRetarget(const Words& words) {
   engine::TakeCache cache;
   engine::RetargetSetup setup;
   if (auto s = engine::prepareRetarget(project, overrides, cache, setup); !s) return fail(s);
-  for (const auto& w : engine::setupWarnings(project, setup)) warn(project.file.string() + ": " + w);
   engine::Status status;
   const engine::Take* take = cache.get(take_path, status);
   if (!take) return fail(status);
@@ -100,15 +100,35 @@ int runRetarget(const Words& words) {
   engine::RetargetSummary summary;
   ProgressBar bar("retarget");
   std::string report;
-  std::vector<std::string> warnings;
-  status = engine::writeTakeOutput(project, setup, *take, take_path.string(), out_path, output, summary, report,
-                           [&](double f) { bar.update(f); }, &warnings);
+  std::vector<std::string> warnings, head_warnings;
+  if (engine::lowerExtension(out_path) == ".csv" && !output.livelink) {
+    // streamed: the weights of an hour-long take never sit in memory
+    status = engine::writeTakeOutput(
+        project, setup, *take, take_path.string(), out_path, output, summary, report, [&](double f) { bar.update(f); },
+        &warnings);
+    if (status) head_warnings = engine::takeHeadWarnings(setup, *take, take_path.string(), summary);
+  } else {
+    // the whole take's weights in memory, then the take freed before the writer builds its output (a glTF buffer,
+    // the JSON curves), so the peak stays near the CSV path's (docs/RELIABILITY.md)
+    engine::TakeWeights weights;
+    status =
+        engine::solveTakeWeights(setup, project, *take, take_path.string(), weights, [&](double f) { bar.update(f); });
+    if (status) head_warnings = engine::takeHeadWarnings(setup, *take, take_path.string(), weights.summary);
+    cache.release(take_path);
+    take = nullptr;
+    if (status) {
+      summary = weights.summary;
+      status = engine::writeWeightsOutput(project, weights, out_path, output, report, &warnings);
+    }
+  }
   if (!status) return fail(status);
+  for (const auto& w : engine::setupWarnings(project, setup)) warn(project.file.string() + ": " + w);
   for (const auto& w : warnings) warn(w);
   if (!report.empty()) std::printf("%s\n", report.c_str());
   if (setup.stabilizer.enabled())
-    std::printf("%s: %s\n", take_path.filename().c_str(), engine::headFitSummary(engine::headFitStats(summary.head_rms)).c_str());
-  for (const auto& w : engine::takeHeadWarnings(setup, *take, take_path.string(), summary)) warn(w);
+    std::printf("%s: %s\n", take_path.filename().c_str(),
+                engine::headFitSummary(engine::headFitStats(summary.head_rms)).c_str());
+  for (const auto& w : head_warnings) warn(w);
   const std::string of_frames = " of " + std::to_string(summary.frames) + " frames ";
   if (summary.too_few_head_frames > 0)
     warn(take_path.string() + ": " + std::to_string(summary.too_few_head_frames) + of_frames +

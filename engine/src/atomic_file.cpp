@@ -1,8 +1,11 @@
 #include "engine/atomic_file.h"
 
+#include <cerrno>
 #include <fstream>
 #include <system_error>
 #include <unistd.h>
+
+#include "engine/input_file.h"
 
 namespace engine {
 
@@ -14,11 +17,15 @@ Status writeFileAtomically(const std::filesystem::path& path, const std::functio
   tmp += ".tmp-" + std::to_string(::getpid());
   std::string problem;
   {
+    errno = 0;
     std::ofstream out(tmp, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc);
-    if (!out) return Status::failure(path.string(), "cannot open for writing");
+    // the reason (read-only file system, permission denied, no such folder) is what the user can act on
+    if (!out) return Status::failure(path.string(), "cannot open for writing: " + systemReason());
     problem = write(out);
     out.flush();
-    if (problem.empty() && !out) problem = "write failed (disk full?)";
+    if (problem.empty() && !out) problem = writeFailure();
+    out.close();
+    if (problem.empty() && !out) problem = "write failed when closing the file: " + systemReason();
   }
   std::error_code ec;
   if (problem.empty()) {
@@ -30,6 +37,10 @@ Status writeFileAtomically(const std::filesystem::path& path, const std::functio
     return Status::failure(path.string(), problem);
   }
   return Status::success();
+}
+
+std::string writeFailure() {
+  return "write failed: " + systemReason();
 }
 
 }  // namespace engine

@@ -43,7 +43,10 @@ Status importMaskSet(const std::filesystem::path& project_file, const std::files
   for (size_t k = 0; k < manifest.regions.size(); ++k) {
     const fs::path image = dir / manifest.regions[k].image;
     MaskPng png;
-    if (Status s = readMaskPng(image, png); !s) return s;
+    // the header first: a PNG of the wrong size is refused before it is decoded
+    if (Status s = readMaskPngSize(image, png.width, png.height); !s) return s;
+    if (png.width == manifest.width && png.height == manifest.height)
+      if (Status s = readMaskPng(image, png); !s) return s;
     if (png.width != manifest.width || png.height != manifest.height)
       return Status::failure(image.string(), "is " + std::to_string(png.width) + "x" + std::to_string(png.height) +
                                                  ", but masks.json says " + std::to_string(manifest.width) + "x" +
@@ -81,7 +84,7 @@ Status importMaskSet(const std::filesystem::path& project_file, const std::files
               target,
               [&](std::ostream& out) -> std::string {
                 out.write(data.data(), static_cast<std::streamsize>(data.size()));
-                return out ? "" : "write failed (disk full?)";
+                return out ? "" : writeFailure();
               },
               true);
           !s) {

@@ -14,10 +14,7 @@ BasisDiagnostics setupDiagnostics(const Project& project, const RetargetSetup& s
 }
 
 std::vector<std::string> setupWarnings(const Project& project, const RetargetSetup& setup) {
-  const BasisDiagnostics diagnostics = setupDiagnostics(project, setup);
-  std::vector<std::string> warnings = basisWarnings(diagnostics, setup.shape_names, setup.region_names);
-  for (auto& line : observationReport(diagnostics, setup.shape_names, setup.region_names)) warnings.push_back(line);
-  return warnings;
+  return basisWarnings(setupDiagnostics(project, setup), setup.shape_names, setup.region_names);
 }
 
 Status takeHeadFit(const RetargetSetup& setup, const Take& take, const std::string& file, std::vector<float>& head_rms) {

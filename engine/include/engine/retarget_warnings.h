@@ -16,8 +16,9 @@ namespace engine {
 // The diagnostics of a prepared set-up: its S and A, and the project's poses in rig order.
 BasisDiagnostics setupDiagnostics(const Project& project, const RetargetSetup& setup);
 
-// The warnings of a set-up: near-duplicate poses and shapes sharing frames (basisWarnings), then per region the
-// shapes its markers barely observe (observationReport).
+// The warnings of a set-up: near-duplicate poses and shapes sharing frames (basisWarnings). The per-region
+// observation report is not among them: a region that does not see the jaw is normal, and `info` and the studio show
+// it (observationReport).
 std::vector<std::string> setupWarnings(const Project& project, const RetargetSetup& setup);
 
 // The head fit of a take under a set-up's stabilizer, frame by frame (for `info` and the studio's timeline curve).
