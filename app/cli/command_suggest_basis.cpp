@@ -1,4 +1,5 @@
 // mocapblend suggest-basis PROJECT --take TAKE[,TAKE...]|all [--shapes a,b,...] [--min-score X] [--write]
+//                          [--rest-from-rig]
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -30,14 +31,21 @@ std::string holdFrames(const engine::BasisHold& hold) {
                                  : std::to_string(hold.first) + "-" + std::to_string(hold.last);
 }
 
-// A take given by path, or by the file name of one of the project's takes; "all" is every take of the project.
+// A take given by path (from the working folder or the project's), or by the file name of one of the project's takes
+// or basis takes; "all" is every take of the project.
 std::vector<fs::path> resolveTakes(const std::string& text, const engine::Project& project) {
   if (text == "all") return project.takes;
+  std::vector<fs::path> known = project.takes;
+  known.push_back(project.basis_neutral.take);
+  for (const auto& [name, frames] : project.basis_shapes)
+    if (!frames.from_rig) known.push_back(frames.take);
   std::vector<fs::path> takes;
   for (const auto& item : splitList(text)) {
     fs::path found = fs::absolute(item).lexically_normal();
-    if (!fs::exists(item))
-      for (const auto& take : project.takes)
+    if (!fs::exists(found) && fs::exists(project.file.parent_path() / item))
+      found = (project.file.parent_path() / item).lexically_normal();
+    if (!fs::exists(found))
+      for (const auto& take : known)
         if (take.filename() == item || take.stem() == item) found = take;
     takes.push_back(found);
   }
@@ -98,11 +106,12 @@ std::vector<std::string> suggestionWarnings(const engine::TakeBasisSuggestion& s
 
 int runSuggestBasis(const Words& words) {
   Arguments args;
-  if (!args.parse(words, {"--take", "--shapes", "--min-score"}, {"--write"})) return fail("suggest-basis: " + args.error());
+  if (!args.parse(words, {"--take", "--shapes", "--min-score"}, {"--write", "--rest-from-rig"}))
+    return fail("suggest-basis: " + args.error());
   if (args.help()) {
     std::fputs(
         "usage: mocapblend suggest-basis PROJECT --take TAKE[,TAKE...]|all [--shapes a,b,...] [--min-score X]\n"
-        "                                [--write]\n"
+        "                                [--write [--rest-from-rig]]\n"
         "\n"
         "Finds where the actor holds each rig shape in a range-of-motion take. Each shape's marker displacement is\n"
         "predicted from the rig (its delta at each face marker's surface point, mapped by the similarity that\n"
@@ -111,12 +120,14 @@ int runSuggestBasis(const Words& words) {
         "Prints per shape the frames (a hold), a score in [0, 1] (the mean cosine between the frames' motion\n"
         "and the shape's), the actor's amplitude relative to the rig, and the runner-up frames; warns when a\n"
         "shape has no confident match or two shapes land on overlapping frames. Frames are 0-based.\n"
-        "  --take TAKES     the takes to search, comma-separated: paths, or file names of the project's takes;\n"
+        "  --take TAKES     the takes to search, comma-separated: paths, or file names of the project's takes\n"
+        "                   (or of its basis takes);\n"
         "                   \"all\" searches every take of the project. Each shape takes its best hold.\n"
         "  --shapes LIST    only these rig shapes (comma-separated); default every shape\n"
         "  --min-score X    a match scoring below X is not confident (default 0.7)\n"
         "  --write          store the confident matches in basis.shapes (a \"frames\" range for a hold),\n"
         "                   atomically, keeping every other key of the project\n"
+        "  --rest-from-rig  with --write: shapes still without a pose get \"rig\" (their pose from the rig)\n"
         "Needs basis.neutral and every face marker's UV (place-markers); basis.shapes may be missing.\n",
         stdout);
     return 0;
@@ -156,12 +167,22 @@ int runSuggestBasis(const Words& words) {
   printTable(suggestion);
   for (const auto& w : suggestionWarnings(suggestion)) warn(w);
 
+  if (args.flag("--rest-from-rig") && !args.flag("--write")) return fail("suggest-basis: --rest-from-rig needs --write");
   if (args.flag("--write")) {
     const std::vector<std::string> written = engine::applyBasisSuggestion(suggestion, project);
-    if (written.empty()) return fail(project.file.string() + ": no confident match to write; the project is unchanged");
+    int from_rig = 0;
+    if (args.flag("--rest-from-rig"))
+      for (const auto& name : project.shapesWithoutPose()) {
+        project.basis_shapes[name] = engine::BasisFrames::rig();
+        ++from_rig;
+      }
+    if (written.empty() && from_rig == 0)
+      return fail(project.file.string() + ": no confident match to write; the project is unchanged");
     if (auto s = engine::writeProject(project.file, project); !s) return fail(s);
-    std::printf("wrote %zu of %zu poses into %s basis.shapes\n", written.size(), suggestion.shapes.size(),
+    std::printf("wrote %zu of %zu poses into %s basis.shapes", written.size(), suggestion.shapes.size(),
                 project.file.filename().c_str());
+    if (from_rig > 0) std::printf(", and %d more as \"rig\"", from_rig);
+    std::printf("\n");
     const auto missing = project.shapesWithoutPose();
     if (!missing.empty()) {
       std::string names;

@@ -16,16 +16,23 @@ int framesFor(double seconds, double rate, int at_least) {
 constexpr double kDirectionSlack = 0.1;      // a hold's frames keep the peak's cosine to within this (or 3 sigma)
 constexpr double kBetterShapeMargin = 0.05;  // a frame another shape explains this much better is that shape's
 
-// The noise level of a per-frame series, from its frame-to-frame changes: 1.4826 * median |x_{f+1} - x_f| / sqrt 2
-// (the median ignores the ramps, which are a minority of the frames).
+// The lower quartile of `values` (reordered), or 0 when empty. Noise is estimated from the quieter frame-to-frame
+// changes: the ramps and the jumps between poses are louder, and may be most of a take's changes.
+double lowerQuartile(std::vector<double>& values) {
+  if (values.empty()) return 0.0;
+  const auto k = static_cast<std::ptrdiff_t>(values.size() / 4);
+  std::nth_element(values.begin(), values.begin() + k, values.end());
+  return values[static_cast<size_t>(k)];
+}
+
+// The noise level of a per-frame series from its frame-to-frame changes: for Gaussian noise of deviation s,
+// |x_{f+1} - x_f| is half-normal with deviation s sqrt 2, whose lower quartile is 0.3186 s sqrt 2.
 template <typename Series>
 double frameNoise(int frames, const std::vector<char>& usable, const Series& x) {
   std::vector<double> steps;
   for (int f = 0; f + 1 < frames; ++f)
     if (usable[f] && usable[f + 1]) steps.push_back(std::abs(x(f + 1) - x(f)));
-  if (steps.empty()) return 0.0;
-  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
-  return 1.4826 * steps[steps.size() / 2] / std::sqrt(2.0);
+  return lowerQuartile(steps) / (0.3186 * std::sqrt(2.0));
 }
 
 // The plateau around `peak`: the frames whose amplitude along the shape stays within `amplitude_reach` of the level
@@ -72,18 +79,15 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
   }
   // the marker noise: per-coordinate variance from consecutive frames (the median ignores the ramps). It inflates
   // |d_f|, so a small shape's cosine is computed against the frame's motion with the noise taken out.
+  // |d_{f+1} - d_f|^2 / (2 s^2) is chi-square with k = 3 #markers degrees of freedom, whose lower quartile is about
+  // k - 0.674 sqrt(2k). The correction takes at most 30% off |d_f|^2, so an overestimate cannot inflate a cosine much.
   std::vector<double> steps;
   for (int f = 0; f + 1 < frames; ++f)
     if (usable[f] && usable[f + 1]) steps.push_back((displacement.col(f + 1) - displacement.col(f)).squaredNorm());
-  double noise_variance = 0.0;
-  if (!steps.empty()) {
-    std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
-    noise_variance = steps[steps.size() / 2] / (2.0 * static_cast<double>(displacement.rows()));
-  }
+  const double k = static_cast<double>(displacement.rows());
+  const double noise_variance = lowerQuartile(steps) / (2.0 * std::max(1.0, k - 0.674 * std::sqrt(2.0 * k)));
   for (int f = 0; f < frames; ++f)
-    if (usable[f])
-      norm[f] = std::sqrt(std::max(norm[f] * norm[f] - static_cast<double>(displacement.rows()) * noise_variance,
-                                   0.25 * norm[f] * norm[f]));
+    if (usable[f]) norm[f] = std::sqrt(std::max(norm[f] * norm[f] - k * noise_variance, 0.7 * norm[f] * norm[f]));
   // all dot products at once: #shapes by #frames (non-finite columns are never read)
   Eigen::MatrixXd clean = displacement;
   for (int f = 0; f < frames; ++f)
@@ -98,7 +102,8 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
   for (int f = 0; f < frames; ++f)
     if (usable[f] && moving[f])
       for (Eigen::Index i = 0; i < predicted.cols(); ++i)
-        if (all_norms[i] > 0.0) best_cosine[f] = std::max(best_cosine[f], all_dots(i, f) / (all_norms[i] * norm[f]));
+        if (all_norms[i] > 0.0)
+          best_cosine[f] = std::max(best_cosine[f], std::min(1.0, all_dots(i, f) / (all_norms[i] * norm[f])));
 
   std::vector<ShapeSuggestion> out(shapes.size());
   std::vector<double> value(frames), raw(frames);
@@ -153,7 +158,9 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
       Candidate c;
       c.hold.take = take;
       const double reference = level(f);
-      const double amplitude_reach = std::max(options.hold_tolerance * reference, 2.0 * level_noise);
+      // within the tolerance, or within the noise, but never a quarter of the amplitude away
+      const double amplitude_reach =
+          std::min(std::max(options.hold_tolerance * reference, 2.0 * level_noise), 0.25 * reference);
       holdAround(frames, usable, f, reference, amplitude_reach, cosine_reach, max_hold, level, cosine, c.hold.first,
                  c.hold.last);
       double score = 0.0, amp = 0.0, rank = 0.0;
