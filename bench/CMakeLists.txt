@@ -10,7 +10,8 @@ function(mocapblend_add_bench name)
   endif()
   add_executable(${name} ${name}.cpp ${ARGN})
   target_link_libraries(${name} PRIVATE benchmark::benchmark)
-  target_compile_options(${name} PRIVATE ${PROJECT_WARNINGS})
+  # -Wno-restrict: GCC 12's false -Wrestrict in std::string concatenation at -O3 (GCC bug 105329), as in tests/
+  target_compile_options(${name} PRIVATE ${PROJECT_WARNINGS} -Wno-restrict)
   target_compile_definitions(${name} PRIVATE MOCAPBLEND_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 endfunction()
 
@@ -30,6 +31,4 @@ foreach(name engine_bench paint_bench retarget_bench export_bench formats_bench 
 endforeach()
 if(TARGET export_bench)
   target_include_directories(export_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # ict_fixture.h
-  # GCC 12 reports a false -Wrestrict inside std::string concatenation here, as in tests/js/gltf_fixture
-  target_compile_options(export_bench PRIVATE -Wno-restrict)
 endif()

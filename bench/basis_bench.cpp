@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 
+#include "bench_markers.h"
 #include "engine/c3d_writer.h"
 #include "engine/paintable_faces.h"
 #include "engine/project.h"
@@ -47,28 +48,12 @@ const BenchCase& benchCase() {
     c.rig.shapes.push_back({c.rig.shapes[i].name + "_" + c.rig.shapes[i + 3].name,
                             c.rig.shapes[i].delta + c.rig.shapes[i + 3].delta});
 
-  std::vector<engine::SyntheticMarker> markers, head_markers;
-  std::vector<bool> used(head.neutral.vertexCount(), false);
-  for (const auto& m : engine::sampleMarkerVertices(head)) {
-    (m.rigid ? head_markers : markers).push_back({m.name, m.vertex});
-    if (!m.rigid) c.project.marker_uv[m.name] = m.uv.cast<double>();
-    used[m.vertex] = true;
-  }
+  const bench::BenchMarkers layout = bench::benchMarkers(head, kFaceMarkers);
+  c.project.marker_uv = layout.uv;
+  for (const auto& m : layout.face) c.project.face_markers.push_back(m.label);
+  for (const auto& m : layout.head) c.project.head_markers.push_back(m.label);
+  const std::vector<engine::SyntheticMarker> all = layout.all();
   const engine::Mesh& mesh = head.neutral;
-  for (int f = 0; f < mesh.faceCount() && static_cast<int>(markers.size()) < kFaceMarkers; f += 53) {
-    const int v = mesh.F(f, 0);
-    const Eigen::Vector2f t = mesh.UV.row(mesh.FUV(f, 0)).transpose();
-    if (mesh.face_material[f] != 0 || used[v] || t.x() < 0.3f || t.x() > 0.7f || t.y() < 0.2f || t.y() > 0.8f)
-      continue;
-    used[v] = true;
-    const std::string name = "X" + std::to_string(markers.size());
-    markers.push_back({name, v});
-    c.project.marker_uv[name] = t.cast<double>();
-  }
-  for (const auto& m : markers) c.project.face_markers.push_back(m.label);
-  for (const auto& m : head_markers) c.project.head_markers.push_back(m.label);
-  std::vector<engine::SyntheticMarker> all = markers;
-  all.insert(all.end(), head_markers.begin(), head_markers.end());
 
   // each shape in turn: ramp up, hold, ramp down
   Eigen::MatrixXd weights = Eigen::MatrixXd::Zero(kShapes, kFrames);

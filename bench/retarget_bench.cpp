@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include "bench_markers.h"
 #include "engine/c3d_writer.h"
 #include "engine/mask_png_writer.h"
 #include "engine/obj_mesh_writer.h"
@@ -51,28 +52,12 @@ fs::path benchProject() {
   }
 
   // 85 face markers: the sample's 43 plus skin vertices spread over the face; its 4 head markers
-  std::vector<engine::SyntheticMarker> markers;
-  std::vector<engine::SyntheticMarker> head_markers;
-  std::map<std::string, Eigen::Vector2d> uv;
-  std::vector<bool> used(head.neutral.vertexCount(), false);
-  for (const auto& m : engine::sampleMarkerVertices(head)) {
-    (m.rigid ? head_markers : markers).push_back({m.name, m.vertex});
-    if (!m.rigid) uv[m.name] = m.uv.cast<double>();
-    used[m.vertex] = true;
-  }
+  const bench::BenchMarkers layout = bench::benchMarkers(head, kFaceMarkers);
+  const std::vector<engine::SyntheticMarker>& markers = layout.face;
+  const std::vector<engine::SyntheticMarker>& head_markers = layout.head;
+  const std::map<std::string, Eigen::Vector2d>& uv = layout.uv;
+  const std::vector<engine::SyntheticMarker> all = layout.all();
   const engine::Mesh& mesh = head.neutral;
-  for (int f = 0; f < mesh.faceCount() && static_cast<int>(markers.size()) < kFaceMarkers; f += 53) {
-    const int v = mesh.F(f, 0);
-    const Eigen::Vector2f t = mesh.UV.row(mesh.FUV(f, 0)).transpose();
-    if (mesh.face_material[f] != 0 || used[v] || t.x() < 0.3f || t.x() > 0.7f || t.y() < 0.2f || t.y() > 0.8f)
-      continue;
-    used[v] = true;
-    const std::string name = "X" + std::to_string(markers.size());
-    markers.push_back({name, v});
-    uv[name] = t.cast<double>();
-  }
-  std::vector<engine::SyntheticMarker> all = markers;
-  all.insert(all.end(), head_markers.begin(), head_markers.end());
 
   engine::Project project;
   project.rig.neutral = dir / "neutral.obj";

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "animface_markers.h"
 #include "cli_run.h"
 #include "shared_data.h"
 #include "temp_dir.h"
@@ -44,15 +45,6 @@ double mean(const std::vector<double>& v) {
   return sum / static_cast<double>(v.size());
 }
 
-const char* kMarkers[] = {
-    "ForeHead_M",   "ForeHead_L",      "ForeHead_R",       "Leyebrow_M",  "Leyebrow_Inside", "Leyebrow_Outside",
-    "Eyebrow_Center", "Reyebrow_M",    "Reyebrow_Inside",  "Reyebrow_Outside", "NoseTop",    "NoseHead",
-    "NoseHead_L",   "NoseHead_R",      "Leye_Up",          "Leye_Down",   "Leye_Inside",     "Leye_Outside",
-    "Reye_Up",      "Reye_Down",       "Reye_Inside",      "Reye_Outside", "Lcheek_Up",      "Lcheek_Down",
-    "Lcheek_Outside", "Rcheek_up",     "Rcheek_Down",      "Rcheek_Outside", "Mouth_Up",     "Mouth_Down",
-    "Mouth_UpL1",   "Mouth_Lend",      "Mouth_UpR1",       "Mouth_Rend",  "Mouth_DownL",     "Mouth_DownR",
-    "Chin",         "Chin_R1",         "Chin_R2",          "Chin_L1",     "Chin_L2"};
-
 TEST(CliRealCaptures, AnimFaceOnTheIctRigFromScratch) {
   MOCAPBLEND_REQUIRE_SHARED_DATA(sharedData("animface-facial-mocap/trc/EyebrowsMoCap.trc"));
   MOCAPBLEND_REQUIRE_SHARED_DATA(sharedData("ict-facekit/generic_neutral_mesh.obj"));
@@ -69,7 +61,7 @@ TEST(CliRealCaptures, AnimFaceOnTheIctRigFromScratch) {
   // head markers on the nose bridge and the eye corners, as the data's README suggests
   const std::vector<std::string> head = {"NoseTop", "Leye_Inside", "Reye_Inside", "Leye_Outside", "Reye_Outside"};
   std::vector<std::string> face;
-  for (const char* m : kMarkers)
+  for (const std::string& m : test_support::animFaceMarkers())
     if (std::find(head.begin(), head.end(), m) == head.end()) face.push_back(m);
   nlohmann::json takes = nlohmann::json::array();
   for (const char* t : {"EyebrowsMoCap.trc", "JawMoCap.trc", "CheeksMoCap.trc", "NoseMoCap.trc"})

@@ -9,6 +9,7 @@
 #include "engine/c3d_reader.h"
 #include "engine/trc_reader.h"
 #include "engine/trc_writer.h"
+#include "animface_markers.h"
 #include "shared_data.h"
 #include "test_take_io_helpers.h"
 
@@ -132,14 +133,7 @@ TEST(TrcReader, OtherSamplesRead) {
 TEST(TrcReader, AnimFaceTakesMatchTheReadme) {
   const fs::path folder = test_support::sharedData("animface-facial-mocap/trc");
   MOCAPBLEND_REQUIRE_SHARED_DATA(folder);
-  const std::vector<std::string> names = {
-      "ForeHead_M",     "ForeHead_L", "ForeHead_R",      "Leyebrow_M",       "Leyebrow_Inside", "Leyebrow_Outside",
-      "Eyebrow_Center", "Reyebrow_M", "Reyebrow_Inside", "Reyebrow_Outside", "NoseTop",         "NoseHead",
-      "NoseHead_L",     "NoseHead_R", "Leye_Up",         "Leye_Down",        "Leye_Inside",     "Leye_Outside",
-      "Reye_Up",        "Reye_Down",  "Reye_Inside",     "Reye_Outside",     "Lcheek_Up",       "Lcheek_Down",
-      "Lcheek_Outside", "Rcheek_up",  "Rcheek_Down",     "Rcheek_Outside",   "Mouth_Up",        "Mouth_Down",
-      "Mouth_UpL1",     "Mouth_Lend", "Mouth_UpR1",      "Mouth_Rend",       "Mouth_DownL",     "Mouth_DownR",
-      "Chin",           "Chin_R1",    "Chin_R2",         "Chin_L1",          "Chin_L2"};
+  const std::vector<std::string>& names = test_support::animFaceMarkers();
   struct Expected {
     const char* file;
     int frames;
