@@ -41,17 +41,20 @@ const BenchCase& benchCase() {
   const engine::SampleHead head = engine::makeSampleHead(options);
   c.rig.neutral = head.neutral;
   engine::paintableFaces(head.neutral, {"M_Face"}, "neutral", c.rig.paintable_faces);
-  for (size_t i = 0; i < head.shapes.size(); ++i) c.rig.shapes.push_back({head.shape_names[i], head.shapes[i] - head.neutral.V});
+  for (size_t i = 0; i < head.shapes.size(); ++i)
+    c.rig.shapes.push_back({head.shape_names[i], head.shapes[i] - head.neutral.V});
   for (size_t i = 0; i < head.half_shapes.size(); ++i)
     c.rig.shapes.push_back({head.half_shape_names[i], head.half_shapes[i] - head.neutral.V});
   for (int i = 0; c.rig.shapeCount() < kShapes; ++i)
-    c.rig.shapes.push_back({c.rig.shapes[i].name + "_" + c.rig.shapes[i + 3].name,
-                            c.rig.shapes[i].delta + c.rig.shapes[i + 3].delta});
+    c.rig.shapes.push_back(
+        {c.rig.shapes[i].name + "_" + c.rig.shapes[i + 3].name, c.rig.shapes[i].delta + c.rig.shapes[i + 3].delta});
 
   const bench::BenchMarkers layout = bench::benchMarkers(head, kFaceMarkers);
   c.project.marker_uv = layout.uv;
-  for (const auto& m : layout.face) c.project.face_markers.push_back(m.label);
-  for (const auto& m : layout.head) c.project.head_markers.push_back(m.label);
+  for (const auto& m : layout.face)
+    c.project.face_markers.push_back(m.label);
+  for (const auto& m : layout.head)
+    c.project.head_markers.push_back(m.label);
   const std::vector<engine::SyntheticMarker> all = layout.all();
   const engine::Mesh& mesh = head.neutral;
 
@@ -59,9 +62,11 @@ const BenchCase& benchCase() {
   Eigen::MatrixXd weights = Eigen::MatrixXd::Zero(kShapes, kFrames);
   const int slot = kFrames / kShapes;
   for (int i = 0; i < kShapes; ++i)
-    for (int k = 0; k < slot; ++k) weights(i, i * slot + k) = std::min(1.0, 3.0 * std::sin(3.14159 * k / slot));
+    for (int k = 0; k < slot; ++k)
+      weights(i, i * slot + k) = std::min(1.0, 3.0 * std::sin(3.14159 * k / slot));
   std::vector<engine::Mesh::RowsX3f> deltas;
-  for (const auto& s : c.rig.shapes) deltas.push_back(s.delta);
+  for (const auto& s : c.rig.shapes)
+    deltas.push_back(s.delta);
   engine::SyntheticTakeSpec spec;
   spec.rate = kRate;
   spec.noise_mm = 0.2;
@@ -75,14 +80,15 @@ const BenchCase& benchCase() {
 
 void BM_SuggestBasisOneMinute(benchmark::State& state) {
   const BenchCase& c = benchCase();
-  engine::TakeCache cache;  // the take is read once, as the CLI does
+  engine::TakeCache cache; // the take is read once, as the CLI does
   engine::TakeBasisSuggestion suggestion;
   for (auto _ : state) {
     if (auto s = engine::suggestBasisFromTakes(c.project, c.rig, {c.take}, {}, cache, suggestion); !s)
       state.SkipWithError(s.text().c_str());
   }
   int confident = 0;
-  for (const auto& s : suggestion.shapes) confident += s.confident;
+  for (const auto& s : suggestion.shapes)
+    confident += s.confident;
   state.counters["frames"] = kFrames;
   state.counters["shapes"] = static_cast<double>(suggestion.shapes.size());
   state.counters["markers"] = static_cast<double>(c.project.face_markers.size());
@@ -90,6 +96,6 @@ void BM_SuggestBasisOneMinute(benchmark::State& state) {
 }
 BENCHMARK(BM_SuggestBasisOneMinute)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 
-}  // namespace
+} // namespace
 
 BENCHMARK_MAIN();

@@ -13,7 +13,7 @@ namespace bench {
 
 struct BenchMarkers {
   std::vector<engine::SyntheticMarker> face, head;
-  std::map<std::string, Eigen::Vector2d> uv;  // face marker -> UV
+  std::map<std::string, Eigen::Vector2d> uv; // face marker -> UV
   std::vector<engine::SyntheticMarker> all() const {
     std::vector<engine::SyntheticMarker> markers = face;
     markers.insert(markers.end(), head.begin(), head.end());
@@ -34,8 +34,7 @@ inline BenchMarkers benchMarkers(const engine::SampleHead& sample, int face_coun
   for (int f = 0; f < mesh.faceCount() && static_cast<int>(out.face.size()) < face_count; f += 53) {
     const int v = mesh.F(f, 0);
     const Eigen::Vector2f t = mesh.UV.row(mesh.FUV(f, 0)).transpose();
-    if (mesh.face_material[f] != 0 || used[v] || t.x() < 0.3f || t.x() > 0.7f || t.y() < 0.2f || t.y() > 0.8f)
-      continue;
+    if (mesh.face_material[f] != 0 || used[v] || t.x() < 0.3f || t.x() > 0.7f || t.y() < 0.2f || t.y() > 0.8f) continue;
     used[v] = true;
     const std::string name = "X" + std::to_string(out.face.size());
     out.face.push_back({name, v});
@@ -44,4 +43,4 @@ inline BenchMarkers benchMarkers(const engine::SampleHead& sample, int face_coun
   return out;
 }
 
-}  // namespace bench
+} // namespace bench

@@ -71,9 +71,8 @@ void printTable(const engine::TakeBasisSuggestion& suggestion) {
       runners += text;
     }
     std::printf("%-22s %-*s %6.2f %9.2f  %s%s\n", suggestion.shape_names[s].c_str(), width,
-                holdText(suggestion, shape.best).c_str(),
-                shape.best.score, shape.best.amplitude, runners.empty() ? "-" : runners.c_str(),
-                shape.confident ? "" : "   (not confident)");
+                holdText(suggestion, shape.best).c_str(), shape.best.score, shape.best.amplitude,
+                runners.empty() ? "-" : runners.c_str(), shape.confident ? "" : "   (not confident)");
   }
 }
 
@@ -88,10 +87,10 @@ std::vector<std::string> suggestionWarnings(const engine::TakeBasisSuggestion& s
     if (!shape.best.valid())
       warnings.push_back(name + ": no frame of the take moves the markers this shape moves");
     else if (!shape.confident)
-      warnings.push_back(name + ": no confident match (best score " + score + " at frames " +
-                         holdText(suggestion, shape.best) +
-                         ", below " + std::to_string(min_score).substr(0, 4) +
-                         "): the actor may never hold it in the searched takes; pick its frames by hand, or give it \"rig\"");
+      warnings.push_back(
+          name + ": no confident match (best score " + score + " at frames " + holdText(suggestion, shape.best) +
+          ", below " + std::to_string(min_score).substr(0, 4) +
+          "): the actor may never hold it in the searched takes; pick its frames by hand, or give it \"rig\"");
     for (int other : shape.overlaps)
       if (other > static_cast<int>(s))
         warnings.push_back(name + " and \"" + suggestion.shape_names[other] + "\" land on overlapping frames (" +
@@ -102,7 +101,7 @@ std::vector<std::string> suggestionWarnings(const engine::TakeBasisSuggestion& s
   return warnings;
 }
 
-}  // namespace
+} // namespace
 
 int runSuggestBasis(const Words& words) {
   Arguments args;
@@ -165,9 +164,11 @@ int runSuggestBasis(const Words& words) {
   std::printf("rig to take: scale %.4g, neutral fit RMS %.2f mm (max %.2f mm)\n", suggestion.rig_poses.transform.scale,
               suggestion.rig_poses.fit_rms, suggestion.rig_poses.fit_max);
   printTable(suggestion);
-  for (const auto& w : suggestionWarnings(suggestion)) warn(w);
+  for (const auto& w : suggestionWarnings(suggestion))
+    warn(w);
 
-  if (args.flag("--rest-from-rig") && !args.flag("--write")) return fail("suggest-basis: --rest-from-rig needs --write");
+  if (args.flag("--rest-from-rig") && !args.flag("--write"))
+    return fail("suggest-basis: --rest-from-rig needs --write");
   if (args.flag("--write")) {
     const std::vector<std::string> written = engine::applyBasisSuggestion(suggestion, project);
     int from_rig = 0;
@@ -186,11 +187,12 @@ int runSuggestBasis(const Words& words) {
     const auto missing = project.shapesWithoutPose();
     if (!missing.empty()) {
       std::string names;
-      for (const auto& m : missing) names += (names.empty() ? "" : ", ") + m;
+      for (const auto& m : missing)
+        names += (names.empty() ? "" : ", ") + m;
       warn(project.file.string() + ": still without a pose: " + names);
     }
   }
   return 0;
 }
 
-}  // namespace cli
+} // namespace cli

@@ -8,7 +8,9 @@
 namespace engine {
 namespace {
 
-std::string quoted(const std::string& name) { return "\"" + name + "\""; }
+std::string quoted(const std::string& name) {
+  return "\"" + name + "\"";
+}
 
 std::string fixed(double value, int digits) {
   char text[32];
@@ -28,7 +30,7 @@ double cosine(const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
   return n > 0.0 ? x.dot(y) / n : 0.0;
 }
 
-}  // namespace
+} // namespace
 
 BasisDiagnostics basisDiagnostics(const Eigen::MatrixXd& S, const Eigen::MatrixXd& A,
                                   const std::vector<BasisFrames>& poses, const BasisDiagnosticsOptions& options) {
@@ -64,18 +66,18 @@ BasisDiagnostics basisDiagnostics(const Eigen::MatrixXd& S, const Eigen::MatrixX
     std::vector<char> observed(shapes, 0);
     for (int i = 0; i < shapes; ++i) {
       double largest = 0.0;
-      for (int q = 0; q < markers; ++q) largest = std::max(largest, weighted.col(i).segment<3>(3 * q).norm());
+      for (int q = 0; q < markers; ++q)
+        largest = std::max(largest, weighted.col(i).segment<3>(3 * q).norm());
       observed[i] = largest >= options.noise_mm;
       if (!observed[i]) observation.unobserved.push_back(i);
     }
     out.regions.push_back(observation);
-    if (regions == 1) continue;  // the global solve: the all-marker pairs above say it
+    if (regions == 1) continue; // the global solve: the all-marker pairs above say it
     for (int a = 0; a < shapes; ++a)
       for (int b = a + 1; b < shapes; ++b) {
         if (!observed[a] || !observed[b]) continue;
-        const bool everywhere = std::any_of(out.near_duplicates.begin(), out.near_duplicates.end(), [&](const auto& d) {
-          return d.region < 0 && d.a == a && d.b == b;
-        });
+        const bool everywhere = std::any_of(out.near_duplicates.begin(), out.near_duplicates.end(),
+                                            [&](const auto& d) { return d.region < 0 && d.a == a && d.b == b; });
         if (everywhere) continue;
         const double c = cosine(weighted.col(a), weighted.col(b));
         if (c >= options.duplicate_cosine) out.near_duplicates.push_back({a, b, k, c});
@@ -88,9 +90,8 @@ std::vector<std::string> basisWarnings(const BasisDiagnostics& diagnostics, cons
                                        const std::vector<std::string>& regions) {
   std::vector<std::string> warnings;
   for (const auto& [a, b] : diagnostics.same_frames)
-    warnings.push_back("basis: shapes " + quoted(shapes[a]) + " and " + quoted(shapes[b]) +
-                       " use the same frames (" + framesText(diagnostics.poses[a]) +
-                       "): give each the frames where the actor holds it");
+    warnings.push_back("basis: shapes " + quoted(shapes[a]) + " and " + quoted(shapes[b]) + " use the same frames (" +
+                       framesText(diagnostics.poses[a]) + "): give each the frames where the actor holds it");
   for (const auto& d : diagnostics.near_duplicates) {
     const std::string pair = quoted(shapes[d.a]) + " and " + quoted(shapes[d.b]);
     if (d.region < 0)
@@ -112,7 +113,8 @@ std::vector<std::string> observationReport(const BasisDiagnostics& diagnostics, 
   for (const auto& r : diagnostics.regions) {
     if (r.unobserved.empty()) continue;
     std::string names;
-    for (int i : r.unobserved) names += (names.empty() ? "" : ", ") + shapes[i];
+    for (int i : r.unobserved)
+      names += (names.empty() ? "" : ", ") + shapes[i];
     lines.push_back("region " + quoted(regions[r.region]) + " (" + std::to_string(r.weighted_markers) +
                     " weighted markers) barely observes " + std::to_string(r.unobserved.size()) + " of " +
                     std::to_string(shapes.size()) + " shapes (their poses move its markers by less than " +
@@ -121,4 +123,4 @@ std::vector<std::string> observationReport(const BasisDiagnostics& diagnostics, 
   return lines;
 }
 
-}  // namespace engine
+} // namespace engine

@@ -7,14 +7,14 @@
 namespace engine {
 namespace {
 
-constexpr int kCandidates = 8;  // local maxima examined per shape
+constexpr int kCandidates = 8; // local maxima examined per shape
 
 int framesFor(double seconds, double rate, int at_least) {
   return std::max(at_least, static_cast<int>(std::lround(seconds * rate)));
 }
 
-constexpr double kDirectionSlack = 0.1;      // a hold's frames keep the peak's cosine to within this (or 3 sigma)
-constexpr double kBetterShapeMargin = 0.05;  // a frame another shape explains this much better is that shape's
+constexpr double kDirectionSlack = 0.1;     // a hold's frames keep the peak's cosine to within this (or 3 sigma)
+constexpr double kBetterShapeMargin = 0.05; // a frame another shape explains this much better is that shape's
 
 // The lower quartile of `values` (reordered), or 0 when empty. Noise is estimated from the quieter frame-to-frame
 // changes: the ramps and the jumps between poses are louder, and may be most of a take's changes.
@@ -36,7 +36,8 @@ double frameNoise(int frames, const std::vector<char>& usable, const Series& x) 
 }
 
 // The plateau around `peak`: the frames whose amplitude along the shape stays within `amplitude_reach` of the level
-// `a` around the peak and whose direction stays close to the peak's, cut to max_frames centred on the peak. The amplitude is the frame's projection on the shape, so marker noise averages out over all markers.
+// `a` around the peak and whose direction stays close to the peak's, cut to max_frames centred on the peak. The
+// amplitude is the frame's projection on the shape, so marker noise averages out over all markers.
 template <typename Amplitude, typename Cosine>
 void holdAround(int frames, const std::vector<char>& usable, int peak, double a, double amplitude_reach,
                 double cosine_reach, int max_frames, const Amplitude& amplitude, const Cosine& cosine, int& first,
@@ -47,11 +48,13 @@ void holdAround(int frames, const std::vector<char>& usable, int peak, double a,
   };
   const int half = max_frames / 2;
   first = last = peak;
-  while (first > 0 && peak - (first - 1) <= half && held(first - 1)) --first;
-  while (last + 1 < frames && (last + 1) - peak <= half && held(last + 1)) ++last;
+  while (first > 0 && peak - (first - 1) <= half && held(first - 1))
+    --first;
+  while (last + 1 < frames && (last + 1) - peak <= half && held(last + 1))
+    ++last;
 }
 
-}  // namespace
+} // namespace
 
 std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, const Eigen::MatrixXd& predicted,
                                           const std::vector<int>& shapes, const BasisSuggestionOptions& options,
@@ -74,7 +77,8 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
     if (!usable[f]) continue;
     norm[f] = d.norm();
     double largest = 0.0;
-    for (Eigen::Index q = 0; q < markers; ++q) largest = std::max(largest, d.segment<3>(3 * q).squaredNorm());
+    for (Eigen::Index q = 0; q < markers; ++q)
+      largest = std::max(largest, d.segment<3>(3 * q).squaredNorm());
     moving[f] = std::sqrt(largest) > options.noise_mm;
   }
   // the marker noise: per-coordinate variance from consecutive frames (the median ignores the ramps). It inflates
@@ -93,7 +97,8 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
   for (int f = 0; f < frames; ++f)
     if (!usable[f]) clean.col(f).setZero();
   Eigen::MatrixXd P(predicted.rows(), static_cast<Eigen::Index>(shapes.size()));
-  for (size_t s = 0; s < shapes.size(); ++s) P.col(static_cast<Eigen::Index>(s)) = predicted.col(shapes[s]);
+  for (size_t s = 0; s < shapes.size(); ++s)
+    P.col(static_cast<Eigen::Index>(s)) = predicted.col(shapes[s]);
   const Eigen::MatrixXd dots = P.transpose() * clean;
   // per frame, the best cosine of any predicted shape (all of them, not only the ones asked for)
   const Eigen::VectorXd all_norms = predicted.colwise().norm().transpose();
@@ -111,7 +116,7 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
     ShapeSuggestion& suggestion = out[s];
     suggestion.shape = shapes[s];
     const double p2 = P.col(static_cast<Eigen::Index>(s)).squaredNorm();
-    if (!(p2 > 0.0)) continue;  // the shape does not move any marker: nothing to match
+    if (!(p2 > 0.0)) continue; // the shape does not move any marker: nothing to match
     const double p = std::sqrt(p2);
     auto cosine = [&](int f) { return moving[f] ? std::clamp(dots(s, f) / (norm[f] * p), 0.0, 1.0) : 0.0; };
     auto amplitude = [&](int f) { return dots(s, f) / p2; };
@@ -125,7 +130,8 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
     for (int f = 0; f < frames; ++f) {
       double sum = 0.0;
       int count = 0;
-      for (int g = std::max(0, f - half_window); g <= std::min(frames - 1, f + half_window); ++g, ++count) sum += raw[g];
+      for (int g = std::max(0, f - half_window); g <= std::min(frames - 1, f + half_window); ++g, ++count)
+        sum += raw[g];
       value[f] = raw[f] > 0.0 ? sum / count : 0.0;
     }
     // the amplitude around a frame, averaged the same way: the level a hold is measured against
@@ -144,7 +150,8 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
     std::vector<int> order;
     for (int f = 0; f < frames; ++f)
       if (value[f] > 0.0) order.push_back(f);
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return value[a] > value[b] || (value[a] == value[b] && a < b); });
+    std::sort(order.begin(), order.end(),
+              [&](int a, int b) { return value[a] > value[b] || (value[a] == value[b] && a < b); });
     struct Candidate {
       BasisHold hold;
       double rank = 0.0;
@@ -153,7 +160,8 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
     for (int f : order) {
       if (static_cast<int>(candidates.size()) == kCandidates) break;
       bool near = false;
-      for (const auto& c : candidates) near = near || (f >= c.hold.first - separation && f <= c.hold.last + separation);
+      for (const auto& c : candidates)
+        near = near || (f >= c.hold.first - separation && f <= c.hold.last + separation);
       if (near) continue;
       Candidate c;
       c.hold.take = take;
@@ -192,7 +200,8 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
 
 void markOverlaps(std::vector<ShapeSuggestion>& suggestions) {
   // two shapes that land on overlapping frames: the take cannot tell them apart there
-  for (auto& s : suggestions) s.overlaps.clear();
+  for (auto& s : suggestions)
+    s.overlaps.clear();
   for (size_t a = 0; a < suggestions.size(); ++a)
     for (size_t b = a + 1; b < suggestions.size(); ++b) {
       const BasisHold &x = suggestions[a].best, &y = suggestions[b].best;
@@ -203,4 +212,4 @@ void markOverlaps(std::vector<ShapeSuggestion>& suggestions) {
     }
 }
 
-}  // namespace engine
+} // namespace engine

@@ -20,7 +20,7 @@ double quantile(std::vector<float>& values, double q) {
   return values[k];
 }
 
-}  // namespace
+} // namespace
 
 HeadFitStats headFitStats(const std::vector<float>& head_rms, double threshold_mm) {
   HeadFitStats stats;
@@ -137,4 +137,4 @@ std::vector<std::string> headFitWarnings(const HeadFitStats& stats, const std::v
   return warnings;
 }
 
-}  // namespace engine
+} // namespace engine

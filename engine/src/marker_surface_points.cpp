@@ -1,7 +1,7 @@
 #include "engine/marker_surface_points.h"
 
-#include <cassert>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 
@@ -27,10 +27,11 @@ double segmentParameter(const Eigen::Vector2d& p, const Eigen::Vector2d& a, cons
   return length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
 }
 
-}  // namespace
+} // namespace
 
-Status markerSurfacePoints(const Mesh& mesh, const std::vector<bool>& paintable, const std::vector<Eigen::Vector2d>& uvs,
-                           std::vector<MarkerSurfacePoint>& out, const Eigen::Matrix3Xd* near) {
+Status markerSurfacePoints(const Mesh& mesh, const std::vector<bool>& paintable,
+                           const std::vector<Eigen::Vector2d>& uvs, std::vector<MarkerSurfacePoint>& out,
+                           const Eigen::Matrix3Xd* near) {
   assert((!near || near->cols() == static_cast<Eigen::Index>(uvs.size())) && "one position per marker");
   assert((paintable.empty() || static_cast<int>(paintable.size()) == mesh.faceCount()) && "one flag per triangle");
   out.assign(uvs.size(), MarkerSurfacePoint{});
@@ -39,7 +40,8 @@ Status markerSurfacePoints(const Mesh& mesh, const std::vector<bool>& paintable,
   // the 3D point of a triangle at barycentric weights
   auto point = [&](int f, const Eigen::Vector3d& bary) {
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
-    for (int c = 0; c < 3; ++c) p += bary[c] * mesh.V.row(mesh.F(f, c)).cast<double>().transpose();
+    for (int c = 0; c < 3; ++c)
+      p += bary[c] * mesh.V.row(mesh.F(f, c)).cast<double>().transpose();
     return p;
   };
   bool any = false;
@@ -102,10 +104,11 @@ Eigen::Matrix3Xd atSurfacePoints(const Mesh::RowsX3f& values, const Mesh& mesh,
     const MarkerSurfacePoint& p = points[q];
     assert(p.face >= 0 && p.face < mesh.faceCount() && "surface point on a triangle of the mesh");
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (int c = 0; c < 3; ++c) sum += p.barycentric[c] * values.row(mesh.F(p.face, c)).cast<double>().transpose();
+    for (int c = 0; c < 3; ++c)
+      sum += p.barycentric[c] * values.row(mesh.F(p.face, c)).cast<double>().transpose();
     out.col(static_cast<Eigen::Index>(q)) = sum;
   }
   return out;
 }
 
-}  // namespace engine
+} // namespace engine

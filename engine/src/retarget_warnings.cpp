@@ -17,7 +17,8 @@ std::vector<std::string> setupWarnings(const Project& project, const RetargetSet
   return basisWarnings(setupDiagnostics(project, setup), setup.shape_names, setup.region_names);
 }
 
-Status takeHeadFit(const RetargetSetup& setup, const Take& take, const std::string& file, std::vector<float>& head_rms) {
+Status takeHeadFit(const RetargetSetup& setup, const Take& take, const std::string& file,
+                   std::vector<float>& head_rms) {
   TakeBinding binding;
   if (Status s = bindTake(take, file, setup.face_markers, setup.head_markers, binding); !s) return s;
   head_rms.assign(static_cast<size_t>(take.frameCount()), std::numeric_limits<float>::quiet_NaN());
@@ -38,10 +39,10 @@ std::vector<std::string> takeHeadWarnings(const RetargetSetup& setup, const Take
   TakeBinding binding;
   if (!bindTake(take, file, setup.face_markers, setup.head_markers, binding)) return {};
   std::vector<std::string> warnings;
-  for (const auto& w : headFitWarnings(headFitStats(summary.head_rms), headMarkerDistanceChange(take, binding),
-                                       setup.head_markers))
+  for (const auto& w :
+       headFitWarnings(headFitStats(summary.head_rms), headMarkerDistanceChange(take, binding), setup.head_markers))
     warnings.push_back(file + ": " + w);
   return warnings;
 }
 
-}  // namespace engine
+} // namespace engine

@@ -1,8 +1,8 @@
 #include "engine/rig_marker_poses.h"
 
-#include <cassert>
 #include <Eigen/SVD>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "engine/marker_surface_points.h"
@@ -13,8 +13,9 @@ Status rigMarkerPoses(const Rig& rig, const std::vector<Eigen::Vector2d>& uvs, c
                       RigMarkerPoses& out) {
   const Eigen::Index markers = static_cast<Eigen::Index>(uvs.size());
   assert(neutral.size() == 3 * markers && "neutral holds every face marker");
-  if (markers < 3) return Status::failure("", "the rig poses need at least 3 face markers, the project has " +
-                                                  std::to_string(markers));
+  if (markers < 3)
+    return Status::failure("",
+                           "the rig poses need at least 3 face markers, the project has " + std::to_string(markers));
   if (!neutral.allFinite()) return Status::failure("", "the neutral frame has a missing face marker");
   std::vector<MarkerSurfacePoint> points;
   if (Status s = markerSurfacePoints(rig.neutral, rig.paintable_faces, uvs, points); !s) return s;
@@ -52,4 +53,4 @@ Status rigMarkerPoses(const Rig& rig, const std::vector<Eigen::Vector2d>& uvs, c
   return Status::success();
 }
 
-}  // namespace engine
+} // namespace engine

@@ -28,7 +28,7 @@ Status takeDisplacement(const Project& project, const HeadStabilizer& stabilizer
   return Status::success();
 }
 
-}  // namespace
+} // namespace
 
 Status suggestBasisFromTakes(const Project& project, const Rig& rig, const std::vector<std::filesystem::path>& takes,
                              const std::vector<std::string>& shapes, TakeCache& cache, TakeBasisSuggestion& out,
@@ -43,10 +43,12 @@ Status suggestBasisFromTakes(const Project& project, const Rig& rig, const std::
     indices.push_back(index);
   }
   if (shapes.empty())
-    for (int i = 0; i < rig.shapeCount(); ++i) indices.push_back(i);
+    for (int i = 0; i < rig.shapeCount(); ++i)
+      indices.push_back(i);
   std::sort(indices.begin(), indices.end());
   indices.erase(std::unique(indices.begin(), indices.end()), indices.end());
-  for (int i : indices) result.shape_names.push_back(rig.shapes[i].name);
+  for (int i : indices)
+    result.shape_names.push_back(rig.shapes[i].name);
 
   std::vector<Eigen::Vector2d> uvs;
   std::string missing;
@@ -81,7 +83,8 @@ Status suggestBasisFromTakes(const Project& project, const Rig& rig, const std::
       std::vector<BasisHold> holds = kept.runner_ups;
       holds.push_back(kept.best);
       holds.push_back(found[s].best);
-      for (const auto& r : found[s].runner_ups) holds.push_back(r);
+      for (const auto& r : found[s].runner_ups)
+        holds.push_back(r);
       holds.erase(std::remove_if(holds.begin(), holds.end(), [](const BasisHold& h) { return !h.valid(); }),
                   holds.end());
       std::stable_sort(holds.begin(), holds.end(),
@@ -94,7 +97,8 @@ Status suggestBasisFromTakes(const Project& project, const Rig& rig, const std::
           kept.runner_ups.push_back(h);
     }
   }
-  for (auto& s : result.shapes) s.confident = s.best.valid() && s.best.score >= options.min_score;
+  for (auto& s : result.shapes)
+    s.confident = s.best.valid() && s.best.score >= options.min_score;
   markOverlaps(result.shapes);
   out = std::move(result);
   return Status::success();
@@ -115,4 +119,4 @@ std::vector<std::string> applyBasisSuggestion(const TakeBasisSuggestion& suggest
   return written;
 }
 
-}  // namespace engine
+} // namespace engine

@@ -28,20 +28,25 @@ std::map<std::string, std::vector<double>> readWeights(const std::filesystem::pa
   std::getline(in, line);
   std::vector<std::string> names;
   std::stringstream header(line);
-  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  for (std::string name; std::getline(header, name, ',');)
+    names.push_back(name);
   std::map<std::string, std::vector<double>> columns;
   while (std::getline(in, line)) {
     std::stringstream row(line);
     std::string field;
-    for (size_t c = 0; std::getline(row, field, ','); ++c) columns[names.at(c)].push_back(std::stod(field));
+    for (size_t c = 0; std::getline(row, field, ','); ++c)
+      columns[names.at(c)].push_back(std::stod(field));
   }
   return columns;
 }
 
-double peak(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
+double peak(const std::vector<double>& v) {
+  return *std::max_element(v.begin(), v.end());
+}
 double mean(const std::vector<double>& v) {
   double sum = 0.0;
-  for (double x : v) sum += x;
+  for (double x : v)
+    sum += x;
   return sum / static_cast<double>(v.size());
 }
 
@@ -54,8 +59,9 @@ TEST(CliRealCaptures, AnimFaceOnTheIctRigFromScratch) {
   nlohmann::json shapes = nlohmann::json::array();
   for (const char* pair : {"browDown", "browInnerUp", "browOuterUp", "cheekPuff", "cheekSquint", "eyeBlink",
                            "eyeSquint", "mouthFrown", "mouthSmile", "noseSneer"})
-    shapes.push_back({{"name", pair},
-                      {"mesh", {(ict / (std::string(pair) + "_L.obj")).string(), (ict / (std::string(pair) + "_R.obj")).string()}}});
+    shapes.push_back(
+        {{"name", pair},
+         {"mesh", {(ict / (std::string(pair) + "_L.obj")).string(), (ict / (std::string(pair) + "_R.obj")).string()}}});
   for (const char* single : {"jawOpen", "jawLeft", "jawRight", "mouthFunnel", "mouthPucker"})
     shapes.push_back({{"name", single}, {"mesh", (ict / (std::string(single) + ".obj")).string()}});
   // head markers on the nose bridge and the eye corners, as the data's README suggests
@@ -69,7 +75,8 @@ TEST(CliRealCaptures, AnimFaceOnTheIctRigFromScratch) {
   const nlohmann::json project = {
       {"format", "mocapblend-project"},
       {"version", 1},
-      {"rig", {{"neutral", (ict / "generic_neutral_mesh.obj").string()}, {"shapes", shapes}, {"mask_materials", {"M_Face"}}}},
+      {"rig",
+       {{"neutral", (ict / "generic_neutral_mesh.obj").string()}, {"shapes", shapes}, {"mask_materials", {"M_Face"}}}},
       {"markers", {{"face", face}, {"head", head}}},
       {"basis", {{"neutral", {{"take", (trc / "EyebrowsMoCap.trc").string()}, {"frame", 0}}}}},
       {"solver", {{"mode", "global"}}},
@@ -183,15 +190,17 @@ TEST(CliRealCaptures, SuggestBasisHelpAndErrors) {
   const auto file = dir / "sample/project.json";
   run = mocapblend("suggest-basis " + quoted(file), dir);
   EXPECT_EQ(run.code, 1);
-  EXPECT_EQ(run.err, "mocapblend: error: suggest-basis: --take TAKE is required (the range-of-motion take to search)\n");
+  EXPECT_EQ(run.err,
+            "mocapblend: error: suggest-basis: --take TAKE is required (the range-of-motion take to search)\n");
   run = mocapblend("suggest-basis " + quoted(file) + " --take training.c3d --shapes wink", dir);
   EXPECT_EQ(run.code, 1);
   EXPECT_EQ(run.err, "mocapblend: error: " + file.string() + ": \"wink\" is not a rig shape\n");
   // the sample's training take holds shape i at frame i + 1 (one frame each, the head moving between poses)
   run = mocapblend("suggest-basis " + quoted(file) + " --take training.c3d", dir);
   EXPECT_EQ(run.code, 0) << run.err;
-  for (const char* row : {"\nsmile                  2 ", "\nblink                  10 ", "\nbrowFrown              14 "})
+  for (const char* row :
+       {"\nsmile                  2 ", "\nblink                  10 ", "\nbrowFrown              14 "})
     EXPECT_NE(run.out.find(row), std::string::npos) << row << " in\n" << run.out;
 }
 
-}  // namespace
+} // namespace

@@ -17,9 +17,9 @@ struct FourMarkers {
   Eigen::MatrixXd S = Eigen::MatrixXd::Zero(12, 4);
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(4, 2);
   FourMarkers() {
-    S(3 * 0 + 1, 1) = 2.0, S(3 * 2 + 1, 1) = 2.0;  // a
-    S(3 * 0 + 1, 2) = 2.0, S(3 * 2 + 0, 2) = 2.0;  // b
-    S(3 * 3 + 2, 3) = 2.0;                          // c
+    S(3 * 0 + 1, 1) = 2.0, S(3 * 2 + 1, 1) = 2.0; // a
+    S(3 * 0 + 1, 2) = 2.0, S(3 * 2 + 0, 2) = 2.0; // b
+    S(3 * 3 + 2, 3) = 2.0;                        // c
     A << 1, 0, 1, 0, 0, 1, 0, 1;
   }
 };
@@ -54,7 +54,7 @@ TEST(BasisDiagnostics, TheSplitRigTrapIsNamed) {
   const auto d = engine::basisDiagnostics(m.S, m.A, {frame, frame, {"/takes/training.c3d", 41, 41, false}});
   ASSERT_EQ(d.same_frames.size(), 1u);
   EXPECT_EQ(d.same_frames[0], (std::pair<int, int>{0, 1}));
-  ASSERT_EQ(d.near_duplicates.size(), 1u);  // over all markers; not repeated per region
+  ASSERT_EQ(d.near_duplicates.size(), 1u); // over all markers; not repeated per region
   EXPECT_EQ(d.near_duplicates[0].region, -1);
   const auto warnings = engine::basisWarnings(d, {"eyeBlink_L", "eyeBlink_R", "c"}, {"left", "right"});
   ASSERT_EQ(warnings.size(), 2u);
@@ -95,7 +95,8 @@ TEST(HeadFit, ASlidingHeadMarkerIsNamedAndSeveralAreSummed) {
   const auto change = engine::headMarkerDistanceChange(take, binding);
   ASSERT_EQ(change.size(), 4u);
   EXPECT_GT(change[2], 3.0);
-  for (int h : {0, 1, 3}) EXPECT_LT(change[h], 2.0) << h;
+  for (int h : {0, 1, 3})
+    EXPECT_LT(change[h], 2.0) << h;
   const auto warnings = engine::headFitWarnings(engine::headFitStats({}), change, take.labels);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("head marker \"H2\" is not rigid"), std::string::npos) << warnings[0];
@@ -129,4 +130,4 @@ TEST(MarkerSurfacePoints, AUvInsideATriangleGivesItsBarycentricPoint) {
   EXPECT_FALSE(engine::markerSurfacePoints(mesh, {false, false}, {{0.5, 0.5}}, points).ok());
 }
 
-}  // namespace
+} // namespace

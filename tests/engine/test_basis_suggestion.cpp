@@ -56,7 +56,8 @@ struct SampleRom {
       for (int f = 0; f < mesh.faceCount(); ++f)
         if (mesh.face_material[f] == 0 && (mesh.F.row(f).array() == m.vertex).any()) {
           Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-          for (int c = 0; c < 3; ++c) centre += mesh.UV.row(mesh.FUV(f, c)).cast<double>().transpose() / 3.0;
+          for (int c = 0; c < 3; ++c)
+            centre += mesh.UV.row(mesh.FUV(f, c)).cast<double>().transpose() / 3.0;
           project.marker_uv[m.name] = 0.999 * m.uv.cast<double>() + 0.001 * centre;
           break;
         }
@@ -70,7 +71,8 @@ struct SampleRom {
     constexpr int kRest = 30, kRamp = 18, kHold = 30, kGap = 12;
     const int shapes = rig.shapeCount();
     std::vector<int> order(shapes);
-    for (int i = 0; i < shapes; ++i) order[i] = i;
+    for (int i = 0; i < shapes; ++i)
+      order[i] = i;
     std::mt19937 random(seed);
     std::shuffle(order.begin(), order.end(), random);
     std::uniform_real_distribution<double> amplitude(0.7, 1.3);
@@ -85,16 +87,20 @@ struct SampleRom {
         weights(i, f + k) = a * eased;
         weights(i, f + kRamp + kHold + (kRamp - 1 - k)) = a * eased;
       }
-      for (int k = 0; k < kHold; ++k) weights(i, f + kRamp + k) = a;
+      for (int k = 0; k < kHold; ++k)
+        weights(i, f + kRamp + k) = a;
       // the hold: the frames within 10% of the amplitude (the top of each eased ramp is held too)
       holds[i] = {f, f};
-      while (weights(i, holds[i].first) < 0.9 * a) ++holds[i].first;
+      while (weights(i, holds[i].first) < 0.9 * a)
+        ++holds[i].first;
       holds[i].last = holds[i].first;
-      while (weights(i, holds[i].last + 1) >= 0.9 * a) ++holds[i].last;
+      while (weights(i, holds[i].last + 1) >= 0.9 * a)
+        ++holds[i].last;
       f += 2 * kRamp + kHold + kGap;
     }
     std::vector<engine::Mesh::RowsX3f> deltas;
-    for (const auto& s : rig.shapes) deltas.push_back(s.delta);
+    for (const auto& s : rig.shapes)
+      deltas.push_back(s.delta);
     engine::SyntheticTakeSpec spec;
     spec.millimetres_per_unit = millimetres_per_unit;
     spec.noise_mm = noise_mm;
@@ -168,7 +174,7 @@ TEST(SuggestBasis, OnlyTheListedShapesAndAnUnknownOneIsAnError) {
   const engine::Status status =
       engine::suggestBasisFromTakes(rom.project, rom.rig, {rom.dir / "rom.trc"}, {a, b}, cache, suggestion);
   ASSERT_TRUE(status.ok()) << status.text();
-  EXPECT_EQ(suggestion.shape_names, (std::vector<std::string>{b, a}));  // rig order
+  EXPECT_EQ(suggestion.shape_names, (std::vector<std::string>{b, a})); // rig order
   const engine::Status unknown =
       engine::suggestBasisFromTakes(rom.project, rom.rig, {rom.dir / "rom.trc"}, {"wink"}, cache, suggestion);
   EXPECT_EQ(unknown.message, "\"wink\" is not a rig shape");
@@ -178,9 +184,12 @@ TEST(SuggestBasis, RestAndRampsAreNotHolds) {
   // one marker, one shape moving it along +x: a ramp to 2 mm, a short spike to 3 mm, then a hold at 2.5 mm
   const int frames = 200;
   Eigen::MatrixXd displacement = Eigen::MatrixXd::Zero(3, frames);
-  for (int f = 20; f < 60; ++f) displacement(0, f) = 2.0 * (f - 20) / 40.0;
-  for (int f = 60; f < 63; ++f) displacement(0, f) = 3.0;
-  for (int f = 100; f < 140; ++f) displacement(0, f) = 2.5;
+  for (int f = 20; f < 60; ++f)
+    displacement(0, f) = 2.0 * (f - 20) / 40.0;
+  for (int f = 60; f < 63; ++f)
+    displacement(0, f) = 3.0;
+  for (int f = 100; f < 140; ++f)
+    displacement(0, f) = 2.5;
   Eigen::MatrixXd predicted(3, 1);
   predicted << 1.0, 0.0, 0.0;
   engine::BasisSuggestionOptions options;
@@ -192,7 +201,8 @@ TEST(SuggestBasis, RestAndRampsAreNotHolds) {
   EXPECT_NEAR(found[0].best.score, 1.0, 1e-12);
   ASSERT_FALSE(found[0].runner_ups.empty());
   // the ramp's top and the spike are runner-ups at best
-  for (const auto& r : found[0].runner_ups) EXPECT_LT(r.last, 100);
+  for (const auto& r : found[0].runner_ups)
+    EXPECT_LT(r.last, 100);
 
   // a shape the take never performs (it moves along y): no confident match
   predicted << 0.0, 1.0, 0.0;
@@ -208,7 +218,8 @@ TEST(RigBasis, SameIdentityRetargetsLikeTheCapturedPoses) {
   global.mode = engine::SolveMode::global;
   ASSERT_TRUE(engine::prepareRetarget(rom.project, global, cache, captured).ok());
   engine::Project rig_project = rom.project;
-  for (auto& [name, frames] : rig_project.basis_shapes) frames = engine::BasisFrames::rig();
+  for (auto& [name, frames] : rig_project.basis_shapes)
+    frames = engine::BasisFrames::rig();
   ASSERT_TRUE(engine::prepareRetarget(rig_project, global, cache, from_rig).ok());
   // the rig poses reproduce the captured training poses to within the training take's noise
   EXPECT_LT((captured.S - from_rig.S).cwiseAbs().maxCoeff(), 0.5);
@@ -218,19 +229,25 @@ TEST(RigBasis, SameIdentityRetargetsLikeTheCapturedPoses) {
   Eigen::MatrixXd truth = Eigen::MatrixXd::Zero(shapes, frames);
   std::mt19937 random(4);
   std::uniform_real_distribution<double> weight(0.1, 0.4);
-  for (int f = 0; f < frames; ++f) truth(f % shapes, f) = weight(random), truth((f * 7 + 3) % shapes, f) += weight(random);
+  for (int f = 0; f < frames; ++f)
+    truth(f % shapes, f) = weight(random), truth((f * 7 + 3) % shapes, f) += weight(random);
   std::vector<engine::Mesh::RowsX3f> deltas;
-  for (const auto& shape : rom.rig.shapes) deltas.push_back(shape.delta);
+  for (const auto& shape : rom.rig.shapes)
+    deltas.push_back(shape.delta);
   engine::SyntheticTakeSpec spec;
   spec.noise_mm = 0.05;
   spec.head_motion = engine::wobblingHeadMotion(frames, spec.rate, Eigen::Vector3d(0, -80, -20), 6.0, 15.0);
   const engine::Take take = engine::synthesizeTake(rom.rig.neutral.V, deltas, truth, rom.markers, spec);
   auto solve = [&](const engine::RetargetSetup& setup, engine::RetargetSummary& summary) {
     Eigen::MatrixXd all(setup.shapeCount(), frames);
-    EXPECT_TRUE(engine::retargetTake(setup, take, "performance", [&](int first, const Eigen::MatrixXd& W) {
-                  all.middleCols(first, W.cols()) = W;
-                  return std::string();
-                }, &summary).ok());
+    EXPECT_TRUE(engine::retargetTake(
+                    setup, take, "performance",
+                    [&](int first, const Eigen::MatrixXd& W) {
+                      all.middleCols(first, W.cols()) = W;
+                      return std::string();
+                    },
+                    &summary)
+                    .ok());
     return all;
   };
   engine::RetargetSummary a, b;
@@ -260,7 +277,8 @@ TEST(RigBasis, ProjectsMayMixCapturedAndRigPosesAndTheFileSaysRig) {
   EXPECT_TRUE(engine::prepareRetarget(mixed, {}, cache, setup).ok());
 
   // every shape from the rig is written as "shapes": "rig"
-  for (auto& [name, frames] : mixed.basis_shapes) frames = engine::BasisFrames::rig();
+  for (auto& [name, frames] : mixed.basis_shapes)
+    frames = engine::BasisFrames::rig();
   ASSERT_TRUE(engine::writeProject(rom.dir / "rig.json", mixed).ok());
   EXPECT_NE(mixed.document.find("\"shapes\": \"rig\""), std::string::npos);
 
@@ -270,4 +288,4 @@ TEST(RigBasis, ProjectsMayMixCapturedAndRigPosesAndTheFileSaysRig) {
   EXPECT_NE(no_uv.message.find("has none (run `mocapblend place-markers` first)"), std::string::npos) << no_uv.message;
 }
 
-}  // namespace
+} // namespace

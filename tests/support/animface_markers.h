@@ -18,4 +18,4 @@ inline const std::vector<std::string>& animFaceMarkers() {
   return names;
 }
 
-}  // namespace test_support
+} // namespace test_support

@@ -16,27 +16,27 @@
 namespace engine {
 
 struct BasisDiagnosticsOptions {
-  double duplicate_cosine = 0.98;  // pose displacements at least this parallel are near-duplicates
-  double noise_mm = 0.5;           // a pose moving a region's weighted markers less than this is not observed there
+  double duplicate_cosine = 0.98; // pose displacements at least this parallel are near-duplicates
+  double noise_mm = 0.5;          // a pose moving a region's weighted markers less than this is not observed there
 };
 
 struct NearDuplicatePoses {
-  int a = 0, b = 0;    // shape indices, a < b
-  int region = -1;     // -1: over all face markers; else the region (column of A)
+  int a = 0, b = 0; // shape indices, a < b
+  int region = -1;  // -1: over all face markers; else the region (column of A)
   double cosine = 0.0;
 };
 
 struct RegionObservation {
   int region = 0;
-  int weighted_markers = 0;     // markers with m_k(q) >= 0.5
-  std::vector<int> unobserved;  // shapes whose largest weighted marker motion m_k(q) |S_i(q) - S_0(q)| < noise_mm
+  int weighted_markers = 0;    // markers with m_k(q) >= 0.5
+  std::vector<int> unobserved; // shapes whose largest weighted marker motion m_k(q) |S_i(q) - S_0(q)| < noise_mm
 };
 
 struct BasisDiagnostics {
   std::vector<NearDuplicatePoses> near_duplicates;
-  std::vector<std::pair<int, int>> same_frames;  // shape index pairs with identical captured poses
-  std::vector<BasisFrames> poses;                // #shapes the poses as given (copied for the messages)
-  std::vector<RegionObservation> regions;        // one per column of A
+  std::vector<std::pair<int, int>> same_frames; // shape index pairs with identical captured poses
+  std::vector<BasisFrames> poses;               // #shapes the poses as given (copied for the messages)
+  std::vector<RegionObservation> regions;       // one per column of A
   double noise_mm = 0.5;
 };
 
@@ -54,4 +54,4 @@ std::vector<std::string> basisWarnings(const BasisDiagnostics& diagnostics, cons
 std::vector<std::string> observationReport(const BasisDiagnostics& diagnostics, const std::vector<std::string>& shapes,
                                            const std::vector<std::string>& regions);
 
-}  // namespace engine
+} // namespace engine

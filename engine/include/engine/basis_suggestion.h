@@ -5,7 +5,8 @@
 // stabilized frame's displacement d_f from the neutral frame. The actor's amplitude need not equal the rig's, so a
 // frame is judged by direction and by its own amplitude along p_i:
 //   cosine   c_f = d_f . p_i / (|d_f| |p_i|)        how much of the frame's motion is this shape's motion, with the
-//                                                    marker noise (estimated from consecutive frames) taken out of |d_f|
+//                                                    marker noise (estimated from consecutive frames) taken out of
+//                                                    |d_f|
 //   amplitude a_f = d_f . p_i / |p_i|^2              how far along the shape the actor is (1 = the rig's amplitude)
 // A frame that another rig shape explains clearly better (its cosine higher by 0.05) is not a candidate. Candidates are
 // the frames with the largest max(c_f, 0)^4 a_f. Around each, the hold is the run of frames whose amplitude stays
@@ -28,19 +29,19 @@ struct BasisSuggestionOptions {
 };
 
 struct BasisHold {
-  int take = 0;               // which of the searched takes (see TakeBasisSuggestion); 0 for a single take
-  int first = -1, last = -1;  // inclusive 0-based frames; -1 when nothing matched
-  double score = 0.0;         // mean cosine over the hold, [0, 1]
-  double amplitude = 0.0;     // mean a_f over the hold
+  int take = 0;              // which of the searched takes (see TakeBasisSuggestion); 0 for a single take
+  int first = -1, last = -1; // inclusive 0-based frames; -1 when nothing matched
+  double score = 0.0;        // mean cosine over the hold, [0, 1]
+  double amplitude = 0.0;    // mean a_f over the hold
   bool valid() const { return first >= 0; }
 };
 
 struct ShapeSuggestion {
-  int shape = -1;                   // column of the prediction matrix
-  BasisHold best;                   // the chosen hold
+  int shape = -1;                    // column of the prediction matrix
+  BasisHold best;                    // the chosen hold
   std::vector<BasisHold> runner_ups; // up to 2 other holds, best first
-  bool confident = false;           // best.valid() and best.score >= min_score
-  std::vector<int> overlaps;        // other suggestions (indices into the result) whose holds overlap this one
+  bool confident = false;            // best.valid() and best.score >= min_score
+  std::vector<int> overlaps;         // other suggestions (indices into the result) whose holds overlap this one
 };
 
 // Fills in ShapeSuggestion::overlaps: best holds in the same take whose frame ranges intersect.
@@ -57,4 +58,4 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
                                           const std::vector<int>& shapes, const BasisSuggestionOptions& options,
                                           int take = 0);
 
-}  // namespace engine
+} // namespace engine

@@ -12,16 +12,16 @@
 
 namespace engine {
 
-constexpr double kHeadFitThresholdMm = 2.0;   // a frame whose head-marker RMS after alignment exceeds this is flagged
-constexpr double kHeadRigidityThresholdMm = 2.0;  // a head marker whose distances change more than this is not rigid
+constexpr double kHeadFitThresholdMm = 2.0; // a frame whose head-marker RMS after alignment exceeds this is flagged
+constexpr double kHeadRigidityThresholdMm = 2.0; // a head marker whose distances change more than this is not rigid
 
 struct HeadFitStats {
-  int aligned_frames = 0;  // frames with a head-marker RMS (stabilized frames)
-  double median_mm = 0.0;  // median over those frames of the head-marker RMS after rigid alignment
+  int aligned_frames = 0; // frames with a head-marker RMS (stabilized frames)
+  double median_mm = 0.0; // median over those frames of the head-marker RMS after rigid alignment
   double max_mm = 0.0;
   int max_frame = -1;
   double threshold_mm = kHeadFitThresholdMm;
-  int over_frames = 0;                       // frames over the threshold
+  int over_frames = 0;                        // frames over the threshold
   std::vector<std::pair<int, int>> over_runs; // their inclusive runs, ascending
 };
 
@@ -49,4 +49,4 @@ std::vector<std::string> headFitWarnings(const HeadFitStats& stats, const std::v
 // One line for a summary: "head-marker fit after alignment: median 0.8 mm, max 4.3 mm (frame 812)".
 std::string headFitSummary(const HeadFitStats& stats);
 
-}  // namespace engine
+} // namespace engine

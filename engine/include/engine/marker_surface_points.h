@@ -14,7 +14,7 @@ namespace engine {
 struct MarkerSurfacePoint {
   int face = -1;                                          // triangle of the neutral mesh
   Eigen::Vector3d barycentric = Eigen::Vector3d(1, 0, 0); // weights of the triangle's corners, sum 1
-  double uv_gap = 0.0;  // UV distance from the marker's UV to the triangle (0 when the UV lies inside one)
+  double uv_gap = 0.0; // UV distance from the marker's UV to the triangle (0 when the UV lies inside one)
 };
 
 // For each UV, the paintable triangle whose UV image contains it (the closest one in UV when it lies in a gap of the
@@ -26,11 +26,12 @@ struct MarkerSurfacePoint {
 // @param[in] near       optional 3 by #markers: each marker's position in mesh units, to choose among overlapping UVs
 // @param[out] out       #markers surface points
 // @return ok, or an error when the mesh has no paintable triangle with a non-degenerate UV image.
-Status markerSurfacePoints(const Mesh& mesh, const std::vector<bool>& paintable, const std::vector<Eigen::Vector2d>& uvs,
-                           std::vector<MarkerSurfacePoint>& out, const Eigen::Matrix3Xd* near = nullptr);
+Status markerSurfacePoints(const Mesh& mesh, const std::vector<bool>& paintable,
+                           const std::vector<Eigen::Vector2d>& uvs, std::vector<MarkerSurfacePoint>& out,
+                           const Eigen::Matrix3Xd* near = nullptr);
 
 // The per-vertex rows of `values` (#V by 3) interpolated at each surface point: 3 by #points.
 Eigen::Matrix3Xd atSurfacePoints(const Mesh::RowsX3f& values, const Mesh& mesh,
                                  const std::vector<MarkerSurfacePoint>& points);
 
-}  // namespace engine
+} // namespace engine

@@ -31,4 +31,4 @@ Status takeHeadFit(const RetargetSetup& setup, const Take& take, const std::stri
 std::vector<std::string> takeHeadWarnings(const RetargetSetup& setup, const Take& take, const std::string& file,
                                           const RetargetSummary& summary);
 
-}  // namespace engine
+} // namespace engine

@@ -13,11 +13,11 @@
 namespace engine {
 
 struct RigMarkerPoses {
-  Similarity transform;  // rig units -> take millimetres (stabilized frame)
+  Similarity transform; // rig units -> take millimetres (stabilized frame)
   // 3*#markers by #shapes: shape i's predicted marker displacement from the neutral, take millimetres
   Eigen::MatrixXd D;
-  double fit_rms = 0.0;  // RMS distance (mm) between the mapped rig neutral points and the neutral frame's markers
-  double fit_max = 0.0;  // the largest of those distances (mm)
+  double fit_rms = 0.0; // RMS distance (mm) between the mapped rig neutral points and the neutral frame's markers
+  double fit_max = 0.0; // the largest of those distances (mm)
 };
 
 // @param[in] rig      the loaded rig (neutral mesh and shape deltas)
@@ -29,4 +29,4 @@ struct RigMarkerPoses {
 Status rigMarkerPoses(const Rig& rig, const std::vector<Eigen::Vector2d>& uvs, const Eigen::VectorXd& neutral,
                       RigMarkerPoses& out);
 
-}  // namespace engine
+} // namespace engine

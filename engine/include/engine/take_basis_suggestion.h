@@ -19,15 +19,15 @@ struct SearchedTake {
   std::filesystem::path path;
   int frames = 0;
   double rate = 0.0;
-  int unstabilized_frames = 0;  // frames without enough head markers (never chosen)
+  int unstabilized_frames = 0; // frames without enough head markers (never chosen)
 };
 
 struct TakeBasisSuggestion {
-  std::vector<SearchedTake> takes;       // BasisHold::take indexes this
-  RigMarkerPoses rig_poses;              // the similarity rig -> take and its fit
-  std::vector<std::string> shape_names;  // the matched shapes, in rig order
-  std::vector<ShapeSuggestion> shapes;   // one per shape_names entry (ShapeSuggestion::shape indexes the rig)
-  BasisSuggestionOptions options;        // as used (rate: the first take's)
+  std::vector<SearchedTake> takes;      // BasisHold::take indexes this
+  RigMarkerPoses rig_poses;             // the similarity rig -> take and its fit
+  std::vector<std::string> shape_names; // the matched shapes, in rig order
+  std::vector<ShapeSuggestion> shapes;  // one per shape_names entry (ShapeSuggestion::shape indexes the rig)
+  BasisSuggestionOptions options;       // as used (rate: the first take's)
 };
 
 // @param[in] project  needs basis.neutral and every face marker's UV (place-markers)
@@ -47,4 +47,4 @@ BasisFrames suggestedPose(const TakeBasisSuggestion& suggestion, const BasisHold
 // @return the names of the shapes written
 std::vector<std::string> applyBasisSuggestion(const TakeBasisSuggestion& suggestion, Project& project);
 
-}  // namespace engine
+} // namespace engine
