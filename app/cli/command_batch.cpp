@@ -196,7 +196,8 @@ int runBatch(const Words& words) {
       return;
     }
     r.summary = weights.summary;
-    for (auto& w : engine::takeHeadWarnings(setup, take, r.take.string(), r.summary)) r.warnings.push_back(w);
+    for (auto& w : engine::takeHeadWarnings(setup, take, r.take.string(), r.summary))
+      r.warnings.push_back(w);
     take = engine::Take(); // freed before the writers build their output: the peak stays near the solve's
     for (const Format& f : formats) {
       engine::TakeOutputOptions options;
@@ -255,7 +256,8 @@ int runBatch(const Words& words) {
   }
   bar.reset(); // ends the bar's line before the table
 
-  for (const auto& w : engine::setupWarnings(project, setup)) warn(project.file.string() + ": " + w);
+  for (const auto& w : engine::setupWarnings(project, setup))
+    warn(project.file.string() + ": " + w);
   int failed = 0;
   for (const auto& r : results) {
     for (const auto& w : r.warnings)

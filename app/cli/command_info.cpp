@@ -52,7 +52,8 @@ int takeInfo(const std::string& path) {
 // Where the basis poses come from: captured frames, the rig, or still missing.
 void printBasis(const engine::Project& project) {
   int captured = 0, from_rig = 0;
-  for (const auto& [name, frames] : project.basis_shapes) (frames.from_rig ? from_rig : captured)++;
+  for (const auto& [name, frames] : project.basis_shapes)
+    (frames.from_rig ? from_rig : captured)++;
   const size_t missing = project.shapesWithoutPose().size();
   std::printf("  basis: %d captured pose%s, %d from the rig, %zu missing; neutral %s frame %d\n", captured,
               captured == 1 ? "" : "s", from_rig, missing, project.basis_neutral.take.filename().c_str(),
@@ -63,20 +64,23 @@ void printBasis(const engine::Project& project) {
 void diagnose(const engine::Project& project, const engine::RetargetSetup& setup, engine::TakeCache& cache,
               std::vector<std::string>& warnings) {
   const engine::BasisDiagnostics diagnostics = engine::setupDiagnostics(project, setup);
-  for (auto& w : engine::basisWarnings(diagnostics, setup.shape_names, setup.region_names)) warnings.push_back(w);
+  for (auto& w : engine::basisWarnings(diagnostics, setup.shape_names, setup.region_names))
+    warnings.push_back(w);
   const auto layout = engine::observationReport(diagnostics, setup.shape_names, setup.region_names);
   std::printf("  marker layout:%s\n", layout.empty() ? " every region observes every shape" : "");
-  for (const auto& line : layout) std::printf("    %s\n", line.c_str());
+  for (const auto& line : layout)
+    std::printf("    %s\n", line.c_str());
   if (!setup.stabilizer.enabled()) return;
   for (const auto& take_path : project.takes) {
     engine::Status status;
     const engine::Take* take = cache.get(take_path, status);
-    if (!take) continue;  // reported above
+    if (!take) continue; // reported above
     engine::RetargetSummary summary;
     if (!engine::takeHeadFit(setup, *take, take_path.string(), summary.head_rms)) continue;
     std::printf("  %s: %s\n", take_path.filename().c_str(),
                 engine::headFitSummary(engine::headFitStats(summary.head_rms)).c_str());
-    for (auto& w : engine::takeHeadWarnings(setup, *take, take_path.string(), summary)) warnings.push_back(w);
+    for (auto& w : engine::takeHeadWarnings(setup, *take, take_path.string(), summary))
+      warnings.push_back(w);
   }
 }
 
@@ -149,7 +153,8 @@ int projectInfo(const std::string& path) {
   }
   if (!warnings.empty()) {
     std::printf("  warnings (%zu):\n", warnings.size());
-    for (const auto& w : warnings) std::printf("    - %s\n", w.c_str());
+    for (const auto& w : warnings)
+      std::printf("    - %s\n", w.c_str());
   }
   // report each problem once
   std::set<std::string> seen;

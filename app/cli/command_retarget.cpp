@@ -122,13 +122,15 @@ int runRetarget(const Words& words) {
     }
   }
   if (!status) return fail(status);
-  for (const auto& w : engine::setupWarnings(project, setup)) warn(project.file.string() + ": " + w);
+  for (const auto& w : engine::setupWarnings(project, setup))
+    warn(project.file.string() + ": " + w);
   for (const auto& w : warnings) warn(w);
   if (!report.empty()) std::printf("%s\n", report.c_str());
   if (setup.stabilizer.enabled())
     std::printf("%s: %s\n", take_path.filename().c_str(),
                 engine::headFitSummary(engine::headFitStats(summary.head_rms)).c_str());
-  for (const auto& w : head_warnings) warn(w);
+  for (const auto& w : head_warnings)
+    warn(w);
   const std::string of_frames = " of " + std::to_string(summary.frames) + " frames ";
   if (summary.too_few_head_frames > 0)
     warn(take_path.string() + ": " + std::to_string(summary.too_few_head_frames) + of_frames +

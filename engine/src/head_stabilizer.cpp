@@ -33,8 +33,8 @@ Status bindTake(const Take& take, const std::string& file, const std::vector<std
 }
 
 StabilizeResult HeadStabilizer::stabilize(const Take& take, const TakeBinding& binding, int frame,
-                                          Eigen::Ref<Eigen::VectorXd> t, std::uint8_t* present,
-                                          int* visible_head, double* head_rms) const {
+                                          Eigen::Ref<Eigen::VectorXd> t, std::uint8_t* present, int* visible_head,
+                                          double* head_rms) const {
   assert(frame >= 0 && frame < take.frameCount() && "frame out of range");
   assert(t.size() == 3 * static_cast<Eigen::Index>(binding.face.size()) && "t must hold the face markers");
   solver::RigidTransform transform;

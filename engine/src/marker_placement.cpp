@@ -120,7 +120,9 @@ Similarity fromMatrix(const Eigen::Matrix4d& m) {
   return s;
 }
 
-Similarity similarity(const Eigen::Matrix3Xd& src, const Eigen::Matrix3Xd& dst) { return fitSimilarity(src, dst); }
+Similarity similarity(const Eigen::Matrix3Xd& src, const Eigen::Matrix3Xd& dst) {
+  return fitSimilarity(src, dst);
+}
 
 double icp(const Triangles& tris, const Eigen::Matrix3Xd& markers, Similarity& transform, int& iterations) {
   const Eigen::Index n = markers.cols();

@@ -217,10 +217,11 @@ void parseDocument(const json& root, Reader& r, Project& p) {
     r.basisFrames(r.field(*basis, "neutral", "basis.neutral", true), "basis.neutral", p.basis_neutral);
     if (const json* shapes = r.field(*basis, "shapes", "basis.shapes", false)) {
       if (shapes->is_string() && shapes->get<std::string>() == "rig") {
-        for (const auto& s : p.rig.shapes) p.basis_shapes[s.name] = BasisFrames::rig();
+        for (const auto& s : p.rig.shapes)
+          p.basis_shapes[s.name] = BasisFrames::rig();
       } else if (!shapes->is_object()) {
-        r.fail("basis.shapes", "expected \"rig\" or an object of shape: {take, frame} or \"rig\", got " +
-                                   typeName(*shapes));
+        r.fail("basis.shapes",
+               "expected \"rig\" or an object of shape: {take, frame} or \"rig\", got " + typeName(*shapes));
       }
       for (auto it = shapes->begin(); shapes->is_object() && it != shapes->end(); ++it) {
         BasisFrames frames;

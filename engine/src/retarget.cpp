@@ -83,7 +83,7 @@ Status buildBasis(const Project& project, TakeCache& cache, bool neutral_only, E
   for (size_t pose = 0; pose < poses.size(); ++pose) {
     const BasisFrames& frames = *poses[pose];
     if (frames.from_rig) {
-      rig_poses.push_back(static_cast<int>(pose));  // filled in below, once the neutral column is known
+      rig_poses.push_back(static_cast<int>(pose)); // filled in below, once the neutral column is known
       continue;
     }
     Status status;
@@ -143,7 +143,8 @@ Status buildBasis(const Project& project, TakeCache& cache, bool neutral_only, E
   RigMarkerPoses predicted;
   if (Status s = rigMarkerPoses(*rig, uvs, S.col(0), predicted); !s)
     return Status::failure(file, "basis.shapes: \"rig\" poses: " + s.message);
-  for (int pose : rig_poses) S.col(pose) = S.col(0) + predicted.D.col(pose - 1);
+  for (int pose : rig_poses)
+    S.col(pose) = S.col(0) + predicted.D.col(pose - 1);
   return Status::success();
 }
 

@@ -1,11 +1,14 @@
 #include "engine/weights_json_writer.h"
 
+#include "engine/head_fit.h"
+
 #include <cassert>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string_view>
 
 #include "engine/atomic_file.h"
+#include "engine/head_fit.h"
 #include "engine/region_shape_targets.h"
 
 namespace engine {
@@ -40,6 +43,17 @@ Status writeWeightsJson(const std::filesystem::path& path, const TakeWeights& we
                     {"iteration_limit_solves", s.iteration_limit_solves},
                     {"mean_fit_rms_mm", s.mean_fit_rms}};
   doc["key_reduction"] = nullptr;
+  // how rigid the head markers were: the head-marker RMS after alignment over the take (null without head markers)
+  doc["head_fit"] = nullptr;
+  if (!s.head_rms.empty()) {
+    const HeadFitStats fit = headFitStats(s.head_rms);
+    json over = json::array();
+    for (const auto& [first, last] : fit.over_runs)
+      over.push_back({first, last});
+    doc["head_fit"] = {{"median_mm", fit.median_mm},     {"max_mm", fit.max_mm},
+                       {"max_frame", fit.max_frame},     {"threshold_mm", fit.threshold_mm},
+                       {"frames_over", fit.over_frames}, {"runs_over", over}};
+  }
 
   // The curves are streamed one at a time instead of built into one document and dumped (which held every value
   // as a json node plus the whole text: 3.6x the CSV path's peak on an hour-long take). The output is the same

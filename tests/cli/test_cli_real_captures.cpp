@@ -175,6 +175,14 @@ TEST(CliRealCaptures, TheSplitRigTrapIsReportedByInfoAndRetarget) {
   EXPECT_NE(run.err.find("warning: " + file.string() + ": basis: shapes \"smile_L\" and \"smile_R\" use the same"),
             std::string::npos)
       << run.err;
+  // the weights file says how rigid the head markers were
+  run = mocapblend("retarget " + quoted(file) + " --out " + quoted(dir / "w.json"), dir);
+  ASSERT_EQ(run.code, 0) << run.err;
+  const nlohmann::json weights = nlohmann::json::parse(test_support::readText(dir / "w.json"));
+  ASSERT_TRUE(weights["head_fit"].is_object()) << weights["head_fit"];
+  EXPECT_GT(weights["head_fit"]["median_mm"].get<double>(), 0.0); // the sample's noise
+  EXPECT_LT(weights["head_fit"]["max_mm"].get<double>(), 2.0);    // its head markers are rigid
+  EXPECT_EQ(weights["head_fit"]["frames_over"], 0);
   run = mocapblend("batch " + quoted(file) + " --out " + quoted(dir / "out"), dir);
   EXPECT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.err.find("near-duplicates"), std::string::npos) << run.err;

@@ -47,7 +47,7 @@ class HeadStabilizer {
   StabilizeResult stabilize(const Take& take, const TakeBinding& binding, int frame, Eigen::Ref<Eigen::VectorXd> t,
                             std::uint8_t* present, int* visible_head = nullptr, double* head_rms = nullptr) const;
 
- private:
+private:
   Eigen::Matrix3Xd reference_;
 };
 

@@ -19,7 +19,7 @@ namespace engine {
 // One basis pose: a take and a 0-based frame, or an inclusive frame range to average; or, for a shape, taken from the
 // rig ("rig" in the file): the basis neutral frame's markers plus the rig's delta at each marker's surface point.
 struct BasisFrames {
-  std::filesystem::path take;  // empty when from_rig
+  std::filesystem::path take; // empty when from_rig
   int first = 0;
   int last = 0;  // == first for a single frame
   bool from_rig = false;
