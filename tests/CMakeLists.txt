@@ -38,6 +38,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
 add_subdirectory(js)  # glTF export checked by the Khronos validator and three.js (node)
+add_subdirectory(blender)  # glTF export imported into Blender (headless), checked against the CSV
 if(TARGET mocapblend_render AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gl/CMakeLists.txt)
   add_subdirectory(ui)
   add_subdirectory(gl)
