@@ -166,7 +166,9 @@ int main(int argc, char** argv) {
       if (i == 0 && start_pending) {
         // a solve that failed has printed its error already; a frame past the end has not
         const std::string problem = solvedTakeProblem(app, args.frame);
-        if (!problem.empty()) return app.solve() && !app.solve()->status ? 1 : fail(problem);
+        // (shapes without a pose are shown in the UI, not printed: say it here)
+        const bool printed = app.solve() && !app.solve()->status && app.solve()->shapes_without_pose.empty();
+        if (!problem.empty()) return printed ? 1 : fail(problem);
         app.clock().seek(args.frame.value_or(0));
       }
       window.renderUi();

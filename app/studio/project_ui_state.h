@@ -4,8 +4,12 @@
 // of Studio so that studio.h stays small.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "basis_suggestion_job.h"
+#include "engine/head_fit.h"
 #include "engine/recent_projects.h"
 #include "file_browser.h"
 #include "marker_placement_job.h"
@@ -46,6 +50,24 @@ struct ProjectUiState {
   int edit_first = 0, edit_last = 0, edit_take = 0;
   std::string basis_error; // shown in the panel
   TakePreview takes;
+
+  // [SECTION] Suggest from take (the "Suggested basis" window)
+  BasisSuggestionJob suggestion_job;
+  bool suggest_all_takes = false; // search every take of the project, not only the timeline's
+  std::optional<engine::TakeBasisSuggestion> suggestion;
+  std::vector<bool> suggestion_rejected; // per suggestion.shapes row (accepted = the project has the suggested pose)
+  std::string suggestion_error;
+  bool suggestion_window = false;
+  // A jump to a take the timeline does not play yet: seek there when that take's solve (or read) lands.
+  std::filesystem::path jump_take;
+  int jump_frame = -1;
+
+  // [SECTION] Basis diagnostics (of the last solve's set-up) and the head fit (of the timeline's take)
+  bool diagnostics_ready = false;
+  std::vector<std::string> basis_warnings; // engine::setupWarnings
+  std::vector<std::string> layout_report;  // engine::observationReport
+  engine::HeadFitStats head_fit;           // of the last solve's head_rms
+  std::string head_fit_summary;            // engine::headFitSummary, "" without head markers
 
   // [SECTION] Rebuilding after project edits
   std::uint64_t seen_project_revision = 0;

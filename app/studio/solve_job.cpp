@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "engine/retarget_warnings.h"
 #include "engine/take_io.h"
 
 namespace studio {
@@ -61,6 +62,33 @@ void SolveJob::run(engine::Project project, int take_index, Eigen::MatrixXf mark
     return finish();
   }
   result.take_file = project.takes[take_index];
+  result.shapes_without_pose = project.shapesWithoutPose();
+  if (!result.shapes_without_pose.empty()) {
+    // Not solvable yet: read the take for the timeline and its head fit (the stabilizer needs the neutral only).
+    setup_.reset();
+    targets_.reset();
+    const size_t missing = result.shapes_without_pose.size();
+    result.status = engine::Status::failure(
+        project.file.string(), "no solve until every shape has a basis pose: " + std::to_string(missing) + " of " +
+                                   std::to_string(project.rig.shapes.size()) + " have none (the Basis panel)");
+    engine::Status read;
+    const engine::Take* take = cache_.get(result.take_file, read);
+    if (take == nullptr) {
+      result.status = read;
+      return finish();
+    }
+    result.rate = take->rate;
+    result.frame_count = take->frameCount();
+    engine::RetargetSetup neutral;
+    neutral.face_markers = project.face_markers;
+    neutral.head_markers = project.head_markers;
+    Eigen::MatrixXd S;
+    if (!project.head_markers.empty() && engine::buildBasis(project, cache_, true, S, neutral.stabilizer) &&
+        !engine::takeHeadFit(neutral, *take, result.take_file.string(), result.head_rms))
+      result.head_rms.clear();
+    progress_ = 1.0;
+    return finish();
+  }
   // The basis and stabilizer depend only on the project; reuse them when only the masks changed.
   if (!reuse_setup || !setup_) {
     auto setup = std::make_unique<engine::RetargetSetup>();
@@ -104,6 +132,7 @@ void SolveJob::run(engine::Project project, int take_index, Eigen::MatrixXf mark
     }
   }
   if (result.status) {
+    result.head_rms = result.summary.head_rms;
     result.setup = std::make_shared<engine::RetargetSetup>(setup);
     result.targets = targets_;
   }

@@ -21,6 +21,9 @@ namespace studio {
 // A solved take.
 struct SolveResult {
   engine::Status status;           // could the solve run at all
+  // Rig shapes without a basis pose (Project::shapesWithoutPose): the take is read (rate, frame_count, head_rms) but
+  // not solved until each has one; status then says so.
+  std::vector<std::string> shapes_without_pose;
   engine::RetargetSummary summary; // how well it ran
   std::filesystem::path take_file;
   double rate = 0.0; // frames per second of the take
@@ -31,6 +34,10 @@ struct SolveResult {
   Eigen::MatrixXf weights;
   std::uint64_t mask_revision = 0; // the Document::mask_weights_revision the solve used
   double seconds = 0.0;            // wall time
+  // #frames head-marker RMS after rigid alignment (mm, NaN where a frame is not aligned), as engine::takeHeadFit
+  // gives it; empty without head markers. Depends on the take and the basis neutral only, so it is there for a take
+  // whose shapes are not all posed yet.
+  std::vector<float> head_rms;
   // What a single frame needs to be re-solved or scored on the UI thread (live feedback, residual heat): the setup
   // the solve used (basis S, marker weights A, settings) and the take's stabilized targets. Shared, read-only.
   std::shared_ptr<const engine::RetargetSetup> setup;

@@ -43,6 +43,7 @@ void Studio::closeDocument() {
   resetViewState();
   solve_.reset();
   document_.reset();
+  updateSolveReports(); // nothing to report without a document
   rig_uploaded_ = false;
   frame_weights_.resize(0, 0);
 }
@@ -139,18 +140,22 @@ void Studio::pollExport() {
 void Studio::pollSolve() {
   SolveResult result;
   if (!solve_job_.takeResult(result)) return;
-  if (!result.status) {
-    setError(result.status.text());
-    solve_ = std::move(result);
-    return;
+  // The take's length reaches the clock also when the take could be read but not solved (shapes without a pose:
+  // the timeline is where their frames are picked).
+  if (result.frame_count > 0 && (clock_take_ != result.take_file || clock_.frameCount() != result.frame_count)) {
+    clock_.setTake(result.rate, result.frame_count);
+    clock_take_ = result.take_file;
   }
-  const bool first = !solve_ || solve_->take_file != result.take_file;
-  solved_mask_revision_ = result.mask_revision;
+  ProjectUiState& ui = project_ui_;
+  if (ui.jump_frame >= 0 && result.frame_count > 0 && ui.jump_take == result.take_file) {
+    clock_.seek(ui.jump_frame); // a jump to a suggested hold in this take
+    ui.jump_frame = -1;
+  }
+  // Missing poses are not an error of the solve: the Basis panel and the timeline say what is missing.
+  if (!result.status && result.shapes_without_pose.empty()) setError(result.status.text());
+  if (result.status) solved_mask_revision_ = result.mask_revision;
   solve_ = std::move(result);
-  if (first) {
-    clock_.setTake(solve_->rate, solve_->frame_count);
-    clock_take_ = solve_->take_file;
-  }
+  updateSolveReports();
   frame_weights_dirty_ = true;
 }
 

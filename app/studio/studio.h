@@ -142,9 +142,13 @@ public:
   static constexpr int kNeutralPose = -1;
   // @return the pose's take and frames (an empty take if the project has none for it)
   engine::BasisFrames basisPose(int pose) const;
-  // Maps a pose to a take frame range (one undo step; re-solves). @return false (error() says why) for a bad pose,
-  // first > last, or a frame beyond the take's length when the take's length is known
-  bool setBasisPose(int pose, const engine::BasisFrames& frames);
+  // Maps a pose to a take frame range, or a shape to the rig (BasisFrames::rig()) (one undo step; re-solves).
+  // @param[in] label  the undo step's name ("" = "Basis <pose>")
+  // @return false (error() says why) for a bad pose, first > last, a frame beyond the take's length when the take's
+  //         length is known, or the neutral from the rig
+  bool setBasisPose(int pose, const engine::BasisFrames& frames, const std::string& label = "");
+  // Gives a rig shape its pose from the rig itself (the "From rig" button; one undo step).
+  bool usePoseFromRig(int pose) { return setBasisPose(pose, engine::BasisFrames::rig(), ""); }
   // Assigns the current timeline frame of the current take to the pose. @return false without a playing take
   bool useCurrentFrame(int pose);
   // Selects a pose in the Basis panel; if its take is the timeline's take the timeline seeks to its first frame,
@@ -153,6 +157,39 @@ public:
   int selectedBasisPose() const { return project_ui_.selected_pose; }
   // True while the Basis panel reads a take for its preview and frame checks.
   bool readingBasisTake() const { return project_ui_.takes.loading(); }
+  // [SECTION] Basis suggestions and diagnostics (studio_basis.cpp, studio_basis_panels.cpp)
+  // "Suggest from take": engine::suggestBasisFromTakes on the timeline's take (or every take of the project) in the
+  // background; the "Suggested basis" window lists the result. @return false (error() says why) if it cannot start
+  bool suggestBasis(bool all_takes);
+  bool suggestingBasis() const { return project_ui_.suggestion_job.running(); }
+  // Waits for the search (the next frameTick shows it). @return true if it finished in time
+  bool waitForSuggestion(double seconds) { return project_ui_.suggestion_job.wait(seconds); }
+  // The last suggestion (nullopt before one, or after an error: suggestionError()).
+  const std::optional<engine::TakeBasisSuggestion>& basisSuggestion() const { return project_ui_.suggestion; }
+  const std::string& suggestionError() const { return project_ui_.suggestion_error; }
+  // Row `row` of the suggestion: accepted when the project holds exactly its suggested pose (so undo un-accepts it).
+  bool suggestionAccepted(int row) const;
+  bool suggestionRejected(int row) const;
+  // Accepts a row's best hold as the shape's pose (one undo step, "Accept suggested <shape>"). @return false for a
+  // bad row or a row without a match
+  bool acceptSuggestion(int row);
+  // Rejects a row: "Accept all confident" skips it.
+  void rejectSuggestion(int row);
+  // Accepts every confident row not rejected nor accepted yet, as one undo step. @return how many it accepted
+  int acceptConfidentSuggestions();
+  // Moves the timeline to a row's hold (runner_up -1) or to one of its runner-ups, switching the timeline's take
+  // when the hold is in another take (the seek happens once that take is read). @return false for a bad row
+  bool jumpToSuggestion(int row, int runner_up = -1);
+  // The basis diagnostics of the last solve's set-up (engine::setupWarnings and engine::observationReport),
+  // recomputed with each solve, so after every basis or mask edit. Empty until the basis is complete and solved.
+  bool basisDiagnosticsReady() const { return project_ui_.diagnostics_ready; }
+  const std::vector<std::string>& basisWarnings() const { return project_ui_.basis_warnings; }
+  const std::vector<std::string>& markerLayoutReport() const { return project_ui_.layout_report; }
+  // The timeline take's head-marker RMS after alignment, per frame (mm, NaN: not aligned; engine::takeHeadFit),
+  // and its statistics. Empty without head markers or before the take is read.
+  const std::vector<float>& headFit() const;
+  const engine::HeadFitStats& headFitStats() const { return project_ui_.head_fit; }
+
   // Starts "Place markers" in the background (the result is one undo step and re-solves). @return false if it
   // cannot start (no project, already running)
   bool placeMarkers();
@@ -226,6 +263,13 @@ private:
   void drawFileMenuItems();
   void drawBasis();
   void drawBasisPreview(const engine::BasisFrames& frames);
+  void drawBasisEditor();
+  void drawBasisSuggestionControls();
+  void drawSuggestionWindow();
+  void drawBasisDiagnostics();
+  void drawHeadFitStrip(const glm::vec2& size);
+  void pollSuggestion();
+  void updateSolveReports(); // the basis diagnostics and the head fit of a solve that landed
   void drawMarkers();
   void drawProjectDialogs();
 

@@ -73,8 +73,11 @@ void Studio::drawMenuBar() {
   if (ImGui::BeginMenu("Edit")) {
     const bool can_undo = document_ && document_->undo.canUndo() && !stroke_;
     const bool can_redo = document_ && document_->undo.canRedo() && !stroke_;
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, can_undo)) document_->undo.undo();
-    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, can_redo)) document_->undo.redo();
+    // The step's name, e.g. "Undo Accept suggested jawOpen" (the ## suffix keeps the item's id stable).
+    const std::string undo = "Undo " + (can_undo ? document_->undo.undoLabel() : std::string()) + "##undo";
+    const std::string redo = "Redo " + (can_redo ? document_->undo.redoLabel() : std::string()) + "##redo";
+    if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, can_undo)) document_->undo.undo();
+    if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z", false, can_redo)) document_->undo.redo();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -254,6 +257,10 @@ void Studio::drawTimeline(const ScreenRect& rect) {
   } else if (solve_ && solve_->status.ok()) {
     ImGui::TextDisabled("solved %d frames in %.2f s, fit %.2f mm", solve_->frame_count, solve_->seconds,
                         solve_->summary.mean_fit_rms);
+  } else if (solve_ && !solve_->shapes_without_pose.empty()) {
+    ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "not solved: %zu shape%s without a pose",
+                       solve_->shapes_without_pose.size(), solve_->shapes_without_pose.size() == 1 ? "" : "s");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", solve_->status.text().c_str());
   } else if (solve_) {
     ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "solve failed");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", solve_->status.text().c_str());
@@ -265,9 +272,13 @@ void Studio::drawTimeline(const ScreenRect& rect) {
     ImGui::SameLine();
     ImGui::TextDisabled("%s", export_message_.c_str());
   }
-  // Scrub bar with the weight curves behind it.
+  // Scrub bar with the weight curves behind it, and the head-marker fit in a strip under it.
   const ImVec2 avail = ImGui::GetContentRegionAvail();
-  drawWeightCurves(glm::vec2(avail.x, std::max(avail.y, 30.0f * s)));
+  const bool head_fit = !headFit().empty() && static_cast<int>(headFit().size()) == clock_.frameCount();
+  const float strip = head_fit ? 18.0f * s : 0.0f;
+  const float spacing = head_fit ? ImGui::GetStyle().ItemSpacing.y : 0.0f;
+  drawWeightCurves(glm::vec2(avail.x, std::max(avail.y - strip - spacing, 30.0f * s)));
+  if (head_fit) drawHeadFitStrip(glm::vec2(avail.x, strip));
   ImGui::End();
 }
 
@@ -380,6 +391,7 @@ void Studio::drawHelp() {
 
 void Studio::drawDialogs() {
   drawProjectDialogs();
+  drawSuggestionWindow();
 }
 
 } // namespace studio

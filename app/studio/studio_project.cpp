@@ -100,6 +100,12 @@ void Studio::afterOpen() {
   ui.selected_pose = -2;
   ui.basis_error.clear();
   ui.placement_summary.clear();
+  ui.suggestion.reset();
+  ui.suggestion_rejected.clear();
+  ui.suggestion_error.clear();
+  ui.suggestion_window = false;
+  ui.jump_take.clear();
+  ui.jump_frame = -1;
   ui.seen_project_revision = doc.project_revision;
   ui.setup_stale = false;
   ui.dirty_seconds = 0.0;
@@ -139,6 +145,10 @@ void Studio::stopProjectJobs() {
   ui.placement.takeResult(dropped);
   ui.autosave.wait();
   ui.autosave.takeResult();
+  // The suggestion cannot be interrupted either (engine::suggestBasisFromTakes has no cancel).
+  ui.suggestion_job.wait();
+  BasisSuggestionResult suggestion;
+  ui.suggestion_job.takeResult(suggestion);
   ui.takes.clear();
   ui.guard = GuardAction::kNone;
   ui.guard_open.clear();
@@ -247,6 +257,7 @@ void Studio::tickProjectHandling(double seconds) {
   if (!document_) return;
   ProjectUiState& ui = project_ui_;
   Document& doc = *document_;
+  pollSuggestion();
   MarkerPlacementResult placed;
   if (ui.placement.takeResult(placed)) {
     if (!placed.status) {
@@ -289,7 +300,7 @@ engine::BasisFrames Studio::basisPose(int pose) const {
   return it == project.basis_shapes.end() ? engine::BasisFrames{} : it->second;
 }
 
-bool Studio::setBasisPose(int pose, const engine::BasisFrames& frames) {
+bool Studio::setBasisPose(int pose, const engine::BasisFrames& frames, const std::string& label) {
   if (!document_) return false;
   Document& doc = *document_;
   ProjectUiState& ui = project_ui_;
@@ -303,6 +314,17 @@ bool Studio::setBasisPose(int pose, const engine::BasisFrames& frames) {
     return fail("basis pose " + std::to_string(pose) + " does not exist (the rig has " + std::to_string(shapes) +
                 " shapes)");
   const std::string name = pose == kNeutralPose ? "neutral" : doc.project.rig.shapes[pose].name;
+  if (frames.from_rig && pose == kNeutralPose)
+    return fail("basis pose \"neutral\": the neutral must be a captured frame (rig poses are built on it)");
+  if (frames.from_rig) {
+    // A rig pose is the neutral frame's markers plus the shape's delta at each marker: no take, no frames.
+    ui.basis_error.clear();
+    if (basisPose(pose) == engine::BasisFrames::rig()) return true;
+    const ProjectPoses before = ProjectPoses::of(doc.project);
+    doc.project.basis_shapes[name] = engine::BasisFrames::rig();
+    doc.undo.pushCommand(std::make_unique<ProjectEditCommand>(&doc, before, label.empty() ? name + " from rig" : label));
+    return true;
+  }
   if (frames.take.empty()) return fail("basis pose \"" + name + "\": choose a take");
   if (frames.first < 0 || frames.last < frames.first)
     return fail("basis pose \"" + name + "\": frames " + std::to_string(frames.first) + ".." +
@@ -317,13 +339,13 @@ bool Studio::setBasisPose(int pose, const engine::BasisFrames& frames) {
                 " is out of range (the take has " + std::to_string(frame_count) + " frames)");
   const engine::BasisFrames current = basisPose(pose);
   ui.basis_error.clear();
-  if (current.take == frames.take && current.first == frames.first && current.last == frames.last) return true;
+  if (current == frames) return true;
   const ProjectPoses before = ProjectPoses::of(doc.project);
   if (pose == kNeutralPose)
     doc.project.basis_neutral = frames;
   else
     doc.project.basis_shapes[name] = frames;
-  doc.undo.pushCommand(std::make_unique<ProjectEditCommand>(&doc, before, "Basis " + name));
+  doc.undo.pushCommand(std::make_unique<ProjectEditCommand>(&doc, before, label.empty() ? "Basis " + name : label));
   if (ui.selected_pose == pose) {
     ui.edit_first = frames.first;
     ui.edit_last = frames.last;

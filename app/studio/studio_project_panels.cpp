@@ -15,8 +15,11 @@ namespace {
 
 const ImVec4 kErrorColour(1.0f, 0.45f, 0.4f, 1.0f);
 
+const ImVec4 kWarningColour(1.0f, 0.75f, 0.3f, 1.0f);
+
 std::string framesText(const engine::BasisFrames& frames) {
-  if (frames.take.empty()) return "(none)";
+  if (frames.from_rig) return "rig";
+  if (frames.take.empty()) return "no pose";
   return frames.first == frames.last ? std::to_string(frames.first)
                                      : std::to_string(frames.first) + ".." + std::to_string(frames.last);
 }
@@ -54,6 +57,16 @@ void Studio::drawBasis() {
   ProjectUiState& ui = project_ui_;
   const float s = options_.ui_scale;
   const int shapes = static_cast<int>(doc.project.rig.shapes.size());
+  // Shapes without a pose load (to be completed here) but block the solve: say so above the list.
+  const std::vector<std::string> missing = doc.project.shapesWithoutPose();
+  if (!missing.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(kWarningColour,
+                       "%zu of %d shapes have no pose: no solve until each has one. Give each a frame (Use current "
+                       "frame), a suggestion (Suggest from take) or its pose from the rig (From rig).",
+                       missing.size(), shapes);
+    ImGui::PopTextWrapPos();
+  }
   // One row per pose, neutral first; clicking a row selects the pose for editing and shows its frame.
   const float rows_height = ImGui::GetTextLineHeightWithSpacing() * static_cast<float>(std::min(shapes + 2, 9));
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersOuter;
@@ -73,16 +86,30 @@ void Studio::drawBasis() {
         selectBasisPose(pose);
       ImGui::PopID();
       ImGui::TableSetColumnIndex(1);
-      ImGui::TextDisabled("%s", frames.take.filename().string().c_str());
+      if (frames.from_rig)
+        ImGui::TextDisabled("(from the rig)");
+      else
+        ImGui::TextDisabled("%s", frames.take.filename().string().c_str());
       ImGui::TableSetColumnIndex(2);
-      ImGui::TextUnformatted(framesText(frames).c_str());
+      if (!frames.from_rig && frames.take.empty())
+        ImGui::TextColored(kErrorColour, "%s", framesText(frames).c_str());
+      else
+        ImGui::TextUnformatted(framesText(frames).c_str());
     }
     ImGui::EndTable();
   }
-  if (ui.selected_pose < kNeutralPose || ui.selected_pose >= shapes) {
+  if (ui.selected_pose < kNeutralPose || ui.selected_pose >= shapes)
     ImGui::TextDisabled("click a pose to edit its frame");
-    return;
-  }
+  else
+    drawBasisEditor();
+  drawBasisSuggestionControls();
+  drawBasisDiagnostics();
+}
+
+void Studio::drawBasisEditor() {
+  Document& doc = *document_;
+  ProjectUiState& ui = project_ui_;
+  const float s = options_.ui_scale;
   const int pose = ui.selected_pose;
   engine::BasisFrames frames = basisPose(pose);
   // The take: any take the project knows (timeline takes and the basis takes, usually the training take).
@@ -92,17 +119,21 @@ void Studio::drawBasis() {
     known.insert(entry.second.take);
   known.erase(std::filesystem::path());
   ImGui::SetNextItemWidth(-60.0f * s);
-  if (ImGui::BeginCombo("take", frames.take.empty() ? "(none)" : frames.take.filename().string().c_str())) {
+  const std::string take_label =
+      frames.from_rig ? "(from the rig)" : frames.take.empty() ? "(none)" : frames.take.filename().string();
+  if (ImGui::BeginCombo("take", take_label.c_str())) {
     for (const std::filesystem::path& take : known)
       if (ImGui::Selectable(take.filename().string().c_str(), take == frames.take)) {
         engine::BasisFrames changed = frames;
         changed.take = take;
+        changed.from_rig = false;
         setBasisPose(pose, changed);
         selectBasisPose(pose);
       }
     ImGui::EndCombo();
   }
   // Frames: applied (one undo step) when the field is left after an edit.
+  ImGui::BeginDisabled(frames.from_rig); // a rig pose has no frames
   ImGui::SetNextItemWidth(90.0f * s);
   ImGui::InputInt("first", &ui.edit_first);
   const bool first_done = ImGui::IsItemDeactivatedAfterEdit();
@@ -110,6 +141,7 @@ void Studio::drawBasis() {
   ImGui::SetNextItemWidth(90.0f * s);
   ImGui::InputInt("last", &ui.edit_last);
   const bool last_done = ImGui::IsItemDeactivatedAfterEdit();
+  ImGui::EndDisabled();
   if (first_done || last_done) {
     engine::BasisFrames changed = frames;
     changed.first = ui.edit_first;
@@ -127,6 +159,14 @@ void Studio::drawBasis() {
     ImGui::SetTooltip("Assign the timeline's frame %d of %s to this pose", clock_.frame(),
                       doc.project.takes.empty() ? "-" : doc.project.takes[take_index_].filename().string().c_str());
   ImGui::SameLine();
+  ImGui::BeginDisabled(pose == kNeutralPose || frames.from_rig);
+  if (ImGui::Button("From rig")) usePoseFromRig(pose);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip(pose == kNeutralPose ? "The neutral must be a captured frame"
+                                           : "Take this pose from the rig: the neutral frame's markers plus the shape's "
+                                             "delta at each marker (needs every marker's UV). Undoable.");
+  ImGui::SameLine();
   if (ImGui::Button("Show")) selectBasisPose(pose);
   if (!ui.basis_error.empty()) {
     ImGui::PushTextWrapPos(0.0f);
@@ -134,6 +174,10 @@ void Studio::drawBasis() {
     ImGui::PopTextWrapPos();
   }
   frames = basisPose(pose);
+  if (frames.from_rig) {
+    ImGui::TextDisabled("from the rig: no frame to show");
+    return;
+  }
   const bool on_timeline = !doc.project.takes.empty() && doc.project.takes[take_index_] == frames.take;
   if (on_timeline)
     ImGui::TextDisabled("on the timeline: frame %d", frames.first);
