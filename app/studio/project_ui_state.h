@@ -49,6 +49,7 @@ struct ProjectUiState {
   int selected_pose = -2; // -1 the neutral, 0.. rig shapes, -2 none
   int edit_first = 0, edit_last = 0, edit_take = 0;
   std::string basis_error; // shown in the panel
+  bool open_basis_panel = false; // open the panel's header at the next frame (shapes without a pose at open)
   TakePreview takes;
 
   // [SECTION] Suggest from take (the "Suggested basis" window)

@@ -64,8 +64,7 @@ bool Studio::suggestionAccepted(int row) const {
   const engine::ShapeSuggestion& shape = ui.suggestion->shapes[row];
   if (!shape.best.valid()) return false;
   const auto it = document_->project.basis_shapes.find(ui.suggestion->shape_names[row]);
-  return it != document_->project.basis_shapes.end() &&
-         it->second == engine::suggestedPose(*ui.suggestion, shape.best);
+  return it != document_->project.basis_shapes.end() && it->second == engine::suggestedPose(*ui.suggestion, shape.best);
 }
 
 bool Studio::suggestionRejected(int row) const {
@@ -155,9 +154,8 @@ void Studio::updateSolveReports() {
   // The set-up holds the basis and the live marker weights the solve used: the masks as painted.
   const engine::RetargetSetup& setup = *solve_->setup;
   ui.basis_warnings = engine::setupWarnings(document_->project, setup);
-  ui.layout_report =
-      engine::observationReport(engine::setupDiagnostics(document_->project, setup), setup.shape_names,
-                                setup.region_names);
+  ui.layout_report = engine::observationReport(engine::setupDiagnostics(document_->project, setup), setup.shape_names,
+                                               setup.region_names);
   ui.diagnostics_ready = true;
 }
 

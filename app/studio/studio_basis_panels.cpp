@@ -192,7 +192,7 @@ void Studio::drawBasisDiagnostics() {
   ImGui::PushTextWrapPos(0.0f);
   if (!ui.diagnostics_ready) {
     const bool missing = !document_->project.shapesWithoutPose().empty();
-    ImGui::TextDisabled(missing             ? "the basis diagnostics come once every shape has a pose"
+    ImGui::TextDisabled(missing                ? "the basis diagnostics come once every shape has a pose"
                         : solve_job_.running() ? "waiting for the solve..."
                                                : "no diagnostics: the take is not solved");
   } else {

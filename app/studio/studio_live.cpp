@@ -45,7 +45,8 @@ void Studio::pollCompareSolve() {
   Document& doc = *document_;
   SolveResult result;
   if (views_.compare_job.takeResult(result)) {
-    if (!result.status) setError("global solve: " + result.status.text());
+    // (shapes without a pose: the Basis panel says so already)
+    if (!result.status && result.shapes_without_pose.empty()) setError("global solve: " + result.status.text());
     views_.compare = std::move(result);
     views_.compare_dirty = true;
   }

@@ -123,6 +123,8 @@ void Studio::drawSidebar(const ScreenRect& rect) {
     if (ImGui::Button("Save As...")) showSaveAsDialog();
   }
   if (ImGui::CollapsingHeader("Regions", ImGuiTreeNodeFlags_DefaultOpen)) drawRegions();
+  if (project_ui_.open_basis_panel) ImGui::SetNextItemOpen(true);
+  project_ui_.open_basis_panel = false;
   if (ImGui::CollapsingHeader("Basis")) drawBasis();
   if (ImGui::CollapsingHeader("Markers")) drawMarkers();
   if (ImGui::CollapsingHeader("Brush", ImGuiTreeNodeFlags_DefaultOpen)) drawBrush();

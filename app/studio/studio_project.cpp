@@ -100,6 +100,8 @@ void Studio::afterOpen() {
   ui.selected_pose = -2;
   ui.basis_error.clear();
   ui.placement_summary.clear();
+  // Shapes without a pose are what the user does next: show the Basis panel with its notice.
+  ui.open_basis_panel = !doc.project.shapesWithoutPose().empty();
   ui.suggestion.reset();
   ui.suggestion_rejected.clear();
   ui.suggestion_error.clear();
@@ -322,7 +324,8 @@ bool Studio::setBasisPose(int pose, const engine::BasisFrames& frames, const std
     if (basisPose(pose) == engine::BasisFrames::rig()) return true;
     const ProjectPoses before = ProjectPoses::of(doc.project);
     doc.project.basis_shapes[name] = engine::BasisFrames::rig();
-    doc.undo.pushCommand(std::make_unique<ProjectEditCommand>(&doc, before, label.empty() ? name + " from rig" : label));
+    doc.undo.pushCommand(
+        std::make_unique<ProjectEditCommand>(&doc, before, label.empty() ? name + " from rig" : label));
     return true;
   }
   if (frames.take.empty()) return fail("basis pose \"" + name + "\": choose a take");

@@ -119,8 +119,9 @@ void Studio::drawBasisEditor() {
     known.insert(entry.second.take);
   known.erase(std::filesystem::path());
   ImGui::SetNextItemWidth(-60.0f * s);
-  const std::string take_label =
-      frames.from_rig ? "(from the rig)" : frames.take.empty() ? "(none)" : frames.take.filename().string();
+  const std::string take_label = frames.from_rig       ? "(from the rig)"
+                                 : frames.take.empty() ? "(none)"
+                                                       : frames.take.filename().string();
   if (ImGui::BeginCombo("take", take_label.c_str())) {
     for (const std::filesystem::path& take : known)
       if (ImGui::Selectable(take.filename().string().c_str(), take == frames.take)) {
@@ -163,9 +164,10 @@ void Studio::drawBasisEditor() {
   if (ImGui::Button("From rig")) usePoseFromRig(pose);
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-    ImGui::SetTooltip(pose == kNeutralPose ? "The neutral must be a captured frame"
-                                           : "Take this pose from the rig: the neutral frame's markers plus the shape's "
-                                             "delta at each marker (needs every marker's UV). Undoable.");
+    ImGui::SetTooltip(pose == kNeutralPose
+                          ? "The neutral must be a captured frame"
+                          : "Take this pose from the rig: the neutral frame's markers plus the shape's "
+                            "delta at each marker (needs every marker's UV). Undoable.");
   ImGui::SameLine();
   if (ImGui::Button("Show")) selectBasisPose(pose);
   if (!ui.basis_error.empty()) {

@@ -55,7 +55,8 @@ struct SampleRom {
       for (int f = 0; f < mesh.faceCount(); ++f)
         if (mesh.face_material[f] == 0 && (mesh.F.row(f).array() == m.vertex).any()) {
           Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-          for (int c = 0; c < 3; ++c) centre += mesh.UV.row(mesh.FUV(f, c)).cast<double>().transpose() / 3.0;
+          for (int c = 0; c < 3; ++c)
+            centre += mesh.UV.row(mesh.FUV(f, c)).cast<double>().transpose() / 3.0;
           project.marker_uv[m.name] = 0.999 * m.uv.cast<double>() + 0.001 * centre;
           break;
         }
@@ -69,7 +70,8 @@ struct SampleRom {
     constexpr int kRest = 30, kRamp = 18, kHold = 30, kGap = 12;
     const int shapes = rig.shapeCount();
     std::vector<int> order(shapes);
-    for (int i = 0; i < shapes; ++i) order[i] = i;
+    for (int i = 0; i < shapes; ++i)
+      order[i] = i;
     std::mt19937 random(seed);
     std::shuffle(order.begin(), order.end(), random);
     std::uniform_real_distribution<double> amplitude(0.7, 1.3);
@@ -84,16 +86,20 @@ struct SampleRom {
         weights(i, f + k) = a * eased;
         weights(i, f + kRamp + kHold + (kRamp - 1 - k)) = a * eased;
       }
-      for (int k = 0; k < kHold; ++k) weights(i, f + kRamp + k) = a;
+      for (int k = 0; k < kHold; ++k)
+        weights(i, f + kRamp + k) = a;
       // the hold: the frames within 10% of the amplitude (the top of each eased ramp is held too)
       holds[i] = {f, f};
-      while (weights(i, holds[i].first) < 0.9 * a) ++holds[i].first;
+      while (weights(i, holds[i].first) < 0.9 * a)
+        ++holds[i].first;
       holds[i].last = holds[i].first;
-      while (weights(i, holds[i].last + 1) >= 0.9 * a) ++holds[i].last;
+      while (weights(i, holds[i].last + 1) >= 0.9 * a)
+        ++holds[i].last;
       f += 2 * kRamp + kHold + kGap;
     }
     std::vector<engine::Mesh::RowsX3f> deltas;
-    for (const auto& s : rig.shapes) deltas.push_back(s.delta);
+    for (const auto& s : rig.shapes)
+      deltas.push_back(s.delta);
     engine::SyntheticTakeSpec spec;
     spec.millimetres_per_unit = millimetres_per_unit;
     spec.noise_mm = noise_mm;

@@ -3,6 +3,7 @@
 // and the head-marker fit strip on the timeline.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -82,9 +83,8 @@ bool sameCurve(const std::vector<float>& a, const std::vector<float>& b) {
 
 TEST(StudioBasis, ProjectWithoutBasisShapesLoadsReadsTheTakeAndWaitsForEveryPose) {
   ScopedConfig config;
-  const fs::path project = editedSample(config, "no_shapes.json", [](nlohmann::json& json) {
-    json["basis"].erase("shapes");
-  });
+  const fs::path project =
+      editedSample(config, "no_shapes.json", [](nlohmann::json& json) { json["basis"].erase("shapes"); });
   HeadlessImGui imgui;
   render::MockRenderer renderer;
   studio::Studio app(renderer, testOptions());
@@ -101,8 +101,10 @@ TEST(StudioBasis, ProjectWithoutBasisShapesLoadsReadsTheTakeAndWaitsForEveryPose
   EXPECT_GT(app.clock().frameCount(), 0) << "the timeline still plays the take, to pick the poses' frames";
   EXPECT_FALSE(app.headFit().empty()) << "the head fit needs the neutral only";
   EXPECT_FALSE(app.basisDiagnosticsReady());
-  // The Basis panel with its notice and every row marked "no pose", the timeline's "not solved" status.
-  openSidebarHeader("Basis");
+  // The Basis panel opened by itself, with its notice and every row marked "no pose"; the timeline's "not solved".
+  ImGuiWindow* tools = ImGui::FindWindowByName("Tools");
+  ASSERT_NE(tools, nullptr);
+  EXPECT_EQ(tools->StateStorage.GetInt(tools->GetID("Basis"), 0), 1) << "the Basis panel is open";
   frames(app, 3);
   for (int pose = 0; pose < doc.rig.shapeCount(); ++pose) {
     EXPECT_TRUE(app.basisPose(pose).take.empty());
@@ -112,9 +114,8 @@ TEST(StudioBasis, ProjectWithoutBasisShapesLoadsReadsTheTakeAndWaitsForEveryPose
 
 TEST(StudioBasis, IncompleteBasisSolvesOnceTheLastPoseIsGiven) {
   ScopedConfig config;
-  const fs::path project = editedSample(config, "incomplete.json", [](nlohmann::json& json) {
-    json["basis"]["shapes"].erase("blink");
-  });
+  const fs::path project =
+      editedSample(config, "incomplete.json", [](nlohmann::json& json) { json["basis"]["shapes"].erase("blink"); });
   HeadlessImGui imgui;
   render::MockRenderer renderer;
   studio::Studio app(renderer, testOptions());
@@ -227,8 +228,7 @@ TEST(StudioBasis, SuggestFromTakeListsTheEnginesHoldsJumpsToThemAndAcceptsUndoab
   // The same as the engine's (what `mocapblend suggest-basis` prints), and every shape inside its hold.
   engine::TakeCache cache;
   engine::TakeBasisSuggestion expected;
-  ASSERT_TRUE(
-      engine::suggestBasisFromTakes(doc.project, doc.rig, {doc.project.takes[1]}, {}, cache, expected).ok());
+  ASSERT_TRUE(engine::suggestBasisFromTakes(doc.project, doc.rig, {doc.project.takes[1]}, {}, cache, expected).ok());
   ASSERT_EQ(suggestion.shapes.size(), expected.shapes.size());
   ASSERT_EQ(suggestion.shapes.size(), static_cast<size_t>(doc.rig.shapeCount()));
   for (size_t row = 0; row < suggestion.shapes.size(); ++row) {
@@ -298,9 +298,8 @@ TEST(StudioBasis, SuggestFromTakeListsTheEnginesHoldsJumpsToThemAndAcceptsUndoab
 
 TEST(StudioBasis, SuggestFromTakeWithoutMarkerUvsShowsTheEnginesError) {
   ScopedConfig config;
-  const fs::path project = editedSample(config, "unplaced.json", [](nlohmann::json& json) {
-    json["markers"]["uv"] = nlohmann::json::object();
-  });
+  const fs::path project = editedSample(config, "unplaced.json",
+                                        [](nlohmann::json& json) { json["markers"]["uv"] = nlohmann::json::object(); });
   HeadlessImGui imgui;
   render::MockRenderer renderer;
   studio::Studio app(renderer, testOptions());
@@ -331,9 +330,8 @@ TEST(StudioBasis, DiagnosticsNameShapesSharingFramesAndFollowBasisEdits) {
   engine::RetargetSetup setup;
   ASSERT_TRUE(engine::prepareRetarget(doc.project, {}, cache, setup).ok());
   EXPECT_EQ(app.basisWarnings(), engine::setupWarnings(doc.project, setup));
-  EXPECT_EQ(app.markerLayoutReport(),
-            engine::observationReport(engine::setupDiagnostics(doc.project, setup), setup.shape_names,
-                                      setup.region_names));
+  EXPECT_EQ(app.markerLayoutReport(), engine::observationReport(engine::setupDiagnostics(doc.project, setup),
+                                                                setup.shape_names, setup.region_names));
   const size_t warnings_before = app.basisWarnings().size();
 
   // Two shapes given the same frame: named in a warning once the re-solve lands.
@@ -353,6 +351,33 @@ TEST(StudioBasis, DiagnosticsNameShapesSharingFramesAndFollowBasisEdits) {
   ASSERT_TRUE(doc.undo.undo());
   settle(app);
   EXPECT_EQ(app.basisWarnings().size(), warnings_before);
+}
+
+bool mentions(const std::vector<std::string>& lines, const std::string& text) {
+  return std::any_of(lines.begin(), lines.end(), [&](const std::string& line) { return line.find(text) != line.npos; });
+}
+
+TEST(StudioBasis, MarkerLayoutReportFollowsTheMasksAsPainted) {
+  ScopedConfig config;
+  const fs::path project = test_support::writeSample(config.dir);
+  HeadlessImGui imgui;
+  render::MockRenderer renderer;
+  studio::Studio app(renderer, testOptions());
+  ASSERT_TRUE(app.openProject(project)) << app.error();
+  settle(app);
+  ASSERT_TRUE(app.basisDiagnosticsReady());
+  EXPECT_FALSE(mentions(app.markerLayoutReport(), "\"extra\""));
+  // A new, empty region weights no marker: it observes no shape, and the report (of the live masks) says so.
+  ASSERT_TRUE(app.addRegion("extra"));
+  settle(app);
+  ASSERT_TRUE(app.basisDiagnosticsReady());
+  EXPECT_TRUE(mentions(app.markerLayoutReport(), "region \"extra\" (0 weighted markers) barely observes"))
+      << (app.markerLayoutReport().empty() ? "(empty report)" : app.markerLayoutReport().back());
+  openSidebarHeader("Basis");
+  frames(app, 2);
+  ASSERT_TRUE(app.document()->undo.undo());
+  settle(app);
+  EXPECT_FALSE(mentions(app.markerLayoutReport(), "\"extra\""));
 }
 
 // [SECTION] Head fit
