@@ -92,15 +92,12 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
   const double noise_variance = lowerQuartile(steps) / (2.0 * std::max(1.0, k - 0.674 * std::sqrt(2.0 * k)));
   for (int f = 0; f < frames; ++f)
     if (usable[f]) norm[f] = std::sqrt(std::max(norm[f] * norm[f] - k * noise_variance, 0.7 * norm[f] * norm[f]));
-  // all dot products at once: #shapes by #frames (non-finite columns are never read)
+  // non-finite columns zeroed: they are never read, but must not poison the product below
   Eigen::MatrixXd clean = displacement;
   for (int f = 0; f < frames; ++f)
     if (!usable[f]) clean.col(f).setZero();
-  Eigen::MatrixXd P(predicted.rows(), static_cast<Eigen::Index>(shapes.size()));
-  for (size_t s = 0; s < shapes.size(); ++s)
-    P.col(static_cast<Eigen::Index>(s)) = predicted.col(shapes[s]);
-  const Eigen::MatrixXd dots = P.transpose() * clean;
-  // per frame, the best cosine of any predicted shape (all of them, not only the ones asked for)
+  // every shape's dot products with every frame, at once: #shapes by #frames (the best cosine below needs all of
+  // them, not only the ones asked for)
   const Eigen::VectorXd all_norms = predicted.colwise().norm().transpose();
   const Eigen::MatrixXd all_dots = predicted.transpose() * clean;
   Eigen::VectorXd best_cosine = Eigen::VectorXd::Zero(frames);
@@ -115,15 +112,16 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
   for (size_t s = 0; s < shapes.size(); ++s) {
     ShapeSuggestion& suggestion = out[s];
     suggestion.shape = shapes[s];
-    const double p2 = P.col(static_cast<Eigen::Index>(s)).squaredNorm();
+    const Eigen::Index row = shapes[s];
+    const double p2 = all_norms[row] * all_norms[row];
     if (!(p2 > 0.0)) continue; // the shape does not move any marker: nothing to match
     const double p = std::sqrt(p2);
-    auto cosine = [&](int f) { return moving[f] ? std::clamp(dots(s, f) / (norm[f] * p), 0.0, 1.0) : 0.0; };
-    auto amplitude = [&](int f) { return dots(s, f) / p2; };
+    auto cosine = [&](int f) { return moving[f] ? std::clamp(all_dots(row, f) / (norm[f] * p), 0.0, 1.0) : 0.0; };
+    auto amplitude = [&](int f) { return all_dots(row, f) / p2; };
     // a frame counts for this shape when its motion points along it and no other shape explains it clearly better;
     // the value is averaged over a hold's minimum length, so a plateau beats a noise spike
     for (int f = 0; f < frames; ++f)
-      raw[f] = (usable[f] && moving[f] && dots(s, f) > 0.0 && cosine(f) >= best_cosine[f] - kBetterShapeMargin)
+      raw[f] = (usable[f] && moving[f] && all_dots(row, f) > 0.0 && cosine(f) >= best_cosine[f] - kBetterShapeMargin)
                    ? std::pow(cosine(f), 4) * amplitude(f)
                    : 0.0;
     const int half_window = min_hold / 2;
