@@ -32,3 +32,19 @@ endforeach()
 if(TARGET export_bench)
   target_include_directories(export_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # ict_fixture.h
 endif()
+
+# The figures of docs/RESULTS.md (a program, not a benchmark): needs ../shared/data and the CLI.
+add_executable(animface_results results/animface_results.cpp results/plot_png.cpp)
+target_link_libraries(animface_results PRIVATE mocapblend_engine)
+target_include_directories(animface_results PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_CURRENT_SOURCE_DIR}/results)
+target_compile_options(animface_results PRIVATE ${PROJECT_WARNINGS} -Wno-restrict -Wno-missing-field-initializers)
+target_compile_definitions(animface_results PRIVATE MOCAPBLEND_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+  MOCAPBLEND_CLI="$<TARGET_FILE:mocapblend>")
+add_dependencies(animface_results mocapblend)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(animface_results PRIVATE nlohmann_json::nlohmann_json)
+add_executable(figure2_results results/figure2_results.cpp results/plot_png.cpp)
+target_link_libraries(figure2_results PRIVATE mocapblend_engine nlohmann_json::nlohmann_json)
+target_include_directories(figure2_results PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_CURRENT_SOURCE_DIR}/results)
+target_compile_options(figure2_results PRIVATE ${PROJECT_WARNINGS} -Wno-restrict -Wno-missing-field-initializers)
+target_compile_definitions(figure2_results PRIVATE MOCAPBLEND_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")

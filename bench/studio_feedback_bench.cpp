@@ -3,6 +3,7 @@
 //   paint the dab (MaskPainter through a StrokeUndoScope)
 //   -> update r_k(v) and m_k(q) over the dab's dirty texels (LiveMaskWeights; "FullRecompute" variants re-read the
 //      whole masks with vertexRegionWeights + markerRegionWeights instead)
+//   -> recompute the region influence from the new r_k(v) and the shapes each region solves (ShapeMotion)
 //   -> re-solve the current frame with the new m_k(q) (FrameResolve: set-up of the per-region G_k, then the solve)
 //   -> re-blend: "Gpu" = the row-major r_k(v) buffer the GPU blend uploads (what the studio does);
 //      "CpuBlend" = LocalizedBlend::setRegionWeights + evaluate on the CPU.
@@ -30,6 +31,7 @@
 #include "engine/mask_undo_stack.h"
 #include "engine/mesh_ray_cast.h"
 #include "engine/project.h"
+#include "engine/region_influence.h"
 #include "engine/retarget.h"
 #include "engine/rig.h"
 #include "engine/sample_project.h"
@@ -203,6 +205,10 @@ void feedback(benchmark::State& state, const std::string& name, Weights weights,
     return;
   }
   engine::LocalizedBlend cpu_blend(s->rig, live.vertexWeights());
+  const engine::ShapeMotion motion(s->rig, s->sampling.paintable); // once per rig, as the studio does on load
+  std::vector<std::string> shape_names;
+  for (const auto& shape : s->rig.shapes)
+    shape_names.push_back(shape.name);
   Mesh::RowsX3f positions(s->rig.vertexCount(), 3);
   Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> gpu_regions;
   engine::Brush brush;
@@ -238,7 +244,8 @@ void feedback(benchmark::State& state, const std::string& name, Weights weights,
       m = engine::markerRegionWeights(s->cells, masks, s->marker_uv);
       vertex = &r, marker = &m;
     }
-    resolve.setMarkerWeights(marker->cast<double>());
+    const solver::ShapeMask solved = engine::solvedShapes(motion.influence(*vertex), 0.05, {}, shape_names);
+    resolve.setMarkerWeights(marker->cast<double>(), solved);
     resolve.solve(s->target, s->present.data(), &s->previous, W);
     if (blend == Blend::kGpu) {
       gpu_regions = *vertex; // the buffer GlRenderer::setRegionWeights uploads
@@ -276,6 +283,49 @@ void BM_FeedbackIctFullRecompute(benchmark::State& st) {
   feedback(st, "ict", Weights::kFullRecompute, Blend::kGpu);
 }
 
+// The region influence table of the ICT rig (25 shapes) with 4 regions at 2048^2: sampling the masks at every
+// vertex, then I(k, i) and the shapes each region solves. Target: < 50 ms. (ShapeMotion, |delta_i(v)| per paintable
+// vertex, is built once per rig and timed apart.)
+void BM_RegionInfluenceIct2048(benchmark::State& state) {
+  Scene* s = scene("ict");
+  if (s == nullptr) {
+    state.SkipWithError("scene not available (see stderr)");
+    return;
+  }
+  engine::MaskImage masks(2048, 2048, 4);
+  for (int y = 0; y < 2048; ++y)
+    for (int x = 0; x < 2048; ++x) {
+      const float u = masks.texelCenterU(x) - s->uv_centre.x(), v = masks.texelCenterV(y) - s->uv_centre.y();
+      const float a = 1.0f / (1.0f + std::exp(-u * 60.0f)), b = 1.0f / (1.0f + std::exp(-v * 60.0f));
+      masks.at(0, x, y) = a * b, masks.at(1, x, y) = (1 - a) * b;
+      masks.at(2, x, y) = a * (1 - b), masks.at(3, x, y) = (1 - a) * (1 - b);
+    }
+  const engine::ShapeMotion motion(s->rig, s->sampling.paintable);
+  std::vector<std::string> shape_names;
+  for (const auto& shape : s->rig.shapes)
+    shape_names.push_back(shape.name);
+  for (auto _ : state) {
+    const Eigen::MatrixXf r = engine::vertexRegionWeights(s->sampling, masks);
+    const solver::ShapeMask solved = engine::solvedShapes(motion.influence(r), 0.05, {}, shape_names);
+    benchmark::DoNotOptimize(solved.data());
+  }
+  state.counters["vertices"] = s->rig.vertexCount();
+  state.counters["shapes"] = s->rig.shapeCount();
+}
+void BM_ShapeMotionIct(benchmark::State& state) {
+  Scene* s = scene("ict");
+  if (s == nullptr) {
+    state.SkipWithError("scene not available (see stderr)");
+    return;
+  }
+  for (auto _ : state) {
+    const engine::ShapeMotion motion(s->rig, s->sampling.paintable);
+    benchmark::DoNotOptimize(&motion);
+  }
+}
+
+BENCHMARK(BM_RegionInfluenceIct2048)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ShapeMotionIct)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FeedbackSampleGpu)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FeedbackSampleCpuBlend)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FeedbackSampleFullRecompute)->Unit(benchmark::kMillisecond);

@@ -16,6 +16,7 @@
 
 #include "arguments.h"
 #include "command.h"
+#include "engine/fit_report.h"
 #include "engine/printable.h"
 #include "engine/project.h"
 #include "engine/region_rig_cache.h"
@@ -25,13 +26,15 @@
 #include "engine/take_output.h"
 #include "engine/take_weights.h"
 #include "progress_bar.h"
+#include "solver_options.h"
 
 namespace cli {
 namespace {
 
 constexpr const char* kHelp =
     "usage: mocapblend batch PROJECT [TAKE...] --out DIR [-j N] [--format F,F,...] [--mode localized|global]\n"
-    "                        [--constraint simplex|box] [--damping X] [--smoothing X] [--tolerance X]\n"
+    "                        [--constraint simplex|box] [--damping X] [--smoothing X]\n"
+    "                        [--regularization relative|absolute] [--min-influence X] [--tolerance X]\n"
     "\n"
     "Retargets many takes in parallel (the project's basis and masks are set up once) and writes each take's\n"
     "result to DIR/<take name>.<format>, one file per format. Without TAKE, every take the project lists.\n"
@@ -40,10 +43,12 @@ constexpr const char* kHelp =
     "  --format F,...  csv (default), anim, json, livelink (a Live Link Face CSV, <take>.livelink.csv), and any\n"
     "                  other extension `retarget --out` accepts (glb, gltf)\n"
     "  --tolerance X   key reduction for anim and json (see mocapblend retarget --help)\n"
-    "Solver options are those of `retarget`. A take that cannot be read or solved is reported and skipped (its\n"
+    "%s"
+    "A take that cannot be read or solved is reported and skipped (its\n"
     "files from this run are removed); the others go on. A table of frames, unsolved frames and mean marker\n"
-    "residual per take ends the run. Exits 1 if any take failed. Takes whose file names share a stem\n"
-    "(performance.c3d, performance.trc) are written as <stem>_<ext> (performance_c3d.csv, ...).\n";
+    "residual (mm, over the regions that weight a marker) per take ends the run, with each region's residual.\n"
+    "Exits 1 if any take failed. Takes whose file names share a stem (performance.c3d, performance.trc) are\n"
+    "written as <stem>_<ext> (performance_c3d.csv, ...).\n";
 
 struct Format {
   std::string name;      // as given: csv, anim, livelink, ...
@@ -87,11 +92,11 @@ std::vector<std::string> outputBases(const std::vector<std::filesystem::path>& t
 
 int runBatch(const Words& words) {
   Arguments args;
-  if (!args.parse(words,
-                  {"--out", "-j", "--format", "--mode", "--constraint", "--damping", "--smoothing", "--tolerance"}, {}))
-    return fail("batch: " + args.error());
+  std::set<std::string> option_names = solverOptionNames();
+  option_names.insert({"--out", "-j", "--format", "--tolerance"});
+  if (!args.parse(words, option_names, {})) return fail("batch: " + args.error());
   if (args.help()) {
-    std::fputs(kHelp, stdout);
+    std::printf(kHelp, kSolverOptionsHelp);
     return 0;
   }
   if (args.positionals().empty()) return fail("batch: expected a PROJECT (see mocapblend batch --help)");
@@ -123,27 +128,13 @@ int runBatch(const Words& words) {
   engine::RetargetOverrides overrides;
   std::string problem;
   std::optional<double> tolerance, jobs_value;
-  if (!args.number("--damping", overrides.damping, problem) ||
-      !args.number("--smoothing", overrides.smoothing, problem) || !args.number("--tolerance", tolerance, problem) ||
+  if (!parseSolverOptions(args, overrides, problem) || !args.number("--tolerance", tolerance, problem) ||
       !args.number("-j", jobs_value, problem))
     return fail("batch: " + problem);
   if (tolerance && *tolerance < 0.0) return fail("batch: --tolerance must be >= 0");
   // range first: casting 1e10 or 18446744073709551615 to int is undefined
   if (jobs_value && (*jobs_value < 1.0 || *jobs_value > 1024.0 || *jobs_value != std::floor(*jobs_value)))
     return fail("batch: -j expects a whole number from 1 to 1024");
-  if (const auto mode = args.value("--mode")) {
-    engine::SolveMode parsed;
-    if (!engine::parseSolveMode(*mode, parsed))
-      return fail("batch: --mode expects localized or global, got \"" + *mode + "\"");
-    overrides.mode = parsed;
-  }
-  if (const auto constraint = args.value("--constraint")) {
-    solver::Constraint parsed;
-    if (!solver::parseConstraint(*constraint, parsed))
-      return fail("batch: --constraint expects simplex or box, got \"" + *constraint + "\"");
-    overrides.constraint = parsed;
-  }
-
   engine::Project project;
   if (auto s = engine::readProject(args.positionals()[0], project); !s) return fail(s);
   std::vector<std::filesystem::path> takes(args.positionals().begin() + 1, args.positionals().end());
@@ -292,7 +283,13 @@ int runBatch(const Words& words) {
     else
       std::printf("%-*s  %8s  %8s  %13s  %17s  FAILED\n", static_cast<int>(width), name.c_str(), "-", "-", "-", "-");
   }
-  std::printf("(head fit: the head markers' RMS distance after rigid alignment, median/max over the frames)\n");
+  std::printf("(residual: the weighted marker fit |S w - t|, mean over the region-frames whose region weights a "
+              "present marker;\n head fit: the head markers' RMS distance after rigid alignment, median/max over the "
+              "frames)\n");
+  for (const auto& r : results)
+    if (r.ok && setup.regionCount() > 1)
+      std::printf("%s: %s\n", engine::printable(r.take.filename().string()).c_str(),
+                  engine::fitReport(r.summary, setup.region_names).c_str());
   std::printf("%d of %d takes written to %s\n", take_count - failed, take_count,
               engine::printable(out_dir.string()).c_str());
   return failed > 0 ? 1 : 0;

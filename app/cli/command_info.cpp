@@ -2,17 +2,22 @@
 #include <cstdio>
 #include <filesystem>
 #include <set>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "arguments.h"
 #include "command.h"
 #include "engine/mask_set.h"
 #include "engine/printable.h"
 #include "engine/project.h"
+#include "engine/region_influence.h"
 #include "engine/retarget.h"
 #include "engine/retarget_warnings.h"
 #include "engine/rig.h"
 #include "engine/take_io.h"
 #include "engine/take_output.h"
+#include "engine/vertex_region_weights.h"
 
 namespace cli {
 namespace {
@@ -60,6 +65,24 @@ void printBasis(const engine::Project& project) {
               project.basis_neutral.first);
 }
 
+// The region influence table: the share of each shape's deformation each region's mask covers, and which shapes
+// each region solves.
+void printInfluence(const engine::Project& project, const engine::Rig& rig, const engine::MaskSet& masks) {
+  const engine::VertexMaskSampling sampling = engine::vertexMaskSampling(rig.neutral, rig.paintable_faces);
+  const engine::RegionInfluence influence = engine::regionInfluence(
+      rig, sampling, engine::vertexRegionWeights(sampling, masks.image), project.min_influence, project.masks);
+  std::vector<std::string> shape_names;
+  for (const auto& s : rig.shapes)
+    shape_names.push_back(s.name);
+  std::printf("  region influence (share of each shape's deformation in the region; \"-\": not solved there,\n"
+              "  below min influence %g or excluded):\n",
+              project.min_influence);
+  std::stringstream table(
+      engine::influenceTable(influence.influence, influence.solved, masks.region_names, shape_names));
+  for (std::string line; std::getline(table, line);)
+    std::printf("    %s\n", engine::printable(line).c_str());
+}
+
 // The basis diagnostics, the marker-layout report and each take's head-marker fit.
 void diagnose(const engine::Project& project, const engine::RetargetSetup& setup, engine::TakeCache& cache,
               std::vector<std::string>& warnings) {
@@ -101,8 +124,13 @@ int projectInfo(const std::string& path) {
     std::printf("  regions (%zu):", project.masks.size());
     for (const auto& m : project.masks)
       std::printf(" %s", engine::printable(m.region).c_str());
-    std::printf("\n  solver: %s, %s, damping %g, smoothing %g\n", engine::solveModeName(project.mode),
-                solver::constraintName(project.solver.constraint), project.solver.damping, project.solver.smoothing);
+    const bool relative = project.solver.regularization == solver::Regularization::relative;
+    std::printf(
+        "\n  solver: %s, %s, damping %g, smoothing %g (%s), min influence %g\n", engine::solveModeName(project.mode),
+        solver::constraintName(project.solver.constraint), project.solver.damping, project.solver.smoothing,
+        relative ? "relative to each region's data term"
+                 : "absolute, mm^2: the file has no solver.regularization, so its numbers keep their old meaning",
+        project.min_influence);
 
     // the files the project names: rig, masks, takes, basis
     engine::Rig rig;
@@ -111,13 +139,15 @@ int projectInfo(const std::string& path) {
     else
       std::printf("  rig: %d vertices, %d triangles, %d shapes\n", rig.vertexCount(), rig.neutral.faceCount(),
                   rig.shapeCount());
+    engine::MaskSet masks;
     if (!project.masks.empty()) {
-      engine::MaskSet masks;
       if (auto s = engine::loadMaskSet(project.masks, masks); !s)
         problems.push_back(s.text());
       else
         std::printf("  masks: %d x %d\n", masks.width(), masks.height());
     }
+    if (rig.shapeCount() > 0 && masks.regionCount() > 0 && project.mode == engine::SolveMode::localized)
+      printInfluence(project, rig, masks);
     bool missing_uv = false;
     for (const auto& name : project.face_markers)
       if (!project.marker_uv.count(name)) {

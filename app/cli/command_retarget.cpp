@@ -1,32 +1,32 @@
-// mocapblend retarget PROJECT [--take PATH] [--mode ...] [--constraint ...] [--damping X] [--smoothing X]
-//                    [--tolerance X] [--livelink] --out FILE
+// mocapblend retarget PROJECT [--take PATH] [solver options] [--tolerance X] [--livelink] --out FILE
 #include <cstdio>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "arguments.h"
 #include "command.h"
+#include "engine/fit_report.h"
 #include "engine/project.h"
 #include "engine/retarget.h"
 #include "engine/retarget_warnings.h"
 #include "engine/take_output.h"
 #include "engine/take_weights.h"
 #include "progress_bar.h"
+#include "solver_options.h"
 
 namespace cli {
 namespace {
 
 constexpr const char* kHelp =
     "usage: mocapblend retarget PROJECT [--take PATH] [--mode localized|global] [--constraint simplex|box]\n"
-    "                           [--damping X] [--smoothing X] [--tolerance X] [--livelink] --out FILE\n"
+    "                           [--damping X] [--smoothing X] [--regularization relative|absolute]\n"
+    "                           [--min-influence X] [--tolerance X] [--livelink] --out FILE\n"
     "\n"
     "Solves the take's blendshape weights, per region (localized) or for the whole face (global).\n"
     "  --take PATH         the take to solve (default: the project's first take)\n"
-    "  --mode M            localized (one solve per painted region) or global (one solve)\n"
-    "  --constraint C      simplex (w >= 0, sum w = 1, the paper) or box (0 <= w <= 1 on deltas)\n"
-    "  --damping X         penalty on the weights' size (>= 0)\n"
-    "  --smoothing X       penalty on the change from the previous frame (>= 0)\n"
+    "%s"
     "  --out FILE          the format follows the extension:\n"
     "      .csv            frame,time,<region>/<shape>,... one row per take frame\n"
     "      .csv --livelink the Live Link Face layout: Timecode,BlendShapeCount,<52 ARKit names>,<9 rotations>;\n"
@@ -45,11 +45,11 @@ constexpr const char* kHelp =
 
 int runRetarget(const Words& words) {
   Arguments args;
-  if (!args.parse(words, {"--take", "--mode", "--constraint", "--damping", "--smoothing", "--out", "--tolerance"},
-                  {"--livelink"}))
-    return fail("retarget: " + args.error());
+  std::set<std::string> option_names = solverOptionNames();
+  option_names.insert({"--take", "--out", "--tolerance"});
+  if (!args.parse(words, option_names, {"--livelink"})) return fail("retarget: " + args.error());
   if (args.help()) {
-    std::fputs(kHelp, stdout);
+    std::printf(kHelp, kSolverOptionsHelp);
     return 0;
   }
   if (args.positionals().size() != 1) return fail("retarget: expected one PROJECT (see mocapblend retarget --help)");
@@ -58,20 +58,7 @@ int runRetarget(const Words& words) {
 
   engine::RetargetOverrides overrides;
   std::string problem;
-  if (!args.number("--damping", overrides.damping, problem) || !args.number("--smoothing", overrides.smoothing, problem))
-    return fail("retarget: " + problem);
-  if (const auto mode = args.value("--mode")) {
-    engine::SolveMode parsed;
-    if (!engine::parseSolveMode(*mode, parsed))
-      return fail("retarget: --mode expects localized or global, got \"" + *mode + "\"");
-    overrides.mode = parsed;
-  }
-  if (const auto constraint = args.value("--constraint")) {
-    solver::Constraint parsed;
-    if (!solver::parseConstraint(*constraint, parsed))
-      return fail("retarget: --constraint expects simplex or box, got \"" + *constraint + "\"");
-    overrides.constraint = parsed;
-  }
+  if (!parseSolverOptions(args, overrides, problem)) return fail("retarget: " + problem);
   engine::TakeOutputOptions output;
   output.livelink = args.flag("--livelink");
   if (!args.number("--tolerance", output.tolerance, problem)) return fail("retarget: " + problem);
@@ -126,6 +113,7 @@ int runRetarget(const Words& words) {
     warn(project.file.string() + ": " + w);
   for (const auto& w : warnings) warn(w);
   if (!report.empty()) std::printf("%s\n", report.c_str());
+  std::printf("%s: %s\n", take_path.filename().c_str(), engine::fitReport(summary, setup.region_names).c_str());
   if (setup.stabilizer.enabled())
     std::printf("%s: %s\n", take_path.filename().c_str(),
                 engine::headFitSummary(engine::headFitStats(summary.head_rms)).c_str());

@@ -4,16 +4,17 @@
 
 namespace engine {
 
-std::string FrameResolve::setup(const Eigen::MatrixXd& S, const Eigen::MatrixXd& A, const solver::Settings& settings) {
+std::string FrameResolve::setup(const Eigen::MatrixXd& S, const Eigen::MatrixXd& A, const solver::Settings& settings,
+                                const solver::ShapeMask& solved) {
   S_ = S;
   settings_ = settings;
   ready_ = false;
-  return setMarkerWeights(A);
+  return setMarkerWeights(A, solved);
 }
 
-std::string FrameResolve::setMarkerWeights(const Eigen::MatrixXd& A) {
+std::string FrameResolve::setMarkerWeights(const Eigen::MatrixXd& A, const solver::ShapeMask& solved) {
   auto next = std::make_unique<solver::BlendSolver>();
-  if (std::string problem = next->setup(S_, A, settings_); !problem.empty()) return problem;
+  if (std::string problem = next->setup(S_, A, settings_, solved); !problem.empty()) return problem;
   solver_ = std::move(next);
   ready_ = true;
   return {};

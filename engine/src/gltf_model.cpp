@@ -168,6 +168,10 @@ void gltfModel(const RegionRig& rig, const TakeWeights& weights, double metres_p
   std::vector<float> touched_values;
   for (int k = 0; k < regions; ++k)
     for (int i = 0; i < shapes; ++i) {
+      if (!weights.solves(k, i)) { // the region did not solve it (region influence): its weight is 0 throughout
+        ++info.unsolved_targets;
+        continue;
+      }
       const Mesh::RowsX3f& shape_delta = rig.rig.shapes[static_cast<size_t>(i)].delta;
       touched.clear();
       for (size_t g = 0; g < G; ++g) {

@@ -7,6 +7,7 @@
 
 #include "engine/atomic_file.h"
 #include "engine/input_file.h"
+#include "engine/region_influence.h"
 
 namespace engine {
 namespace {
@@ -242,6 +243,10 @@ void parseDocument(const json& root, Reader& r, Project& p) {
       MaskSource source;
       r.string(r.field((*masks)[i], "name", key + ".name", true), key + ".name", source.region);
       r.path(r.field((*masks)[i], "image", key + ".image", true), key + ".image", source.path);
+      if (const json* include = r.field((*masks)[i], "include", key + ".include", false))
+        r.stringList(include, key + ".include", source.include_shapes);
+      if (const json* exclude = r.field((*masks)[i], "exclude", key + ".exclude", false))
+        r.stringList(exclude, key + ".exclude", source.exclude_shapes);
       p.masks.push_back(source);
     }
   }
@@ -254,8 +259,27 @@ void parseDocument(const json& root, Reader& r, Project& p) {
     if (r.string(r.field(*s, "constraint", "solver.constraint", false), "solver.constraint", text) &&
         !solver::parseConstraint(text, p.solver.constraint))
       r.fail("solver.constraint", "expected \"simplex\" or \"box\", got \"" + text + "\"");
+    // Files written before regularization had a scale give damping and smoothing in mm^2: without the key the numbers
+    // keep that meaning (and the defaults of that time, 0), so nothing changes silently.
+    p.solver.regularization = solver::Regularization::absolute;
+    p.solver.damping = 0.0;
+    p.solver.smoothing = 0.0;
+    if (r.string(r.field(*s, "regularization", "solver.regularization", false), "solver.regularization", text)) {
+      if (!solver::parseRegularization(text, p.solver.regularization))
+        r.fail("solver.regularization", "expected \"relative\" or \"absolute\", got \"" + text + "\"");
+      else if (p.solver.regularization == solver::Regularization::relative) {
+        // the relative defaults, overridden below by the numbers given
+        p.solver.damping = defaultSolverSettings().damping;
+        p.solver.smoothing = defaultSolverSettings().smoothing;
+      }
+    }
     r.number(r.field(*s, "damping", "solver.damping", false), "solver.damping", p.solver.damping);
     r.number(r.field(*s, "smoothing", "solver.smoothing", false), "solver.smoothing", p.solver.smoothing);
+    r.number(r.field(*s, "min_influence", "solver.min_influence", false), "solver.min_influence", p.min_influence);
+  } else {
+    p.solver.regularization = solver::Regularization::absolute;
+    p.solver.damping = 0.0;
+    p.solver.smoothing = 0.0;
   }
 
   // takes
@@ -276,6 +300,20 @@ void parseDocumentSafely(const json& root, Reader& r, Project& p) {
     r.fail("(document)", std::string("unexpected JSON value: ") + e.what());
   }
 }
+
+} // namespace
+
+solver::Settings defaultSolverSettings() {
+  solver::Settings settings;
+  settings.regularization = solver::Regularization::relative;
+  // On the AnimFace takes (docs/RESULTS.md): smoothing 0.3 halves the localized curves' frame-to-frame jitter and
+  // lowers no region's leading held pose by more than 5%; any damping lowers weakly determined shapes' peaks first.
+  settings.damping = 0.0;
+  settings.smoothing = 0.3;
+  return settings;
+}
+
+namespace {
 
 // The rules that relate fields to each other.
 void checkRules(const Project& p, std::vector<std::string>& problems) {
@@ -313,6 +351,12 @@ void checkRules(const Project& p, std::vector<std::string>& problems) {
   }
   if (p.mode == SolveMode::localized && p.masks.empty()) fail("masks", "mode \"localized\" needs at least one mask");
   for (const auto& problem : solver::validateSettings(p.solver)) fail("solver", problem);
+  if (!(p.min_influence >= 0.0 && p.min_influence <= 1.0))
+    fail("solver.min_influence", "must be in [0, 1], got " + std::to_string(p.min_influence));
+  std::vector<std::string> shape_names;
+  for (const auto& s : p.rig.shapes)
+    shape_names.push_back(s.name);
+  if (Status s = checkRegionShapeLists(p.masks, shape_names, ""); !s) problems.push_back(s.message);
 }
 
 // Where writeProject writes: the project's folder, and the paths the document as read spelled absolute.
@@ -414,7 +458,7 @@ json basisJson(const BasisFrames& frames, const ProjectFolder& dir) {
   return j;
 }
 
-}  // namespace
+} // namespace
 
 const char* solveModeName(SolveMode mode) { return mode == SolveMode::localized ? "localized" : "global"; }
 
@@ -544,15 +588,22 @@ Status writeProject(const std::filesystem::path& path, Project& project) {
   basis["shapes"] = all_rig ? json("rig") : basis_shapes;
 
   json masks = json::array();
-  for (const auto& m : project.masks) masks.push_back({{"name", m.region}, {"image", relativePath(m.path, dir)}});
+  for (const auto& m : project.masks) {
+    json entry = {{"name", m.region}, {"image", relativePath(m.path, dir)}};
+    if (!m.include_shapes.empty()) entry["include"] = m.include_shapes;
+    if (!m.exclude_shapes.empty()) entry["exclude"] = m.exclude_shapes;
+    masks.push_back(std::move(entry));
+  }
   root["masks"] = masks;
 
   json& s = root["solver"];
   if (!s.is_object()) s = json::object();
   s["mode"] = solveModeName(project.mode);
   s["constraint"] = solver::constraintName(project.solver.constraint);
+  s["regularization"] = solver::regularizationName(project.solver.regularization);
   s["damping"] = project.solver.damping;
   s["smoothing"] = project.solver.smoothing;
+  s["min_influence"] = project.min_influence;
 
   json takes = json::array();
   for (const auto& t : project.takes) takes.push_back(relativePath(t, dir));

@@ -1,6 +1,7 @@
 #include "engine/region_rig.h"
 
 #include "engine/mask_set.h"
+#include "engine/region_influence.h"
 #include "engine/vertex_region_weights.h"
 
 namespace engine {
@@ -20,6 +21,14 @@ Status loadRegionRig(const Project& project, SolveMode mode, RegionRig& out) {
     result.region_names = masks.region_names;
     const VertexMaskSampling sampling = vertexMaskSampling(result.rig.neutral, result.rig.paintable_faces);
     result.region_weights = vertexRegionWeights(sampling, masks.image);
+    std::vector<std::string> shape_names;
+    for (const auto& s : result.rig.shapes)
+      shape_names.push_back(s.name);
+    if (Status s = checkRegionShapeLists(project.masks, shape_names, project.file.string()); !s) return s;
+    RegionInfluence influence =
+        regionInfluence(result.rig, sampling, result.region_weights, project.min_influence, project.masks);
+    result.influence = std::move(influence.influence);
+    result.solved = std::move(influence.solved);
   }
   out = std::move(result);
   return Status::success();

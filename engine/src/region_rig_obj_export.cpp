@@ -7,7 +7,9 @@ namespace engine {
 
 Status exportRegionRigObj(const RegionRig& rig, bool global, const std::filesystem::path& dir,
                           std::vector<RegionShapeTarget>* written) {
-  const std::vector<RegionShapeTarget> targets = nonZeroRegionShapeTargets(rig, global);
+  std::vector<RegionShapeTarget> targets = nonZeroRegionShapeTargets(rig, global);
+  // a shape its region does not solve (region influence) has weight 0 there: no target for it
+  std::erase_if(targets, [&](const RegionShapeTarget& t) { return !rig.solves(t.region, t.shape); });
   StagedDirectory staged;
   if (Status s = staged.begin(dir); !s) return s;
   const Mesh& neutral = rig.rig.neutral;

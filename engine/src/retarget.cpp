@@ -2,14 +2,17 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 #include "engine/atomic_file.h"
 #include "engine/marker_region_weights.h"
 #include "engine/mask_set.h"
 #include "engine/obj_mesh_reader.h"
 #include "engine/paintable_faces.h"
+#include "engine/region_influence.h"
 #include "engine/rig_marker_poses.h"
 #include "engine/take_io.h"
+#include "engine/vertex_region_weights.h"
 
 namespace engine {
 namespace {
@@ -36,26 +39,43 @@ const Take* TakeCache::get(const std::filesystem::path& path, Status& status) {
   return takes_.emplace(path, std::move(take)).first->second.get();
 }
 
-Status projectMarkerWeights(const Project& project, Eigen::MatrixXd& weights) {
+namespace {
+
+// The masks and the per-marker region weights m_k(q); `rig` is the whole rig, or just the neutral (with its
+// paintable faces) when only the marker weights are needed.
+Status markerWeightsOf(const Project& project, const Rig& rig, MaskSet& masks, Eigen::MatrixXd& weights) {
   const std::string file = project.file.string();
   std::vector<Eigen::Vector2d> uvs;
   std::string missing;
   if (!project.faceMarkerUvs(uvs, &missing))
     return Status::failure(file, "face marker \"" + missing + "\" has no UV (run `mocapblend place-markers` first)");
   if (project.masks.empty()) return Status::failure(file, "masks: the project has no masks");
-  // Only the neutral's UV layout matters for the cells; the shape meshes are not needed to solve.
-  Rig rig;
-  if (Status s = readObjMesh(project.rig.neutral, rig.neutral); !s) return s;
-  if (Status s = paintableFaces(rig.neutral, project.rig.mask_materials, project.rig.neutral.string(),
-                                rig.paintable_faces);
-      !s)
-    return s;
-  MaskSet masks;
   if (Status s = loadMaskSet(project.masks, masks); !s) return s;
   Mesh::RowsX2f marker_uv(static_cast<Eigen::Index>(uvs.size()), 2);
   for (size_t q = 0; q < uvs.size(); ++q) marker_uv.row(static_cast<Eigen::Index>(q)) = uvs[q].cast<float>().transpose();
   weights = markerRegionWeights(rig, masks.image, marker_uv).cast<double>();
   return Status::success();
+}
+
+// Only the neutral's UV layout matters for the cells; the shape meshes are not needed for the marker weights.
+Status loadNeutralOnly(const Project& project, Rig& rig) {
+  if (Status s = readObjMesh(project.rig.neutral, rig.neutral); !s) return s;
+  return paintableFaces(rig.neutral, project.rig.mask_materials, project.rig.neutral.string(), rig.paintable_faces);
+}
+
+bool anyRegionShapeList(const Project& project) {
+  for (const auto& m : project.masks)
+    if (!m.include_shapes.empty() || !m.exclude_shapes.empty()) return true;
+  return false;
+}
+
+} // namespace
+
+Status projectMarkerWeights(const Project& project, Eigen::MatrixXd& weights) {
+  Rig rig;
+  if (Status s = loadNeutralOnly(project, rig); !s) return s;
+  MaskSet masks;
+  return markerWeightsOf(project, rig, masks, weights);
 }
 
 Status buildBasis(const Project& project, TakeCache& cache, bool neutral_only, Eigen::MatrixXd& S,
@@ -157,24 +177,47 @@ Status prepareRetarget(const Project& project, const RetargetOverrides& override
   if (overrides.constraint) setup.settings.constraint = *overrides.constraint;
   if (overrides.damping) setup.settings.damping = *overrides.damping;
   if (overrides.smoothing) setup.settings.smoothing = *overrides.smoothing;
+  if (overrides.regularization) setup.settings.regularization = *overrides.regularization;
   if (const auto problems = solver::validateSettings(setup.settings); !problems.empty())
     return Status::failure(file, "solver: " + problems.front());
+  setup.min_influence = overrides.min_influence.value_or(project.min_influence);
+  if (!(setup.min_influence >= 0.0 && setup.min_influence <= 1.0))
+    return Status::failure(file, "min_influence must be in [0, 1], got " + std::to_string(setup.min_influence));
   for (const auto& s : project.rig.shapes) setup.shape_names.push_back(s.name);
   setup.face_markers = project.face_markers;
   setup.head_markers = project.head_markers;
 
-  if (Status s = buildBasis(project, cache, false, setup.S, setup.stabilizer); !s) return s;
+  // the whole rig when the regions' shapes are chosen by influence (and then for "rig" poses too)
+  const bool localized = setup.mode == SolveMode::localized;
+  const bool by_influence = localized && (setup.min_influence > 0.0 || anyRegionShapeList(project));
+  Rig rig;
+  if (by_influence) {
+    if (Status s = loadRig(project.rig, rig); !s) return s;
+    if (Status s = checkRegionShapeLists(project.masks, setup.shape_names, file); !s) return s;
+  }
+  if (Status s = buildBasis(project, cache, false, setup.S, setup.stabilizer, by_influence ? &rig : nullptr); !s)
+    return s;
 
-  if (setup.mode == SolveMode::localized) {
-    if (Status s = projectMarkerWeights(project, setup.A); !s) return s;
+  if (localized) {
+    if (!by_influence)
+      if (Status s = loadNeutralOnly(project, rig); !s) return s;
+    MaskSet masks;
+    if (Status s = markerWeightsOf(project, rig, masks, setup.A); !s) return s;
     for (const auto& m : project.masks) setup.region_names.push_back(m.region);
+    if (by_influence) {
+      const VertexMaskSampling sampling = vertexMaskSampling(rig.neutral, rig.paintable_faces);
+      RegionInfluence influence = regionInfluence(rig, sampling, vertexRegionWeights(sampling, masks.image),
+                                                  setup.min_influence, project.masks);
+      setup.influence = std::move(influence.influence);
+      setup.solved = std::move(influence.solved);
+    }
   } else {
     setup.A = Eigen::MatrixXd::Ones(setup.markerCount(), 1);
     setup.region_names = {"global"};
   }
   // fail here, with the project named, rather than per take
   solver::BlendSolver check;
-  if (const std::string problem = check.setup(setup.S, setup.A, setup.settings); !problem.empty())
+  if (const std::string problem = check.setup(setup.S, setup.A, setup.settings, setup.solved); !problem.empty())
     return Status::failure(file, "solver set-up: " + problem);
   out = std::move(setup);
   return Status::success();
@@ -186,7 +229,7 @@ Status retargetTake(const RetargetSetup& setup, const Take& take, const std::str
   if (Status s = bindTake(take, file, setup.face_markers, setup.head_markers, binding); !s) return s;
   if (!(take.rate > 0.0)) return Status::failure(file, "the take has no frame rate");
   solver::BlendSolver solver;
-  if (const std::string problem = solver.setup(setup.S, setup.A, setup.settings); !problem.empty())
+  if (const std::string problem = solver.setup(setup.S, setup.A, setup.settings, setup.solved); !problem.empty())
     return Status::failure(file, "solver set-up: " + problem);
 
   const int markers = setup.markerCount(), regions = setup.regionCount(), shapes = setup.shapeCount();
@@ -200,8 +243,11 @@ Status retargetTake(const RetargetSetup& setup, const Take& take, const std::str
   RetargetSummary totals;
   totals.frames = frames;
   if (setup.stabilizer.enabled()) totals.head_rms.reserve(static_cast<size_t>(frames));
+  // the fit counts only the region-frames whose region weights a present marker (an empty region fits nothing)
   double fit_sum = 0.0;
   long fit_count = 0;
+  std::vector<double> region_fit_sum(static_cast<size_t>(regions), 0.0);
+  totals.region_fit_frames.assign(static_cast<size_t>(regions), 0);
 
   for (int begin = 0; begin < frames; begin += chunk) {
     const int count = std::min(chunk, frames - begin);
@@ -229,8 +275,11 @@ Status retargetTake(const RetargetSetup& setup, const Take& take, const std::str
           for (int k = 0; k < regions; ++k) {
             const auto& i = info[static_cast<size_t>(next) * regions + k];
             if (i.status == solver::SolveStatus::iteration_limit) ++totals.iteration_limit_solves;
+            if (i.marker_weight <= 0.0) continue;
             fit_sum += i.fit_rms;
             ++fit_count;
+            region_fit_sum[static_cast<size_t>(k)] += i.fit_rms;
+            ++totals.region_fit_frames[static_cast<size_t>(k)];
           }
         } else {
           ++totals.unsolved_frames;
@@ -248,6 +297,10 @@ Status retargetTake(const RetargetSetup& setup, const Take& take, const std::str
     if (progress) progress(static_cast<double>(begin + count) / frames);
   }
   totals.mean_fit_rms = fit_count ? fit_sum / static_cast<double>(fit_count) : 0.0;
+  totals.region_fit_rms.resize(static_cast<size_t>(regions));
+  for (size_t k = 0; k < region_fit_sum.size(); ++k)
+    totals.region_fit_rms[k] = totals.region_fit_frames[k] > 0 ? region_fit_sum[k] / totals.region_fit_frames[k]
+                                                               : std::numeric_limits<double>::quiet_NaN();
   if (summary) *summary = totals;
   return Status::success();
 }

@@ -113,7 +113,9 @@ Status writeWeightsOutput(const Project& project, const TakeWeights& weights, co
     MayaAnimOptions anim;
     anim.tolerance = options.tolerance;
     KeyCount keys;
-    if (Status s = writeMayaAnim(out, weights, nonZeroRegionShapeTargets(*rig, global), anim, &keys); !s) return s;
+    std::vector<RegionShapeTarget> targets = nonZeroRegionShapeTargets(*rig, global);
+    std::erase_if(targets, [&](const RegionShapeTarget& t) { return !weights.solves(t.region, t.shape); });
+    if (Status s = writeMayaAnim(out, weights, targets, anim, &keys); !s) return s;
     if (options.tolerance) report = keyReductionReport(keys, *options.tolerance);
     return Status::success();
   }
@@ -130,9 +132,11 @@ Status writeWeightsOutput(const Project& project, const TakeWeights& weights, co
     GltfExportInfo info;
     if (Status s = writeGltf(out, *rig, weights, {}, &info); !s) return s;
     char text[200];
-    std::snprintf(text, sizeof(text),
-                  "glTF: %d vertices, %d morph targets (%d sparse, %d dense, %d zero skipped), %ju bytes",
-                  info.vertices, info.targets, info.sparse_targets, info.dense_targets, info.zero_targets, info.bytes);
+    std::snprintf(
+        text, sizeof(text),
+        "glTF: %d vertices, %d morph targets (%d sparse, %d dense; skipped: %d zero, %d not solved), %ju bytes",
+        info.vertices, info.targets, info.sparse_targets, info.dense_targets, info.zero_targets, info.unsolved_targets,
+        info.bytes);
     report = text;
     return Status::success();
   }

@@ -13,6 +13,7 @@ Status solveTakeWeights(const RetargetSetup& setup, const Project& project, cons
   result.settings = setup.settings;
   result.region_names = setup.region_names;
   result.shape_names = setup.shape_names;
+  result.solved = setup.solved;
   result.W.resize(static_cast<Eigen::Index>(setup.regionCount()) * setup.shapeCount(), take.frameCount());
   const Status status = retargetTake(
       setup, take, take_file,

@@ -31,6 +31,7 @@ Status writeWeightsJson(const std::filesystem::path& path, const TakeWeights& we
   doc["solver"] = {{"constraint", solver::constraintName(weights.settings.constraint)},
                    {"damping", weights.settings.damping},
                    {"smoothing", weights.settings.smoothing},
+                   {"regularization", solver::regularizationName(weights.settings.regularization)},
                    {"max_iterations", weights.settings.max_iterations}};
   doc["regions"] = weights.region_names;
   doc["shapes"] = weights.shape_names;
@@ -42,6 +43,13 @@ Status writeWeightsJson(const std::filesystem::path& path, const TakeWeights& we
                     {"collinear_head_marker_frames", s.collinear_head_frames},
                     {"iteration_limit_solves", s.iteration_limit_solves},
                     {"mean_fit_rms_mm", s.mean_fit_rms}};
+  // per region, over the frames where it weights a present marker; null for a region that never does
+  json region_fit = json::object();
+  for (size_t k = 0; k < weights.region_names.size(); ++k) {
+    const bool known = k < s.region_fit_rms.size() && std::isfinite(s.region_fit_rms[k]);
+    region_fit[weights.region_names[k]] = known ? json(s.region_fit_rms[k]) : json(nullptr);
+  }
+  doc["summary"]["region_fit_rms_mm"] = region_fit;
   doc["key_reduction"] = nullptr;
   // how rigid the head markers were: the head-marker RMS after alignment over the take (null without head markers)
   doc["head_fit"] = nullptr;
@@ -76,6 +84,7 @@ Status writeWeightsJson(const std::filesystem::path& path, const TakeWeights& we
       json entry = {{"region", weights.region_names[static_cast<size_t>(t.region)]},
                     {"shape", weights.shape_names[static_cast<size_t>(t.shape)]},
                     {"name", t.name}};
+      if (!weights.solves(t.region, t.shape)) entry["solved"] = false; // left out by region influence: all zeros
       count.total += frames;
       if (tolerance) {
         const std::vector<int> kept = reduceKeys(curve, *tolerance);

@@ -42,6 +42,11 @@ int resolveThreads(int threads) {
 
 std::string BlendSolver::setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const Eigen::Ref<const Eigen::MatrixXd>& A,
                                const Settings& settings) {
+  return setup(S, A, settings, ShapeMask());
+}
+
+std::string BlendSolver::setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const Eigen::Ref<const Eigen::MatrixXd>& A,
+                               const Settings& settings, const ShapeMask& allowed) {
   // validate the inputs at the boundary, naming the index and the value
   const auto problems = validateSettings(settings);
   if (!problems.empty()) return "settings: " + problems.front();
@@ -65,6 +70,10 @@ std::string BlendSolver::setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const
         return "marker weight of marker " + std::to_string(q) + " in region " + std::to_string(k) +
                " must be finite and >= 0, got " + std::to_string(A(q, k));
 
+  if (allowed.size() != 0 && (allowed.rows() != S.cols() - 1 || allowed.cols() != A.cols()))
+    return "allowed shapes are " + std::to_string(allowed.rows()) + " by " + std::to_string(allowed.cols()) +
+           ", expected #shapes (" + std::to_string(S.cols() - 1) + ") by #regions (" + std::to_string(A.cols()) + ")";
+
   settings_ = settings;
   marker_count_ = markers;
   shape_count_ = static_cast<int>(S.cols() - 1);
@@ -73,7 +82,6 @@ std::string BlendSolver::setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const
   neutral_ = S.col(0);
   deltas_ = (S.rightCols(shape_count_).colwise() - S.col(0)).transpose();
 
-  const double regularisation = settings.damping + settings.smoothing;
   regions_.clear();
   regions_.resize(region_count_);
   for (int k = 0; k < region_count_; ++k) {
@@ -89,9 +97,20 @@ std::string BlendSolver::setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const
     for (const int q : region.weighted)
       region.weight_total += region.a2[q];
     const Eigen::MatrixXd G = deltas_ * coordinate_weight.asDiagonal() * deltas_.transpose();
-    // G_ii = sum_q a_q^2 ||D_qi||^2 is exactly 0 when shape i moves none of the weighted markers
+    // the regularization's scale s_k: the mean data-term diagonal over the shapes the region may use
+    std::vector<int> candidates;
     for (int i = 0; i < shape_count_; ++i)
-      if (settings.smoothing > 0.0 || G(i, i) != 0.0) region.shapes.push_back(i);
+      if (allowed.size() == 0 || allowed(i, k) != 0) candidates.push_back(i);
+    region.scale = 0.0;
+    for (const int i : candidates)
+      region.scale += G(i, i);
+    if (!candidates.empty()) region.scale /= static_cast<double>(candidates.size());
+    const double unit = settings.regularization == Regularization::relative ? region.scale : 1.0;
+    region.damping = settings.damping * unit;
+    region.smoothing = settings.smoothing * unit;
+    // G_ii = sum_q a_q^2 ||D_qi||^2 is exactly 0 when shape i moves none of the weighted markers
+    for (const int i : candidates)
+      if (region.smoothing > 0.0 || G(i, i) != 0.0) region.shapes.push_back(i);
     const int s = static_cast<int>(region.shapes.size());
     region.deltas.resize(s, 3 * markers);
     region.G.resize(s, s);
@@ -100,7 +119,7 @@ std::string BlendSolver::setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const
       for (int b = 0; b < s; ++b)
         region.G(a, b) = G(region.shapes[a], region.shapes[b]);
     }
-    region.G.diagonal().array() += regularisation;
+    region.G.diagonal().array() += region.damping + region.smoothing;
     const int w = static_cast<int>(region.weighted.size());
     region.E.resize(s, 3 * w);
     for (int j = 0; j < w; ++j) {
@@ -113,6 +132,7 @@ std::string BlendSolver::setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const
     region.q_valid = false;
     region.c.resize(s);
     region.xs.resize(s);
+    region.anchor.resize(s);
     region.qp.resize(s);
   }
   frame_.r.resize(3 * marker_count_);
@@ -216,18 +236,17 @@ void BlendSolver::solveRegion(int k, const FrameProjection& frame, const std::ui
     constant += region.a2[q] * r.squaredNorm();
   }
   region.c.noalias() = region.E * region.rw;
-  if (settings_.smoothing > 0.0) {
-    // (with smoothing the QP has every shape, so xs is x)
-    region.c += settings_.smoothing * region.xs;
-    constant += settings_.smoothing * region.xs.squaredNorm();
+  if (region.smoothing > 0.0) {
+    // (with smoothing the QP has every shape the region may use, and x is 0 on the others, so xs is the anchor)
+    region.anchor = region.xs;
+    region.c += region.smoothing * region.anchor;
+    constant += region.smoothing * region.anchor.squaredNorm();
   }
   Eigen::Map<Eigen::VectorXd> w(w_out, shape_count_);
   if (!warm) {
     region.xs.setZero();
     region.ws = WorkingSet::coldStart(s);
   }
-  // smoothing needs the anchor after the solve; keep it in the caller's output slot until then
-  if (settings_.smoothing > 0.0) w = region.x;
   const QpResult result =
       region.qp.solve(*Q, region.c, settings_.constraint, region.xs, region.ws, max_iterations_, same_hessian);
   region.last_q = any_missing ? 1 : 0;
@@ -235,13 +254,14 @@ void BlendSolver::solveRegion(int k, const FrameProjection& frame, const std::ui
   const Eigen::VectorXd& xs = region.xs;
   const double objective = xs.dot(g) - xs.dot(region.c) + constant;
   if (info) {
-    double fit = objective - settings_.damping * xs.squaredNorm();
-    if (settings_.smoothing > 0.0) fit -= settings_.smoothing * (xs - w).squaredNorm();
+    double fit = objective - region.damping * xs.squaredNorm();
+    if (region.smoothing > 0.0) fit -= region.smoothing * (xs - region.anchor).squaredNorm();
     info->error = SolveError::none;
     info->status = result.converged ? SolveStatus::converged : SolveStatus::iteration_limit;
     info->iterations = result.iterations;
     info->objective = objective;
     info->fit_rms = weight_present > 0.0 ? std::sqrt(std::max(fit, 0.0) / weight_present) : 0.0;
+    info->marker_weight = weight_present;
     info->kkt_residual = result.kkt_residual;
     info->present_markers = frame.present_count;
   }

@@ -111,7 +111,9 @@ TEST_F(CliExports, AnimCurvesMatchTheExportedRigTargets) {
     EXPECT_TRUE(targets.count(name)) << name << " has no OBJ target";
     EXPECT_EQ(keys, 600) << name; // one key per frame of the 10 s, 60 fps take
   }
-  EXPECT_EQ(curves.front().first, "jawOpen_left_upper");
+  // jawOpen barely reaches the upper face (region influence 0.014 < 0.05): the first pair left_upper solves is smile
+  EXPECT_EQ(curves.front().first, "smile_left_upper");
+  EXPECT_FALSE(targets.count("jawOpen_left_upper"));
   const std::string text = readText(anim);
   EXPECT_EQ(text.rfind("animVersion 1.1;\n", 0), 0u);
   EXPECT_NE(text.find("timeUnit ntscf;"), std::string::npos);

@@ -75,7 +75,7 @@ TEST(FrameResolve, OneFrameEqualsTheWholeTakeSolve) {
   engine::FrameTargets targets;
   ASSERT_TRUE(engine::frameTargets(s.setup, *s.take, s.take_file, targets).ok());
   engine::FrameResolve live;
-  ASSERT_EQ(live.setup(s.setup.S, s.setup.A, s.setup.settings), "");
+  ASSERT_EQ(live.setup(s.setup.S, s.setup.A, s.setup.settings, s.setup.solved), "");
   const int shapes = s.setup.shapeCount(), regions = s.setup.regionCount();
   Eigen::VectorXd t;
   std::vector<std::uint8_t> present;

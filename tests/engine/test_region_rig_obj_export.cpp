@@ -25,6 +25,7 @@ struct Sample {
 
 TEST(ExportRig, WritesTheNeutralAndEveryNonZeroRegionSplitShapeExactly) {
   Sample s;
+  s.project.min_influence = 0.0; // every pair is solved, so the targets of a shape sum to it
   engine::RegionRig rig;
   ASSERT_TRUE(engine::loadRegionRig(s.project, engine::SolveMode::localized, rig).ok());
   std::vector<engine::RegionShapeTarget> written;
@@ -64,6 +65,23 @@ TEST(ExportRig, WritesTheNeutralAndEveryNonZeroRegionSplitShapeExactly) {
     EXPECT_LT((sums[static_cast<size_t>(i)] - rig.rig.shapes[static_cast<size_t>(i)].delta).cwiseAbs().maxCoeff(),
               1e-5f)
         << rig.rig.shapes[static_cast<size_t>(i)].name;
+}
+
+TEST(ExportRig, LeavesOutThePairsARegionDoesNotSolve) {
+  Sample s;
+  engine::RegionRig rig;
+  ASSERT_TRUE(engine::loadRegionRig(s.project, engine::SolveMode::localized, rig).ok());
+  std::vector<engine::RegionShapeTarget> written;
+  ASSERT_TRUE(engine::exportRegionRigObj(rig, false, s.dir / "rig out", &written).ok());
+  size_t unsolved_nonzero = 0;
+  for (const auto& t : engine::nonZeroRegionShapeTargets(rig, false))
+    unsolved_nonzero += rig.solves(t.region, t.shape) ? 0 : 1;
+  EXPECT_GT(unsolved_nonzero, 0u) << "the sample's quadrants leave some shapes out of some regions";
+  EXPECT_EQ(written.size() + unsolved_nonzero, engine::nonZeroRegionShapeTargets(rig, false).size());
+  for (const auto& t : written) {
+    EXPECT_TRUE(rig.solves(t.region, t.shape)) << t.name;
+    EXPECT_NE(t.name, "jawOpen_left_upper");
+  }
 }
 
 TEST(ExportRig, SkipsZeroTargetsAndNamesGlobalShapesPlainly) {

@@ -29,6 +29,7 @@ struct GltfExportInfo {
   int triangles = 0;
   int targets = 0;          // morph targets written: #regions * #shapes minus the all-zero ones
   int zero_targets = 0;     // region/shape pairs skipped because r_k(v) * delta_i(v) is zero at every vertex
+  int unsolved_targets = 0; // region/shape pairs skipped because the region did not solve the shape (influence)
   int sparse_targets = 0;   // of `targets`, stored as sparse accessors (they move under a third of the vertices)
   int dense_targets = 0;    // of `targets`, stored densely
   int frames = 0;           // animation keys (one per take frame)

@@ -2,6 +2,7 @@
 // MaskSet: the region masks of a rig, loaded from one grayscale PNG per region and normalized across regions.
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/mask_image.h"
@@ -11,8 +12,16 @@ namespace engine {
 
 // One region and the PNG that holds its mask.
 struct MaskSource {
+  MaskSource() = default;
+  MaskSource(std::string region_name, std::filesystem::path image)
+      : region(std::move(region_name)), path(std::move(image)) {}
+
   std::string region;         // region name, unique and non-empty
   std::filesystem::path path; // 8- or 16-bit PNG; for non-gray colour types the first channel is used
+  // Rig shapes this region always solves, or never, whatever their region influence ("include" / "exclude" in the
+  // project's masks[] entry; see region_influence.h).
+  std::vector<std::string> include_shapes;
+  std::vector<std::string> exclude_shapes;
 };
 
 struct MaskSet {

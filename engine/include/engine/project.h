@@ -32,6 +32,10 @@ enum class SolveMode { localized, global };
 const char* solveModeName(SolveMode mode);
 bool parseSolveMode(const std::string& text, SolveMode& out);
 
+// The solver settings of a new project: relative regularization, damping 0, smoothing 0.3 (chosen on the AnimFace
+// takes: docs/RESULTS.md).
+solver::Settings defaultSolverSettings();
+
 struct Project {
   std::filesystem::path file;  // the project file itself (absolute); paths below are absolute too
 
@@ -48,7 +52,11 @@ struct Project {
   std::vector<MaskSource> masks;  // one region per mask, in project order
 
   SolveMode mode = SolveMode::localized;
-  solver::Settings solver;
+  // New projects: damping and smoothing relative to each region's data term, with the defaults of
+  // docs/PROJECT_FORMAT.md. A file without "solver.regularization" reads as absolute (its numbers keep their meaning).
+  solver::Settings solver = defaultSolverSettings();
+  // A region solves only the shapes whose region influence reaches this (region_influence.h); 0 solves every shape.
+  double min_influence = 0.05;
 
   std::vector<std::filesystem::path> takes;
 

@@ -9,6 +9,7 @@
 #include "engine/project.h"
 #include "engine/rig.h"
 #include "engine/status.h"
+#include "solver/blend_solver.h"
 
 namespace engine {
 
@@ -16,11 +17,17 @@ struct RegionRig {
   Rig rig;
   std::vector<std::string> region_names;  // #regions: the project's masks in order, or {"global"}
   Eigen::MatrixXf region_weights;         // #V by #regions, r(v, k) = r_k(v); rows sum to 1 (global: all ones)
+  // The project's region influence (localized): #regions by #shapes I(k, i), and the shapes each region solves
+  // (#shapes by #regions; empty = every shape, as in the global mode)
+  Eigen::MatrixXd influence;
+  solver::ShapeMask solved;
 
   int regionCount() const { return static_cast<int>(region_names.size()); }
+  bool solves(int region, int shape) const { return solved.size() == 0 || solved(shape, region) != 0; }
 };
 
-// Loads the project's rig and, for the localized mode, its masks sampled at every vertex (vertexRegionWeights()).
+// Loads the project's rig and, for the localized mode, its masks sampled at every vertex (vertexRegionWeights()) and
+// the region influence with the project's min_influence and include/exclude lists.
 // @return ok, or the first problem, naming the file (rig meshes, mask files).
 Status loadRegionRig(const Project& project, SolveMode mode, RegionRig& out);
 

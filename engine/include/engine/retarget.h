@@ -25,6 +25,8 @@ struct RetargetOverrides {
   std::optional<solver::Constraint> constraint;
   std::optional<double> damping;
   std::optional<double> smoothing;
+  std::optional<solver::Regularization> regularization;
+  std::optional<double> min_influence;
 };
 
 // Takes read from disk, shared by the basis poses and the performance takes (a training take is read once).
@@ -49,15 +51,22 @@ struct RetargetSetup {
   std::vector<std::string> head_markers;
   Eigen::MatrixXd S;  // 3*#markers by (#shapes+1): stabilized basis poses, neutral first, millimetres
   Eigen::MatrixXd A;  // #markers by #regions: m_k(q) (localized) or 1 (global)
+  double min_influence = 0.0; // the threshold `solved` was made with
+  Eigen::MatrixXd influence;  // #regions by #shapes region influence I(k, i); empty when not computed (global, or
+                              // min_influence 0 without include/exclude lists)
+  solver::ShapeMask solved;   // #shapes by #regions: the shapes each region solves; empty = every shape everywhere
   HeadStabilizer stabilizer;
 
   int markerCount() const { return static_cast<int>(face_markers.size()); }
   int shapeCount() const { return static_cast<int>(shape_names.size()); }
   int regionCount() const { return static_cast<int>(region_names.size()); }
+  // Whether region k solves shape i (its weight there is 0 when not).
+  bool solves(int region, int shape) const { return solved.size() == 0 || solved(shape, region) != 0; }
 };
 
 // Builds the basis (averaging frame ranges, stabilizing every basis frame), the per-marker region weights from the
-// masks and the neutral mesh's paintable UVs, and the solver settings (project values, then overrides).
+// masks and the neutral mesh's paintable UVs, the shapes each region solves (region influence, loading the whole rig
+// when min_influence > 0 or a mask lists shapes), and the solver settings (project values, then overrides).
 // @return ok, or an error naming the file and the problem (a missing face marker in a basis frame names the pose and
 //         the marker; a frame out of range names the pose, the frame or the whole range, and the take's frame count).
 Status prepareRetarget(const Project& project, const RetargetOverrides& overrides, TakeCache& cache,
@@ -83,7 +92,11 @@ struct RetargetSummary {
   int too_few_head_frames = 0;    //   of them, frames with fewer than 3 visible head markers
   int collinear_head_frames = 0;  //   of them, frames whose visible head markers are collinear
   int iteration_limit_solves = 0; // region-frames that stopped at the iteration limit
-  double mean_fit_rms = 0.0;      // mean over solved region-frames of the weighted marker residual (mm)
+  // The fit: the weighted marker residual sqrt(sum_q a_kq^2 |(S w_k - t)_q|^2 / sum_q a_kq^2) of a region-frame, in
+  // mm, counted only where the region weights some present marker (a region painted where no marker is fits nothing).
+  double mean_fit_rms = 0.0;                // mean over those region-frames
+  std::vector<double> region_fit_rms;       // #regions: the mean over that region's frames; NaN when it has none
+  std::vector<int> region_fit_frames;       // #regions: how many frames each mean is over
   std::vector<int> unsolved_frame_indices;  // 0-based take frames that were not solved, ascending
   // #frames head-marker RMS after rigid alignment (mm), NaN where not aligned; empty without head markers
   std::vector<float> head_rms;

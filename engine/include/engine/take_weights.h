@@ -10,6 +10,7 @@
 #include "engine/retarget.h"
 #include "engine/status.h"
 #include "engine/take.h"
+#include "solver/blend_solver.h"
 #include "solver/settings.h"
 
 namespace engine {
@@ -26,11 +27,15 @@ struct TakeWeights {
   // (#regions * #shapes) by #frames, region-major: row k * #shapes + i is shape i's weight in region k.
   Eigen::MatrixXd W;
   RetargetSummary summary;  // frames, unsolved frames (with their indices), mean residual
+  // #shapes by #regions: the shapes each region solved (RetargetSetup::solved); empty = every shape. The others read
+  // 0 and are not exported as glTF targets or .anim curves.
+  solver::ShapeMask solved;
 
   int regionCount() const { return static_cast<int>(region_names.size()); }
   int shapeCount() const { return static_cast<int>(shape_names.size()); }
   int frameCount() const { return static_cast<int>(W.cols()); }
   double weight(int region, int shape, int frame) const { return W(region * shapeCount() + shape, frame); }
+  bool solves(int region, int shape) const { return solved.size() == 0 || solved(shape, region) != 0; }
 };
 
 // Solves every frame of a take into memory (retargetTake() collecting its chunks).

@@ -7,16 +7,17 @@
 //   s.t.   x >= 0 and sum x <= 1   (Constraint::simplex, i.e. w >= 0, sum_{i>=0} w_i = 1)
 //     or   0 <= x <= 1             (Constraint::box)
 //
-// where D = [S_1 - S_0, ..., S_nb - S_0] are the pose deltas, q runs over the frame's present markers and x_prev
+// where D = [S_1 - S_0, ..., S_nb - S_0] are the pose deltas (damping and smoothing in the targets' squared units, or
+// relative to the region's data term: Regularization), q runs over the frame's present markers and x_prev
 // is the previous frame's solution. (For the simplex this is exactly min ||S w - t||^2 over the simplex.)
 //
 // Set-up (once per rig and mask set) validates, then precomputes G_k = D^T A_k^2 D (+ regularisation) per region,
-// restricted to the shapes that move at least one of the region's weighted markers. Without smoothing, the weight of a
-// shape that touches no weighted marker changes nothing but sum x (and damping), so 0 is optimal for it (the only
-// optimum with damping, the sparsest one otherwise): it is fixed at 0 and left out of the region's QP.
-// Per frame: the residuals r_q = (t - S_0)_q shared by all regions, c_k = sum_q a_kq^2 D_q,s^T r_q over the region's
-// weighted markers (one product with a matrix precomputed per region), then an active-set solve warm-started from the
-// last frame's weights and working set. Missing markers downdate G_k by their rank-3 terms.
+// restricted to the shapes the region may use (setup's `allowed`) that move at least one of its weighted markers.
+// Without smoothing, the weight of a shape that touches no weighted marker changes nothing but sum x (and damping), so
+// 0 is optimal for it (the only optimum with damping, the sparsest one otherwise): it is fixed at 0 and left out of the
+// region's QP. Per frame: the residuals r_q = (t - S_0)_q shared by all regions, c_k = sum_q a_kq^2 D_q,s^T r_q over
+// the region's weighted markers (one product with a matrix precomputed per region), then an active-set solve
+// warm-started from the last frame's weights and working set. Missing markers downdate G_k by their rank-3 terms.
 // Nothing allocates per frame.
 #include <Eigen/Core>
 #include <cstdint>
@@ -29,6 +30,9 @@
 
 namespace solver {
 
+// #shapes by #regions flags.
+using ShapeMask = Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic>;
+
 class BlendSolver {
 public:
   // Validates and precomputes.
@@ -39,11 +43,22 @@ public:
   // @return an empty string, or one message saying what is wrong (naming the index and the value).
   std::string setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const Eigen::Ref<const Eigen::MatrixXd>& A,
                     const Settings& settings);
+  // Same, with the shapes each region may use.
+  // @param[in] allowed  #shapes by #regions, nonzero = shape i takes part in region k's solve; a shape that does not
+  //                     is fixed at 0 there (even with smoothing). Empty = every shape in every region.
+  std::string setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const Eigen::Ref<const Eigen::MatrixXd>& A,
+                    const Settings& settings, const ShapeMask& allowed);
 
   int markerCount() const { return marker_count_; }
   int shapeCount() const { return shape_count_; } // #shapes, the non-neutral poses
   int regionCount() const { return region_count_; }
   const Settings& settings() const { return settings_; }
+  // Region k's damping and smoothing in the targets' squared units (the settings' values times regularizationScale
+  // for Regularization::relative).
+  double damping(int region) const { return regions_[region].damping; }
+  double smoothing(int region) const { return regions_[region].smoothing; }
+  // s_k: the mean of diag(D^T A_k^2 D) over the shapes region k may use (0 when it weights no marker that moves).
+  double regularizationScale(int region) const { return regions_[region].scale; }
 
   // Forgets the warm start: every region restarts from the neutral pose (x = 0).
   void reset();
@@ -80,6 +95,8 @@ private:
   // Region k's QP lives on its #s shapes (all #shapes with smoothing): x_s = x(shapes).
   struct RegionState {
     std::vector<int> shapes;             // #s: the shapes in the QP, increasing
+    double scale = 0.0;                  // s_k, see regularizationScale()
+    double damping = 0.0, smoothing = 0.0; // in the targets' squared units
     Eigen::MatrixXd deltas;              // #s by 3*#markers: the rows of D^T for those shapes (for the downdates)
     Eigen::MatrixXd G;                   // D_s^T A^2 D_s + (damping + smoothing) I, #s by #s
     Eigen::MatrixXd Q;                   // G downdated for the missing markers flagged in q_missing
@@ -94,6 +111,7 @@ private:
     Eigen::VectorXd c;         // #s linear term of the current frame
     Eigen::VectorXd x;         // #shapes: the last solution (zero outside shapes), the smoothing anchor
     Eigen::VectorXd xs;        // #s: x(shapes), the warm start
+    Eigen::VectorXd anchor;    // #s: the smoothing anchor of the current solve (the previous frame's xs)
     WorkingSet ws;             // over the #s shapes
     ActiveSetQp qp;
   };

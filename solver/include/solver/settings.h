@@ -14,14 +14,30 @@ enum class Constraint {
   box,
 };
 
+// What scale damping and smoothing are given in.
+enum class Regularization {
+  // In the squared units of the targets, summed over the region's weighted markers (mm^2 for takes in mm): the
+  // same value weighs more on a region with few markers, or on a take in cm, than on a large region or a take in mm.
+  absolute,
+  // Relative to each region's data term: the value is multiplied by s_k, the mean of the diagonal of
+  // D^T A_k^2 D over the shapes in region k's solve (the weighted squared marker motion of an average shape at full
+  // weight). A value of 1 makes a full weight cost as much as an average shape's whole motion in the region, so the
+  // same value gives the same weights on a 6- and a 40-marker region and on takes in mm or cm.
+  relative,
+};
+
 const char* constraintName(Constraint c);
 // Parses "simplex" or "box"; returns false for anything else.
 bool parseConstraint(const std::string& text, Constraint& out);
+const char* regularizationName(Regularization r);
+// Parses "absolute" or "relative"; returns false for anything else.
+bool parseRegularization(const std::string& text, Regularization& out);
 
 struct Settings {
   Constraint constraint = Constraint::simplex;
   double damping = 0.0;   // lambda_d >= 0: penalises sum_{i>=1} w_i^2. 0 is the pure paper.
   double smoothing = 0.0; // lambda_s >= 0: penalises sum_{i>=1} (w_i - w_prev,i)^2 against the previous frame.
+  Regularization regularization = Regularization::absolute; // the scale of damping and smoothing
   int max_iterations = 0; // active-set iterations per solve; 0 = automatic, 10 * (#shapes + 1) + 100
 };
 
