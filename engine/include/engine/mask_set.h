@@ -30,10 +30,18 @@ struct MaskSet {
 // so that its values sum to 1 over the regions: m_k(t) = raw_k(t) / sum_j raw_j(t). A texel where every region is 0
 // gets equal shares 1 / #regions (MaskImage::normalize()).
 //
-// @param[in]  sources  >= 1 regions with their PNG files; all files must have the same width and height
-// @param[out] out      the normalized masks; left empty on failure
+// @param[in]  sources     >= 1 regions with their PNG files; all files must have the same width and height
+// @param[out] out         the normalized masks; left empty on failure
+// @param[out] unreadable  null: any file that cannot be read fails the set. Otherwise such a file (missing,
+//                         corrupt, another size than the first readable one) leaves its region's raw plane at 0 and
+//                         its problem is appended here; the set then fails only when no file can be read.
 // @return ok, or the first problem, naming the file: anything readMaskPng() reports, "is 512x256, but
 //         <first file> is 1024x1024", an empty or duplicate region name, no sources at all.
-Status loadMaskSet(const std::vector<MaskSource>& sources, MaskSet& out);
+struct UnreadableMask {
+  int region = 0; // index into sources
+  Status status;  // why, naming the file
+};
+Status loadMaskSet(const std::vector<MaskSource>& sources, MaskSet& out,
+                   std::vector<UnreadableMask>* unreadable = nullptr);
 
 } // namespace engine
