@@ -40,20 +40,38 @@ void deleteVertexArray(GLuint& vao, GLuint& vbo) {
   vao = vbo = 0;
 }
 
-// A VAO with one buffer of UvVertex (location 0: uv, 1: colour).
-void makeUvVertexArray(GLuint& vao, GLuint& vbo, const std::vector<UvVertex>& vertices) {
+// Creates a VAO and its buffer on first use, binds both and uploads the vertices (the caller sets the attributes).
+template <typename Vertex>
+void uploadVertexArray(GLuint& vao, GLuint& vbo, const std::vector<Vertex>& vertices) {
   if (vao == 0) {
     glGenVertexArrays(1, &vao);
     glGenBuffers(1, &vbo);
   }
   glBindVertexArray(vao);
   glBindBuffer(GL_ARRAY_BUFFER, vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(UvVertex)),
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)),
                vertices.empty() ? nullptr : vertices.data(), GL_DYNAMIC_DRAW);
+}
+
+// A VAO with one buffer of UvVertex (location 0: uv, 1: colour).
+void makeUvVertexArray(GLuint& vao, GLuint& vbo, const std::vector<UvVertex>& vertices) {
+  uploadVertexArray(vao, vbo, vertices);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(UvVertex), reinterpret_cast<void*>(0));
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(UvVertex), reinterpret_cast<void*>(2 * sizeof(float)));
+  glBindVertexArray(0);
+}
+
+// A VAO with one buffer of MarkerVertex (location 0: corners, 1: barycentric, 2: colour).
+void makeMarkerVertexArray(GLuint& vao, GLuint& vbo, const std::vector<MarkerVertex>& vertices) {
+  uploadVertexArray(vao, vbo, vertices);
+  glEnableVertexAttribArray(0);
+  glVertexAttribIPointer(0, 3, GL_INT, sizeof(MarkerVertex), reinterpret_cast<void*>(0));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MarkerVertex), reinterpret_cast<void*>(12));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(MarkerVertex), reinterpret_cast<void*>(24));
   glBindVertexArray(0);
 }
 
@@ -63,6 +81,7 @@ GlRenderer::~GlRenderer() {
   deleteVertexArray(mesh_vao_, mesh_vbo_);
   if (mesh_ibo_ != 0) glDeleteBuffers(1, &mesh_ibo_);
   deleteVertexArray(marker_vao_, marker_vbo_);
+  deleteVertexArray(compare_marker_vao_, compare_marker_vbo_);
   deleteVertexArray(uv_quad_vao_, uv_quad_vbo_);
   deleteVertexArray(uv_lines_vao_, uv_lines_vbo_);
   deleteVertexArray(uv_points_vao_, uv_points_vbo_);
@@ -263,7 +282,7 @@ void GlRenderer::setRegionStyles(const std::vector<RegionStyle>& styles) {
 }
 
 void GlRenderer::setMarkers(const std::vector<MarkerDot>& markers) {
-  std::vector<MarkerVertex> vertices;
+  std::vector<MarkerVertex> vertices, compare_vertices;
   std::vector<UvVertex> points;
   vertices.reserve(markers.size());
   for (const MarkerDot& m : markers) {
@@ -274,24 +293,14 @@ void GlRenderer::setMarkers(const std::vector<MarkerDot>& markers) {
       mv.colour[c] = m.colour[c];
     }
     vertices.push_back(mv);
+    for (int c = 0; c < 3; ++c)
+      mv.colour[c] = m.compare_colour[c];
+    compare_vertices.push_back(mv);
     const glm::vec3 colour = m.highlighted ? glm::vec3(1.0f) : m.colour;
     points.push_back({m.uv.x, m.uv.y, colour.r, colour.g, colour.b});
   }
-  if (marker_vao_ == 0) {
-    glGenVertexArrays(1, &marker_vao_);
-    glGenBuffers(1, &marker_vbo_);
-  }
-  glBindVertexArray(marker_vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, marker_vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(MarkerVertex)),
-               vertices.empty() ? nullptr : vertices.data(), GL_DYNAMIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribIPointer(0, 3, GL_INT, sizeof(MarkerVertex), reinterpret_cast<void*>(0));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MarkerVertex), reinterpret_cast<void*>(12));
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, sizeof(MarkerVertex), reinterpret_cast<void*>(24));
-  glBindVertexArray(0);
+  makeMarkerVertexArray(marker_vao_, marker_vbo_, vertices);
+  makeMarkerVertexArray(compare_marker_vao_, compare_marker_vbo_, compare_vertices);
   marker_count_ = static_cast<GLsizei>(vertices.size());
   makeUvVertexArray(uv_points_vao_, uv_points_vbo_, points);
   uv_point_count_ = static_cast<GLsizei>(points.size());
@@ -332,12 +341,12 @@ std::uintptr_t GlRenderer::renderViewport(const ViewportRequest& request) {
       // Left pane: the compare (global) weights; right pane: this frame's (localized) weights. Same camera.
       const int left = request.width / 2;
       glViewport(0, 0, std::max(left, 1), request.height);
-      drawScene(request, compare_weights_);
+      drawScene(request, compare_weights_, compare_marker_vao_);
       glViewport(left, 0, std::max(request.width - left, 1), request.height);
-      drawScene(request, weights_);
+      drawScene(request, weights_, marker_vao_);
       glViewport(0, 0, request.width, request.height);
     } else {
-      drawScene(request, weights_);
+      drawScene(request, weights_, marker_vao_);
     }
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -345,7 +354,7 @@ std::uintptr_t GlRenderer::renderViewport(const ViewportRequest& request) {
   return viewport_fb_.colorTexture();
 }
 
-void GlRenderer::drawScene(const ViewportRequest& request, const TextureBuffer& weights) {
+void GlRenderer::drawScene(const ViewportRequest& request, const TextureBuffer& weights, GLuint markers) {
   const glm::mat4 view_projection = request.projection * request.view;
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
@@ -379,7 +388,7 @@ void GlRenderer::drawScene(const ViewportRequest& request, const TextureBuffer& 
     bindBlendInputs(marker_program_, weights);
     glUniformMatrix4fv(marker_program_.uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
     glUniform1f(marker_program_.uniform("u_point_size"), request.marker_size_px);
-    glBindVertexArray(marker_vao_);
+    glBindVertexArray(markers);
     glDrawArrays(GL_POINTS, 0, marker_count_);
     glDisable(GL_PROGRAM_POINT_SIZE);
   }

@@ -50,7 +50,8 @@ public:
 private:
   void bindBlendInputs(const GlProgram& program, const TextureBuffer& weights);
   // The head (and markers, wireframe) into the bound framebuffer's current glViewport.
-  void drawScene(const ViewportRequest& request, const TextureBuffer& weights);
+  // @param[in] markers  the marker vertex array to draw (marker_vao_, or compare_marker_vao_ for the left pane)
+  void drawScene(const ViewportRequest& request, const TextureBuffer& weights, GLuint markers);
   void setRegionUniforms(const GlProgram& program, float mask_opacity);
 
   GlProgram mesh_program_, marker_program_, uv_program_, uv_lines_program_;
@@ -68,6 +69,7 @@ private:
   GLsizei mesh_index_count_ = 0, mesh_vertex_count_ = 0;
   std::vector<int> gl_vertex_source_; // GL vertex -> rig position index
   GLuint marker_vao_ = 0, marker_vbo_ = 0;
+  GLuint compare_marker_vao_ = 0, compare_marker_vbo_ = 0; // the same markers in their compare colours
   GLsizei marker_count_ = 0;
   GLuint uv_quad_vao_ = 0, uv_quad_vbo_ = 0;
   GLuint uv_lines_vao_ = 0, uv_lines_vbo_ = 0;

@@ -28,6 +28,9 @@ struct MarkerDot {
   glm::vec3 barycentric{1.0f, 0.0f, 0.0f};
   glm::vec2 uv{0.0f, 0.0f};
   glm::vec3 colour{1.0f, 1.0f, 1.0f};
+  // Its colour in the left (compare, global) pane of a side-by-side viewport: the same as `colour` except where the
+  // colour says something about the solve (residual heat: the global solve's own fit).
+  glm::vec3 compare_colour{1.0f, 1.0f, 1.0f};
   bool highlighted = false; // selected or hovered: drawn larger
 };
 

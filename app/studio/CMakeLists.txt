@@ -2,12 +2,14 @@
 # mocapblend-studio: the GLFW window, the ImGui backends and the main loop.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)
+find_package(nlohmann_json REQUIRED) # studio.json (studio_settings.cpp)
 
 # Every .cpp here except the window's own files (main.cpp, studio_window.cpp) is window-independent logic.
 file(GLOB STUDIO_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM STUDIO_LIB_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio_window.cpp)
 add_library(mocapblend_studio_lib STATIC ${STUDIO_LIB_SOURCES})
 target_include_directories(mocapblend_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${IMGUI_INCLUDEDIR}/backends)
+target_link_libraries(mocapblend_studio_lib PRIVATE nlohmann_json::nlohmann_json)
 # Debian's libimgui.a holds the GLFW and OpenGL3 backends: it needs glfw, and dl for its GL loader.
 target_link_libraries(mocapblend_studio_lib PUBLIC mocapblend_render PkgConfig::IMGUI PkgConfig::GLFW3
                       PkgConfig::EPOXY Threads::Threads ${CMAKE_DL_LIBS})

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "engine/retarget.h"
+#include "ui_wake.h"
 
 namespace studio {
 
@@ -23,6 +24,7 @@ bool BasisSuggestionJob::start(const engine::Project& project, const engine::Rig
     result_ = std::move(result);
     running_ = false;
     done_.notify_all();
+    wakeUi(); // the loop may sleep in glfwWaitEvents
   });
   return true;
 }

@@ -16,7 +16,14 @@ engine::Status loadDocument(const std::filesystem::path& path, std::unique_ptr<D
   if (engine::Status s = engine::loadRig(doc->project.rig, doc->rig); !s) return s;
   if (doc->project.masks.empty())
     return engine::Status::failure(path.string(), "the project has no masks (\"masks\" is empty): add at least one");
-  if (engine::Status s = engine::loadMaskSet(doc->project.masks, doc->masks); !s) return s;
+  std::vector<engine::UnreadableMask> unreadable;
+  if (engine::Status s = engine::loadMaskSet(doc->project.masks, doc->masks, &unreadable); !s) return s;
+  for (const engine::UnreadableMask& u : unreadable) {
+    const std::string& region = doc->project.masks[static_cast<size_t>(u.region)].region;
+    doc->unreadable_masks.push_back(region);
+    doc->mask_warnings.push_back(u.status.text() + ": region \"" + region +
+                                 "\" opens empty; saving keeps the file unless you paint the region");
+  }
   if (doc->rig.vertexCount() == 0) return engine::Status::failure(doc->project.rig.neutral.string(), "has no vertices");
 
   const engine::Mesh& mesh = doc->rig.neutral;
@@ -81,6 +88,33 @@ void refreshMarkers(Document& doc) {
   if (doc.markers_complete) doc.cells = engine::markerCells(doc.coverage, doc.marker_uv);
 }
 
+std::vector<std::filesystem::path> timelineTakes(const engine::Project& project) {
+  std::vector<std::filesystem::path> takes = project.takes;
+  const auto add = [&](const engine::BasisFrames& frames) {
+    if (!frames.from_rig && !frames.take.empty() && std::find(takes.begin(), takes.end(), frames.take) == takes.end())
+      takes.push_back(frames.take);
+  };
+  add(project.basis_neutral);
+  for (const auto& [name, frames] : project.basis_shapes)
+    add(frames);
+  return takes;
+}
+
+engine::Project projectForSolve(const Document& doc) {
+  engine::Project project = doc.project;
+  project.takes = timelineTakes(doc.project);
+  if (doc.unreadable_masks.empty()) return project;
+  const auto unreadable = [&](const engine::MaskSource& m) {
+    return std::find(doc.unreadable_masks.begin(), doc.unreadable_masks.end(), m.region) != doc.unreadable_masks.end();
+  };
+  const auto readable = std::find_if_not(project.masks.begin(), project.masks.end(), unreadable);
+  if (readable == project.masks.end()) return project;
+  const std::filesystem::path substitute = readable->path;
+  for (engine::MaskSource& m : project.masks)
+    if (unreadable(m)) m.path = substitute;
+  return project;
+}
+
 engine::Status saveDocument(Document& doc, const std::filesystem::path& path_in) {
   std::error_code ec;
   const std::filesystem::path path = std::filesystem::absolute(path_in, ec);
@@ -98,6 +132,10 @@ engine::Status saveDocument(Document& doc, const std::filesystem::path& path_in)
     sources.push_back(source);
   }
   for (int k = 0; k < doc.regionCount(); ++k) {
+    const std::string& region = doc.masks.region_names[k];
+    const bool kept = !moved && std::find(doc.unreadable_masks.begin(), doc.unreadable_masks.end(), region) !=
+                                    doc.unreadable_masks.end();
+    if (kept) continue; // the file could not be read and the region was not painted: do not replace it
     std::filesystem::create_directories(sources[k].path.parent_path(), ec);
     if (engine::Status s = engine::writeMaskPng16(sources[k].path, doc.masks.image, k); !s) return s;
   }
@@ -105,6 +143,8 @@ engine::Status saveDocument(Document& doc, const std::filesystem::path& path_in)
   copy.masks = sources;
   if (engine::Status s = engine::writeProject(path, copy); !s) return s;
   doc.project = std::move(copy);
+  // Saved elsewhere, every region was written: none is unreadable any more.
+  if (moved) doc.unreadable_masks.clear();
   doc.undo.markSaved();
   return engine::Status::success();
 }

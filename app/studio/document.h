@@ -51,6 +51,11 @@ struct Document {
   Eigen::MatrixXf marker_weights;          // #face markers by #K, m_k(q)
   std::uint64_t mask_weights_revision = 0; // bumped whenever the two above change
 
+  // [SECTION] Mask files that could not be read at open (missing, corrupt, another size): the region opened empty.
+  // A save does not overwrite such a file unless the region was painted (the studio erases its name here then).
+  std::vector<std::string> unreadable_masks; // region names
+  std::vector<std::string> mask_warnings;    // one message per unreadable file, naming it and saying what happens
+
   // Bumped when the project's basis poses or marker UVs change (ProjectEditCommand and its undo/redo): the studio
   // then rebuilds the marker cells and the retarget setup.
   std::uint64_t project_revision = 0;
@@ -63,8 +68,20 @@ struct Document {
 // Opens a project: reads and validates it, loads the rig and the masks and builds the derived data.
 // @param[in]  path  the project file
 // @param[out] out   the document (allocated here: the painter points into it, so it must not move)
-// @return ok, or the first problem naming the file (readProject, loadRig, loadMaskSet messages)
+// @return ok, or the first problem naming the file (readProject, loadRig, loadMaskSet messages). A mask file that
+//         cannot be read is not a failure while another one can: its region opens empty and
+//         Document::mask_warnings says so.
 engine::Status loadDocument(const std::filesystem::path& path, std::unique_ptr<Document>& out);
+
+// The takes the timeline lists: the project's takes, then the takes its basis poses come from (a training take), each
+// once. The timeline's take index counts in this list.
+std::vector<std::filesystem::path> timelineTakes(const engine::Project& project);
+
+// The project as the background solves get it: the document's project with takes = timelineTakes() (the take index
+// counts there), and the mask path of each unreadable region replaced by a readable one of the same size
+// (engine::prepareRetarget reads the mask files; the solve then uses the live m_k(q) of the masks as painted, so
+// the substitute's content never reaches the result).
+engine::Project projectForSolve(const Document& document);
 
 // Recomputes r_k(v) and m_k(q) from the current masks (after painting, undo, redo, region edits).
 void refreshMaskWeights(Document& document);
@@ -73,7 +90,8 @@ void refreshMaskWeights(Document& document);
 void refreshMarkers(Document& document);
 
 // Writes the masks (16-bit PNGs at the project's mask paths) and then the project file, each atomically, and marks
-// the undo stack saved. Saving to another folder writes the masks into <folder>/masks/.
+// the undo stack saved. Saving to another folder writes the masks into <folder>/masks/. In the same folder, the file
+// of a region in Document::unreadable_masks is left as it is (and the project keeps naming it).
 // @param[in,out] document  project.file and the mask paths are updated to the new location
 // @param[in]     path      the project file to write
 // @return ok, or the first write failure (naming the file)

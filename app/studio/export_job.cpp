@@ -4,6 +4,7 @@
 
 #include "engine/region_rig_cache.h"
 #include "engine/take_output.h"
+#include "ui_wake.h"
 
 namespace studio {
 
@@ -35,6 +36,7 @@ bool ExportJob::start(const engine::Project& project, std::shared_ptr<const engi
       result_ = std::move(result);
     }
     running_ = false;
+    wakeUi(); // the loop may sleep in glfwWaitEvents
   });
   return true;
 }

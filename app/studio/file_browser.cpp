@@ -8,7 +8,27 @@
 
 namespace studio {
 
-engine::Status FileBrowser::list(const std::filesystem::path& folder, std::vector<FileEntry>& out) {
+const char* FileBrowser::title(Mode mode) {
+  switch (mode) {
+  case Mode::kOpen:
+    return "Open project";
+  case Mode::kSave:
+    return "Save project as";
+  case Mode::kExport:
+    return "Export take";
+  }
+  return "";
+}
+
+const std::vector<std::string>& FileBrowser::extensions(Mode mode) {
+  // The formats engine::writeTakeOutput writes (docs/EXPORT_FORMATS.md).
+  static const std::vector<std::string> kProject = {".json"};
+  static const std::vector<std::string> kExport = {".glb", ".gltf", ".anim", ".json", ".csv"};
+  return mode == Mode::kExport ? kExport : kProject;
+}
+
+engine::Status FileBrowser::list(const std::filesystem::path& folder, std::vector<FileEntry>& out,
+                                 const std::vector<std::string>& extensions) {
   out.clear();
   std::error_code ec;
   if (!std::filesystem::exists(folder, ec)) return engine::Status::failure(folder.string(), "no such folder");
@@ -23,7 +43,7 @@ engine::Status FileBrowser::list(const std::filesystem::path& folder, std::vecto
     std::error_code type_ec;
     if (it->is_directory(type_ec))
       folders.push_back({name, true});
-    else if (it->path().extension() == ".json")
+    else if (std::find(extensions.begin(), extensions.end(), it->path().extension().string()) != extensions.end())
       files.push_back({name, false});
   }
   const auto by_name = [](const FileEntry& a, const FileEntry& b) { return a.name < b.name; };
@@ -55,7 +75,7 @@ void FileBrowser::open(Mode mode, const std::filesystem::path& start_in) {
 bool FileBrowser::setFolder(const std::filesystem::path& folder) {
   std::error_code ec;
   const std::filesystem::path normal = std::filesystem::absolute(folder, ec).lexically_normal();
-  const engine::Status status = list(normal, entries_);
+  const engine::Status status = list(normal, entries_, extensions(mode_));
   if (!status) {
     error_ = status.text();
     return false;
@@ -97,8 +117,8 @@ std::optional<std::filesystem::path> FileBrowser::submit() {
     chosen_ = path;
     return path;
   }
-  // Save: the folder must exist (we do not create folders from a typo).
-  if (!path.has_extension()) path += ".json";
+  // Save and Export: the folder must exist (we do not create folders from a typo).
+  if (!path.has_extension()) path += mode_ == Mode::kExport ? ".glb" : ".json";
   if (!std::filesystem::is_directory(path.parent_path(), ec)) {
     error_ = path.parent_path().string() + ": no such folder";
     return std::nullopt;
@@ -129,9 +149,9 @@ std::optional<std::filesystem::path> FileBrowser::draw(float ui_scale) {
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.45f), ImGuiCond_Appearing,
                           ImVec2(0.5f, 0.5f));
   ImGui::SetNextWindowSize(ImVec2(560.0f * ui_scale, 420.0f * ui_scale), ImGuiCond_Appearing);
-  const char* title = mode_ == Mode::kOpen ? "Open project###file_browser" : "Save project as###file_browser";
+  const std::string title_id = std::string(title(mode_)) + "###file_browser";
   bool open = true;
-  if (!ImGui::Begin(title, &open, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse)) {
+  if (!ImGui::Begin(title_id.c_str(), &open, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse)) {
     ImGui::End();
     if (!open) visible_ = false;
     return std::exchange(chosen_, std::nullopt);
@@ -158,14 +178,17 @@ std::optional<std::filesystem::path> FileBrowser::draw(float ui_scale) {
       }
     }
   }
-  if (entries_.empty()) ImGui::TextDisabled("no folders or .json files here");
+  if (entries_.empty())
+    ImGui::TextDisabled(mode_ == Mode::kExport ? "no folders or exported files here"
+                                               : "no folders or .json files here");
   ImGui::EndChild();
   if (enter_folder) setFolder(*enter_folder);
   ImGui::SetNextItemWidth(-90.0f * ui_scale);
   if (ImGui::InputText("##path", path_, sizeof path_, ImGuiInputTextFlags_EnterReturnsTrue)) submit();
   if (ImGui::IsItemEdited()) replace_.reset();
   ImGui::SameLine();
-  if (ImGui::Button(mode_ == Mode::kOpen ? "Open" : "Save", ImVec2(-1.0f, 0.0f))) submit();
+  const char* action = mode_ == Mode::kOpen ? "Open" : mode_ == Mode::kSave ? "Save" : "Export";
+  if (ImGui::Button(action, ImVec2(-1.0f, 0.0f))) submit();
   if (replace_) {
     ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "%s exists.", replace_->filename().string().c_str());
     ImGui::SameLine();

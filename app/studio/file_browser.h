@@ -1,6 +1,8 @@
 #pragma once
-// FileBrowser: a small Dear ImGui file dialog for project files - a path field, the folder's subfolders and *.json
-// files (which covers *.mocapblend.json), a parent button, and Open or Save. Save mode asks before replacing a file.
+// FileBrowser: a small Dear ImGui file dialog - a path field, the folder's subfolders and the files it is for, a
+// parent button, and Open, Save or Export. Open and Save (as) are for project files and list *.json (which covers
+// *.mocapblend.json); Export lists the export formats (.glb, .gltf, .anim, .json, .csv). Save and Export ask before
+// replacing a file.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -17,7 +19,7 @@ struct FileEntry {
 
 class FileBrowser {
 public:
-  enum class Mode { kOpen, kSave };
+  enum class Mode { kOpen, kSave, kExport };
 
   // Shows the dialog at `start`: a folder, or a file (its folder is listed and its name goes into the path field).
   void open(Mode mode, const std::filesystem::path& start);
@@ -35,9 +37,9 @@ public:
   std::filesystem::path typedPath() const;
   // Puts `text` into the path field (what typing does).
   void setTypedPath(const std::string& text);
-  // Confirms the path field: a folder is entered; a file is chosen (in save mode ".json" is appended when the name
-  // has no extension, and an existing file needs confirmReplace()). A chosen file closes the dialog and is also
-  // what the next draw() returns. @return the chosen file, if one was chosen
+  // Confirms the path field: a folder is entered; a file is chosen (a name without an extension gets ".json" in
+  // save mode and ".glb" in export mode, and an existing file needs confirmReplace()). A chosen file closes the
+  // dialog and is also what the next draw() returns. @return the chosen file, if one was chosen
   std::optional<std::filesystem::path> submit();
   // The existing file that Save is waiting to replace, if any.
   const std::optional<std::filesystem::path>& replacePending() const { return replace_; }
@@ -47,9 +49,15 @@ public:
   // Draws the dialog window when visible. @return the chosen file (once) after the user confirmed one
   std::optional<std::filesystem::path> draw(float ui_scale);
 
-  // The subfolders, then the *.json files of `folder`, each sorted by name; hidden entries are skipped.
-  // @return ok, or a failure naming the folder (missing, not a folder, unreadable)
-  static engine::Status list(const std::filesystem::path& folder, std::vector<FileEntry>& out);
+  // The window title of a mode ("Open project", "Save project as", "Export take").
+  static const char* title(Mode mode);
+  // The file extensions a mode lists (".json"; in export mode the export formats).
+  static const std::vector<std::string>& extensions(Mode mode);
+
+  // The subfolders, then the files of `folder` with one of `extensions`, each sorted by name; hidden entries are
+  // skipped. @return ok, or a failure naming the folder (missing, not a folder, unreadable)
+  static engine::Status list(const std::filesystem::path& folder, std::vector<FileEntry>& out,
+                             const std::vector<std::string>& extensions = {".json"});
 
 private:
   bool visible_ = false;

@@ -10,11 +10,13 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "render/gl_renderer.h"
 #include "render/shader_directory.h"
 #include "studio.h"
 #include "studio_window.h"
+#include "ui_wake.h"
 #include "window_callbacks.h"
 
 namespace {
@@ -83,11 +85,12 @@ std::string parse(int argc, char** argv, Arguments& out) {
   return {};
 }
 
-// The index of the project's take that `name` names: its path (absolute, or relative to the working folder or to
-// the project's folder), or else its file name when only one take has it. -1 with `error` set when none does.
+// The index of the timeline's take (studio::timelineTakes: the project's takes, then its basis takes) that `name`
+// names: its path (absolute, or relative to the working folder or to the project's folder), or else its file name
+// when only one take has it. -1 with `error` set when none does.
 int findTake(const engine::Project& project, const std::string& name, std::string& error) {
   namespace fs = std::filesystem;
-  const auto& takes = project.takes;
+  const std::vector<fs::path> takes = studio::timelineTakes(project);
   const fs::path given(name);
   for (const fs::path& candidate :
        {fs::absolute(given).lexically_normal(), (project.file.parent_path() / given).lexically_normal()})
@@ -153,7 +156,7 @@ int main(int argc, char** argv) {
     app.selectTake(index);
   }
   // the take and frame asked for on the command line wait for the take's solve (the clock learns its length then)
-  bool start_pending = app.document() && !app.document()->project.takes.empty();
+  bool start_pending = app.document() && !app.timelineTake().empty();
   if (args.frame && app.document() && !start_pending)
     return fail(app.document()->project.file.string() + ": --frame: the project lists no takes");
 
@@ -178,9 +181,11 @@ int main(int argc, char** argv) {
     return 0;
   }
 
+  // Event-driven frames: the loop sleeps while nothing plays, paints or runs; a finished job wakes it.
+  studio::setUiWakeHandler([] { glfwPostEmptyEvent(); });
   auto last = std::chrono::steady_clock::now();
   while (!app.quitRequested()) {
-    window.beginFrame();
+    window.beginFrame(app.idleSeconds());
     const auto now = std::chrono::steady_clock::now();
     const double seconds = std::chrono::duration<double>(now - last).count();
     last = now;
@@ -196,6 +201,7 @@ int main(int argc, char** argv) {
     window.renderUi();
     window.swap();
   }
+  studio::setUiWakeHandler(nullptr);
   studio::installWindowCallbacks(window.handle(), nullptr);
   return 0;
 }

@@ -5,6 +5,7 @@
 
 #include "engine/head_stabilizer.h"
 #include "engine/retarget.h"
+#include "ui_wake.h"
 
 namespace studio {
 
@@ -33,6 +34,7 @@ bool MarkerPlacementJob::start(const engine::Project& project, const engine::Mes
     std::lock_guard<std::mutex> lock(mutex_);
     result_ = std::move(result);
     running_ = false;
+    wakeUi(); // the loop may sleep in glfwWaitEvents
   });
   return true;
 }

@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "engine/mask_recovery.h"
+#include "ui_wake.h"
 
 namespace studio {
 
@@ -16,6 +17,7 @@ bool MaskAutosave::start(const std::filesystem::path& file, const std::filesyste
     std::lock_guard<std::mutex> lock(mutex_);
     result_ = std::move(status);
     running_ = false;
+    wakeUi(); // the loop may sleep in glfwWaitEvents
   });
   return true;
 }

@@ -4,6 +4,7 @@
 
 #include "engine/retarget_warnings.h"
 #include "engine/take_io.h"
+#include "ui_wake.h"
 
 namespace studio {
 
@@ -54,6 +55,7 @@ void SolveJob::run(engine::Project project, int take_index, Eigen::MatrixXf mark
     std::lock_guard<std::mutex> lock(mutex_);
     if (!cancel_) result_ = std::move(result);
     running_ = false;
+    wakeUi(); // the loop may sleep in glfwWaitEvents
   };
   if (take_index < 0 || take_index >= static_cast<int>(project.takes.size())) {
     result.status =

@@ -1,6 +1,7 @@
 #include "studio.h"
 
 #include "engine/add_mask_region.h"
+#include "engine/config_directory.h"
 #include "engine/region_palette.h"
 #include "engine/remove_mask_region.h"
 #include "region_edit_command.h"
@@ -21,9 +22,49 @@ glm::vec3 regionPaletteColour(int index) {
 }
 
 Studio::Studio(render::Renderer& renderer, StudioOptions options) : renderer_(renderer), options_(options) {
-  brush_.radius = 0.03f;
-  brush_.strength = 0.8f;
-  brush_.hardness = 0.4f;
+  // The brush, mirror and playback settings of the last session (or the defaults).
+  StudioSettings settings;
+  if (options_.keep_user_state) {
+    if (const std::filesystem::path dir = engine::configDirectory(); !dir.empty()) settings_file_ = dir / "studio.json";
+    if (const engine::Status status = loadStudioSettings(settings_file_, settings); !status)
+      setError("the remembered studio settings are ignored: " + status.text());
+  }
+  applySettings(settings);
+  saved_settings_ = settings;
+}
+
+StudioSettings Studio::settings() const {
+  StudioSettings s;
+  s.brush_mode = brush_.mode;
+  s.brush_radius = brush_.radius;
+  s.brush_strength = brush_.strength;
+  s.brush_hardness = brush_.hardness;
+  s.fill_tolerance = brush_.fill_tolerance;
+  s.mirror = mirror_;
+  s.playback_speed = clock_.speed;
+  s.loop = clock_.loop;
+  return s;
+}
+
+void Studio::applySettings(const StudioSettings& s) {
+  brush_.mode = s.brush_mode;
+  brush_.radius = s.brush_radius;
+  brush_.strength = s.brush_strength;
+  brush_.hardness = s.brush_hardness;
+  brush_.fill_tolerance = s.fill_tolerance;
+  mirror_ = s.mirror;
+  clock_.speed = s.playback_speed;
+  clock_.loop = s.loop;
+}
+
+void Studio::saveSettingsIfChanged() {
+  // Once a slider is let go, not at every step of a drag.
+  if (settings_file_.empty() || ImGui::IsAnyItemActive()) return;
+  const StudioSettings now = settings();
+  if (now == saved_settings_) return;
+  saved_settings_ = now; // a failed write is reported once, not every frame
+  if (const engine::Status status = saveStudioSettings(settings_file_, now); !status)
+    setError("could not remember the studio settings: " + status.text());
 }
 
 Studio::~Studio() {
@@ -43,21 +84,27 @@ void Studio::closeDocument() {
   resetViewState();
   solve_.reset();
   document_.reset();
+  warnings_.clear();
   updateSolveReports(); // nothing to report without a document
   rig_uploaded_ = false;
   frame_weights_.resize(0, 0);
 }
 
 bool Studio::openProject(const std::filesystem::path& path) {
-  closeDocument();
+  // Read the new project before closing the open one: a project that does not open leaves the current one as it was.
   std::unique_ptr<Document> document;
   const engine::Status status = loadDocument(path, document);
   if (!status) {
     setError(status.text());
     return false;
   }
+  closeDocument();
   error_.clear();
   document_ = std::move(document);
+  // Unreadable mask files do not block the project: say which, in the UI and on stderr.
+  warnings_ = document_->mask_warnings;
+  for (const std::string& warning : warnings_)
+    std::fprintf(stderr, "mocapblend-studio: warning: %s\n", warning.c_str());
   const int regions = document_->regionCount();
   region_colours_.clear();
   region_visible_.assign(static_cast<size_t>(regions), true);
@@ -78,25 +125,34 @@ bool Studio::openProject(const std::filesystem::path& path) {
   uploaded_frame_ = -1;
   frame_weights_.setZero(regions, document_->rig.shapeCount());
   take_index_ = 0;
+  const double speed = clock_.speed;
+  const bool loop = clock_.loop;
   clock_ = PlaybackClock{};
+  clock_.speed = speed; // the playback settings are the user's, not the project's
+  clock_.loop = loop;
   clock_take_.clear();
-  if (!document_->project.takes.empty()) startSolve(false);
+  timeline_take_ =
+      timelineTakes(document_->project).empty() ? std::filesystem::path() : timelineTakes(document_->project).front();
+  if (!timeline_take_.empty()) startSolve(false);
   afterOpen();
   return true;
 }
 
 void Studio::selectTake(int index) {
-  if (!document_ || index < 0 || index >= static_cast<int>(document_->project.takes.size())) return;
+  const std::vector<std::filesystem::path> takes =
+      document_ ? timelineTakes(document_->project) : std::vector<std::filesystem::path>{};
+  if (index < 0 || index >= static_cast<int>(takes.size())) return;
   take_index_ = index;
+  timeline_take_ = takes[index];
   solve_.reset();
   frame_weights_dirty_ = true;
   startSolve(true);
 }
 
 void Studio::startSolve(bool reuse_setup) {
-  if (!document_ || document_->project.takes.empty()) return;
+  if (!document_ || timeline_take_.empty()) return;
   // A basis edit invalidates the setup (the basis matrix S), not just the marker weights.
-  solve_job_.start(document_->project, take_index_, document_->marker_weights, document_->masks.region_names,
+  solve_job_.start(projectForSolve(*document_), take_index_, document_->marker_weights, document_->masks.region_names,
                    document_->mask_weights_revision, reuse_setup && !project_ui_.setup_stale);
   project_ui_.setup_stale = false;
   resolve_pending_ = false;
@@ -122,7 +178,7 @@ bool Studio::exportTake(const std::filesystem::path& out) {
     rig.region_weights = document_->vertex_weights;
   }
   export_message_ = "exporting " + out.filename().string() + "...";
-  return export_job_.start(document_->project, solve_->setup, std::move(rig), solve_->take_file, out);
+  return export_job_.start(projectForSolve(*document_), solve_->setup, std::move(rig), solve_->take_file, out);
 }
 
 void Studio::pollExport() {
@@ -233,6 +289,15 @@ bool Studio::removeRegion(int region) {
                                                            std::move(names_before), "Remove region " + name));
   region_colours_.erase(region_colours_.begin() + region);
   region_visible_.erase(region_visible_.begin() + region);
+  // The colours already match the new count, so syncRegionUi would keep the indices: move them past the removed
+  // region here (the brush paints the same region as before, or the one that took the removed one's place).
+  if (brush_.region > region) --brush_.region;
+  brush_.region = std::clamp(brush_.region, 0, doc.regionCount() - 1);
+  if (solo_region_ == region)
+    solo_region_ = -1;
+  else if (solo_region_ > region)
+    --solo_region_;
+  rename_region_ = -1; // the rename field shows the selected region's name again
   syncRegionUi();
   styles_dirty_ = true;
   return true;
@@ -249,6 +314,8 @@ bool Studio::renameRegion(int region, const std::string& name) {
     return false;
   }
   std::vector<std::string> names_before = doc.masks.region_names;
+  // An unreadable region keeps its protection under its new name.
+  std::replace(doc.unreadable_masks.begin(), doc.unreadable_masks.end(), doc.masks.region_names[region], name);
   doc.masks.region_names[region] = name;
   doc.undo.pushCommand(std::make_unique<RegionEditCommand>(nullptr, engine::MaskImage{}, &doc.masks.region_names,
                                                            std::move(names_before), "Rename region " + name));
@@ -381,8 +448,14 @@ std::vector<render::MarkerDot> Studio::markerDots() const {
       total += m;
     }
     dot.colour = total > 0.0f ? colour / total : glm::vec3(0.8f);
-    if (display_.residual_heat && views_.residuals.size() == static_cast<Eigen::Index>(doc.marker_points.size()))
+    const Eigen::Index markers = static_cast<Eigen::Index>(doc.marker_points.size());
+    if (display_.residual_heat && views_.residuals.size() == markers)
       dot.colour = heatColour(views_.residuals[static_cast<Eigen::Index>(q)]); // how well this frame fits it
+    dot.compare_colour = dot.colour;
+    if (display_.residual_heat && display_.side_by_side)
+      dot.compare_colour = views_.compare_residuals.size() == markers
+                               ? heatColour(views_.compare_residuals[static_cast<Eigen::Index>(q)])
+                               : glm::vec3(0.45f); // the global solve has not landed: no fit to show
     dot.highlighted = static_cast<int>(q) == selected_marker_;
     dots.push_back(dot);
   }
@@ -394,23 +467,29 @@ void Studio::handleShortcuts() {
   if (io.WantTextInput) return;
   const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
   if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) show_help_ = !show_help_;
+  // A stroke cancelled with Esc stays cancelled until the button is released (the held button must not start
+  // another stroke and paint a dab at the next frame).
+  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) stroke_cancelled_ = false;
   if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
-    if (stroke_)
+    if (stroke_) {
       endStroke(true);
-    else
+      stroke_cancelled_ = true;
+    } else {
       show_help_ = false;
+    }
   }
   if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) showOpenDialog();
   if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) requestQuit();
   if (!document_) return;
   Document& doc = *document_;
-  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Z, true) && !stroke_) {
+  for (int n = stroke_ || !ctrl ? 0 : keyPresses(GLFW_KEY_Z); n > 0; --n) {
     if (shift)
       doc.undo.redo();
     else
       doc.undo.undo();
   }
-  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Y, true) && !stroke_) doc.undo.redo();
+  for (int n = stroke_ || !ctrl ? 0 : keyPresses(GLFW_KEY_Y); n > 0; --n)
+    doc.undo.redo();
   syncRegionUi(); // undo/redo may have added or removed a region
   if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
     if (shift)
@@ -420,8 +499,8 @@ void Studio::handleShortcuts() {
   }
   if (ctrl) return;
   if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) clock_.togglePlaying();
-  if (ImGui::IsKeyPressed(GLFW_KEY_LEFT, true)) clock_.step(-1);
-  if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT, true)) clock_.step(1);
+  if (const int n = keyPresses(GLFW_KEY_LEFT)) clock_.step(-n);
+  if (const int n = keyPresses(GLFW_KEY_RIGHT)) clock_.step(n);
   if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) clock_.seek(0);
   if (ImGui::IsKeyPressed(GLFW_KEY_END, false)) clock_.seek(clock_.frameCount() - 1);
   if (ImGui::IsKeyPressed(GLFW_KEY_F, false))
@@ -433,14 +512,49 @@ void Studio::handleShortcuts() {
   if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) brush_.mode = engine::BrushMode::kSmooth;
   if (ImGui::IsKeyPressed(GLFW_KEY_G, false)) brush_.mode = engine::BrushMode::kFill;
   if (ImGui::IsKeyPressed(GLFW_KEY_X, false)) mirror_ = !mirror_;
-  if (ImGui::IsKeyPressed(GLFW_KEY_LEFT_BRACKET, true)) brush_.radius = std::max(0.002f, brush_.radius / 1.15f);
-  if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT_BRACKET, true)) brush_.radius = std::min(0.5f, brush_.radius * 1.15f);
+  for (int n = keyPresses(GLFW_KEY_LEFT_BRACKET); n > 0; --n)
+    brush_.radius = std::max(0.002f, brush_.radius / 1.15f);
+  for (int n = keyPresses(GLFW_KEY_RIGHT_BRACKET); n > 0; --n)
+    brush_.radius = std::min(0.5f, brush_.radius * 1.15f);
   if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false) && io.KeyAlt) fitUvView();
+}
+
+int Studio::keyPresses(int key) const {
+  return (ImGui::IsKeyPressed(key, false) ? 1 : 0) + input_.repeats(key);
+}
+
+bool Studio::busy() const {
+  return clock_.playing() || stroke_.has_value() || views_.drag_marker >= 0 || views_.orbiting ||
+         pending_open_.has_value() || solving() || exporting() || views_.compare_job.running() || placingMarkers() ||
+         suggestingBasis() || readingBasisTake() || project_ui_.autosave.running();
+}
+
+double Studio::idleSeconds() const {
+  if (quit_ || settle_frames_ > 0 || !input_.empty() || clock_.playing() || stroke_ || views_.drag_marker >= 0 ||
+      views_.orbiting || pending_open_)
+    return 0.0;
+  if (busy()) return 0.25; // a job's progress bar; its end wakes the loop at once
+  double wait = kIdleForever;
+  // The autosave timer counts frame time: wake when it is due.
+  const ProjectUiState& ui = project_ui_;
+  if (document_ && options_.autosave_seconds > 0.0 && document_->undo.isModified() &&
+      document_->undo.revision() != ui.autosaved_revision && !ui.recovery_offered)
+    wait = std::max(0.05, options_.autosave_seconds - ui.dirty_seconds);
+  return wait;
 }
 
 void Studio::frameTick(double seconds) {
   ImGuiIO& io = ImGui::GetIO();
   io.DeltaTime = seconds > 0.0 ? static_cast<float>(seconds) : 1e-4f;
+  input_.feed(io); // one state change per key and button per frame: no tap is lost at a low frame rate
+  // Input, a resize or running work: draw a few more frames before the loop may wait (ImGui settles layouts,
+  // auto-sized windows and popups over two frames).
+  const bool resized = io.DisplaySize.x != last_display_.x || io.DisplaySize.y != last_display_.y;
+  last_display_ = io.DisplaySize;
+  if (input_.fedEvents() || resized || busy())
+    settle_frames_ = 3;
+  else if (settle_frames_ > 0)
+    --settle_frames_;
   handlePendingOpen(); // opens a requested project, or asks first when there are unsaved changes
   pollSolve();
   pollExport();
@@ -452,6 +566,7 @@ void Studio::frameTick(double seconds) {
   handleShortcuts();
   drawUi();
   ImGui::Render();
+  saveSettingsIfChanged();
 }
 
 bool Studio::save() {

@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -21,11 +22,13 @@
 #include "engine/brush.h"
 #include "engine/stroke_undo_scope.h"
 #include "export_job.h"
+#include "input_queue.h"
 #include "orbit_camera.h"
 #include "playback_clock.h"
 #include "project_ui_state.h"
 #include "render/renderer.h"
 #include "solve_job.h"
+#include "studio_settings.h"
 #include "view_state.h"
 
 namespace studio {
@@ -48,7 +51,9 @@ struct DisplaySettings {
   bool residual_heat = false; // marker dots coloured by |S w - t| of the current frame instead of their regions
   float heat_max_mm = 0.0f;   // residual shown at full heat (mm); 0 = automatic (the frame's 95th percentile)
   bool side_by_side = false;  // the 3D view split: global solve (left) | localized solve (right), one camera
-  bool drag_markers = true;   // click-drag a marker dot in the UV view moves its UV (else it paints)
+  // The marker tool: click-drag a marker dot in the UV view moves its UV. Off (the default), a stroke that starts on
+  // a marker paints; Shift+drag moves the marker either way.
+  bool drag_markers = false;
 };
 
 // A screen rectangle in ImGui pixels (origin top-left).
@@ -67,7 +72,7 @@ public:
   Studio& operator=(const Studio&) = delete;
 
   // Opens a project (replacing the open one) and starts solving its first take. On failure the error (file and
-  // problem) is shown in the UI and printed to stderr, and the previous document stays closed.
+  // problem) is shown in the UI and printed to stderr, and the open project stays open, unchanged.
   // @return true when it opened
   bool openProject(const std::filesystem::path& path);
   // Asks to open `path` at the start of the next frame (file drop, the Open dialog).
@@ -96,13 +101,21 @@ public:
   // [SECTION] State, for the window and for tests
   Document* document() { return document_.get(); }
   const std::string& error() const { return error_; } // the last open/save problem ("" if none)
+  // What the open project opened with despite a problem (an unreadable mask file), shown until clicked away.
+  const std::vector<std::string>& warnings() const { return warnings_; }
   PlaybackClock& clock() { return clock_; }
   OrbitCamera& camera() { return camera_; }
   engine::Brush& brush() { return brush_; }
   DisplaySettings& display() { return display_; }
   bool mirror() const { return mirror_; }
+  // The settings remembered across launches (brush, mirror, playback speed and loop) as they are now; the studio
+  // writes them to <config folder>/studio.json when they change (not with keep_user_state off).
+  StudioSettings settings() const;
+  void applySettings(const StudioSettings& settings);
   void setMirror(bool mirror) { mirror_ = mirror; }
   int takeIndex() const { return take_index_; }
+  // The take on the timeline ("" without a project or takes); takeIndex() is its index in timelineTakes().
+  const std::filesystem::path& timelineTake() const { return timeline_take_; }
   // Switches the take and starts its solve.
   void selectTake(int index);
   bool solving() const { return solve_job_.running(); }
@@ -114,6 +127,14 @@ public:
   // #K by #S weights of the current frame, as last sent to the renderer (zeros before a solve).
   const Eigen::MatrixXf& frameWeights() const { return frame_weights_; }
   bool quitRequested() const { return quit_; }
+  // The window's input events, fed to ImGui at the start of each frameTick (input_queue.h).
+  InputQueue& input() { return input_; }
+  // How long the main loop may wait for events before the next frame (glfwWaitEventsTimeout): 0 while something
+  // plays, paints, is dragged, has input queued or settles after a change (a few frames); a short interval while a
+  // background job runs (its progress bar moves; its end wakes the loop through wakeUi); the time left until the
+  // autosave is due; else kIdleForever. @return seconds >= 0
+  double idleSeconds() const;
+  static constexpr double kIdleForever = 3600.0;
   // Asks to quit; with unsaved changes and popups on, asks first.
   void requestQuit();
   bool helpVisible() const { return show_help_; }
@@ -121,11 +142,16 @@ public:
   // [SECTION] Project handling (studio_project.cpp)
   // The unsaved-changes guard: requestQuit() and requestOpen() with unsaved changes wait for an answer.
   GuardAction pendingGuard() const { return project_ui_.guard; }
+  // The guard's question, naming the open project and, for an open, the project to open by their full paths
+  // (both are often "project.json"). "" when no guard waits.
+  std::string guardQuestion() const;
   // Save (then go on, unless saving fails), Discard (drop the changes and their recovery file, go on) or Cancel.
   void resolveGuard(GuardChoice choice);
   // The Open and Save As file dialogs (also File menu, Ctrl+O, Ctrl+Shift+S).
   void showOpenDialog();
   void showSaveAsDialog();
+  // File > Export...: the file browser in export mode, at "<take>.glb" beside the project (needs a solved take).
+  void showExportDialog();
   FileBrowser& fileBrowser() { return project_ui_.browser; }
   // File > Open Recent, most recent first (kept in <config>/recent.json).
   const engine::RecentProjects& recentProjects() const { return project_ui_.recent; }
@@ -155,6 +181,8 @@ public:
   // otherwise the panel previews that frame's markers.
   void selectBasisPose(int pose);
   int selectedBasisPose() const { return project_ui_.selected_pose; }
+  // What the Basis editor's "first" and "last" fields hold for the selected pose.
+  std::pair<int, int> basisEditFrames() const { return {project_ui_.edit_first, project_ui_.edit_last}; }
   // True while the Basis panel reads a take for its preview and frame checks.
   bool readingBasisTake() const { return project_ui_.takes.loading(); }
   // [SECTION] Basis suggestions and diagnostics (studio_basis.cpp, studio_basis_panels.cpp)
@@ -194,6 +222,8 @@ public:
   // cannot start (no project, already running)
   bool placeMarkers();
   bool placingMarkers() const { return project_ui_.placement.running(); }
+  // The last placement's result line in the Markers panel ("" before one).
+  const std::string& placementSummary() const { return project_ui_.placement_summary; }
   // Waits for the placement (the next frameTick applies it). @return true if it finished in time
   bool waitForPlacement(double seconds) { return project_ui_.placement.wait(seconds); }
 
@@ -220,6 +250,9 @@ public:
   int draggedMarker() const { return views_.drag_marker; }
   // |fit - target| per face marker for the current frame, mm (NaN: not seen); empty before a solve.
   const Eigen::VectorXf& markerResiduals() const { return views_.residuals; }
+  // The same for the global solve shown in the side-by-side view's left pane (empty unless heat and side by side
+  // are on and the global solve landed).
+  const Eigen::VectorXf& compareMarkerResiduals() const { return views_.compare_residuals; }
   // The residual drawn at full heat (mm).
   float heatScale() const { return views_.heat_scale; }
   // The global solve of the take, for the side-by-side view (started when side_by_side is first shown).
@@ -238,19 +271,25 @@ public:
   bool removeRegion(int region);
   // Renames a region. @return false (and shows why) for an empty or duplicate name
   bool renameRegion(int region, const std::string& name);
+  // What the Regions panel's rename field holds (the selected region's name unless the user is typing).
+  std::string renameFieldText() const { return rename_buffer_; }
 
 private:
   // [SECTION] Frame steps (studio.cpp)
   void pollSolve();
   void pollExport();
-  void showExportDialog();
   void startSolve(bool reuse_setup);
   void syncRenderer();
   void updateFrameWeights();
   void handleShortcuts();
+  // Presses of `key` this frame: the press itself plus the OS repeats of a held key (never ImGui's time-based
+  // repeat, which fires during a short hold when frames are long).
+  int keyPresses(int key) const;
+  bool busy() const; // something plays, paints, is dragged or runs in the background
   void closeDocument();
   void setError(const std::string& text);
   void syncRegionUi();
+  void saveSettingsIfChanged();
   // [SECTION] Project handling steps (studio_project.cpp)
   void handlePendingOpen();
   void tickProjectHandling(double seconds);
@@ -312,8 +351,14 @@ private:
   StudioOptions options_;
   std::unique_ptr<Document> document_;
   std::string error_;
+  std::vector<std::string> warnings_;
   std::optional<std::filesystem::path> pending_open_;
   bool quit_ = false, show_help_ = false;
+  InputQueue input_;
+  std::filesystem::path settings_file_; // "" = settings not kept
+  StudioSettings saved_settings_;
+  int settle_frames_ = 0;     // frames still to draw after the last input or change (layouts, popups settle)
+  ImVec2 last_display_{0, 0}; // a resize re-lays out
   ProjectUiState project_ui_; // studio_project.cpp
 
   // [SECTION] Playback and solve
@@ -322,9 +367,9 @@ private:
   SolveJob solve_job_;
   ExportJob export_job_;
   std::string export_message_;
-  bool export_dialog_ = false; // the file browser was opened by File > Export
   std::optional<SolveResult> solve_;
-  int take_index_ = 0;
+  int take_index_ = 0;                  // into timelineTakes(document_->project)
+  std::filesystem::path timeline_take_; // that take
   bool resolve_pending_ = false; // the masks changed while a stroke was open or a solve ran
   std::uint64_t solved_mask_revision_ = 0;
   Eigen::MatrixXf frame_weights_;
@@ -334,6 +379,7 @@ private:
   bool mirror_ = false;
   std::optional<engine::StrokeUndoScope> stroke_;
   double stroke_time_ = 0.0;
+  bool stroke_cancelled_ = false; // Esc cancelled the stroke; no new one until the button is released
   std::uint64_t seen_paint_revision_ = 0, seen_undo_revision_ = 0;
 
   // [SECTION] Regions UI state (colours are presentation only; the project stores the masks)
@@ -342,6 +388,7 @@ private:
   int solo_region_ = -1;
   int rename_region_ = -1;
   char rename_buffer_[128] = {};
+  bool rename_typing_ = false; // the rename field had the keyboard in the last frame
   int selected_marker_ = -1;
 
   // [SECTION] Views

@@ -35,8 +35,8 @@ bool Studio::suggestBasis(bool all_takes) {
   std::vector<std::filesystem::path> takes;
   if (all_takes)
     takes = doc.project.takes;
-  else if (take_index_ < static_cast<int>(doc.project.takes.size()))
-    takes = {doc.project.takes[take_index_]};
+  else if (!timeline_take_.empty())
+    takes = {timeline_take_};
   if (takes.empty()) return fail(doc.project.file.string() + ": takes: the project lists no take to search");
   ui.suggestion_error.clear();
   ui.suggest_all_takes = all_takes;
@@ -118,10 +118,10 @@ bool Studio::jumpToSuggestion(int row, int runner_up) {
   const engine::BasisHold& hold = runner_up < 0 ? shape.best : shape.runner_ups[runner_up];
   if (!hold.valid() || hold.take < 0 || hold.take >= static_cast<int>(ui.suggestion->takes.size())) return false;
   const std::filesystem::path& take = ui.suggestion->takes[hold.take].path;
-  const auto& takes = document_->project.takes;
+  const std::vector<std::filesystem::path> takes = timelineTakes(document_->project);
   const auto it = std::find(takes.begin(), takes.end(), take);
   if (it == takes.end()) {
-    setError(take.string() + ": the take is not one of the project's takes; the timeline cannot show it");
+    setError(take.string() + ": the take is not one of the timeline's takes; the timeline cannot show it");
     return false;
   }
   const int index = static_cast<int>(it - takes.begin());

@@ -59,11 +59,11 @@ void Studio::pollCompareSolve() {
     views_.compare_started = false;
     views_.compare_dirty = true;
   }
-  if (!display_.side_by_side || views_.compare_started || doc.project.takes.empty()) return;
+  if (!display_.side_by_side || views_.compare_started || timeline_take_.empty()) return;
   engine::RetargetOverrides global;
   global.mode = engine::SolveMode::global;
   views_.compare_job.setOverrides(global);
-  views_.compare_job.start(doc.project, take_index_, doc.marker_weights, doc.masks.region_names, 0, false);
+  views_.compare_job.start(projectForSolve(doc), take_index_, doc.marker_weights, doc.masks.region_names, 0, false);
   views_.compare_started = true;
   views_.compare_take = take_index_;
   views_.compare_project_revision = doc.project_revision;
@@ -159,6 +159,7 @@ void Studio::updateResiduals() {
                      frame_weights_.cols() == solve_->setup->shapeCount();
   if (!ready) {
     views_.residuals.resize(0);
+    views_.compare_residuals.resize(0);
     markers_dirty_ = true;
     return;
   }
@@ -168,6 +169,17 @@ void Studio::updateResiduals() {
   // The weights on screen (the take solve, or the live re-solve), each region blended by the marker's m_k(q).
   const Eigen::MatrixXd W = frame_weights_.transpose().cast<double>();
   views_.residuals = engine::markerResiduals(solve_->setup->S, W, doc.marker_weights.cast<double>(), t, present.data());
+  // Side by side: the global pane's markers show the global solve's own fit, on the same scale.
+  views_.compare_residuals.resize(0);
+  const SolveResult* global = hasCompareSolve() ? &*views_.compare : nullptr;
+  if (display_.side_by_side && global && global->setup && global->targets && frame < global->targets->frameCount() &&
+      frame < global->frame_count && global->setup->markerCount() == solve_->setup->markerCount()) {
+    Eigen::VectorXd tg;
+    std::vector<std::uint8_t> present_g;
+    global->targets->frame(frame, tg, present_g);
+    const Eigen::MatrixXd Wg = global->weights.col(frame).cast<double>(); // #S by 1 region
+    views_.compare_residuals = engine::markerResiduals(global->setup->S, Wg, global->setup->A, tg, present_g.data());
+  }
   if (display_.heat_max_mm > 0.0f) {
     views_.heat_scale = display_.heat_max_mm;
   } else {
@@ -221,11 +233,13 @@ void Studio::syncViewCaches() {
       renderer_.setCompareFrameWeights(views_.compare_weights);
       views_.compare_uploaded_frame = frame;
       views_.compare_dirty = false;
+      views_.residuals_dirty = true; // the global pane's heat follows its weights
     }
   }
   // Residuals follow the frame and the weights on screen.
-  if (views_.heat_shown != display_.residual_heat) {
+  if (views_.heat_shown != display_.residual_heat || views_.heat_side_by_side != display_.side_by_side) {
     views_.heat_shown = display_.residual_heat;
+    views_.heat_side_by_side = display_.side_by_side;
     views_.residuals_dirty = markers_dirty_ = true;
   }
   if (views_.residual_frame != clock_.frame() || views_.residual_solves != views_.live_solves ||

@@ -26,6 +26,12 @@ ImU32 toU32(const glm::vec3& c, float alpha = 1.0f) {
   return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, alpha));
 }
 
+// Puts the next item, `width` pixels wide, on the current line when it fits there, else on a new line.
+void sameLineIfFits(float width) {
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  if (ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + width <= right) ImGui::SameLine();
+}
+
 const char* modeName(engine::BrushMode mode) {
   switch (mode) {
   case engine::BrushMode::kPaint:
@@ -174,12 +180,16 @@ void Studio::drawRegions() {
   if (ImGui::Button("- Remove")) removeRegion(brush_.region);
   ImGui::EndDisabled();
   // Rename the selected region; one undo step when the field is left after an edit.
-  if (rename_region_ != brush_.region && brush_.region < regions) {
+  // The field shows the selected region's name unless it is being typed in (a region edit or an undo may have
+  // changed the name or the selection).
+  if (!rename_typing_ && brush_.region < regions &&
+      (rename_region_ != brush_.region || doc.masks.region_names[brush_.region] != rename_buffer_)) {
     rename_region_ = brush_.region;
     std::snprintf(rename_buffer_, sizeof rename_buffer_, "%s", doc.masks.region_names[brush_.region].c_str());
   }
   ImGui::SetNextItemWidth(-1.0f);
   ImGui::InputText("##rename", rename_buffer_, sizeof rename_buffer_);
+  rename_typing_ = ImGui::IsItemActive();
   if (ImGui::IsItemDeactivatedAfterEdit()) {
     if (!renameRegion(rename_region_, rename_buffer_)) rename_region_ = -1; // restore the old name next frame
   }
@@ -222,11 +232,16 @@ void Studio::drawTimeline(const ScreenRect& rect) {
   const float s = options_.ui_scale;
   // Take picker.
   ImGui::SetNextItemWidth(200.0f * s);
-  const auto& takes = doc.project.takes;
-  const std::string current = takes.empty() ? "(no takes)" : takes[take_index_].filename().string();
+  // The project's takes and the basis takes (the training take: scrub it to pick a pose's frame).
+  const std::vector<std::filesystem::path> takes = timelineTakes(doc.project);
+  const std::string current = timeline_take_.empty() ? "(no takes)" : timeline_take_.filename().string();
   if (ImGui::BeginCombo("##take", current.c_str())) {
-    for (int t = 0; t < static_cast<int>(takes.size()); ++t)
-      if (ImGui::Selectable(takes[t].filename().string().c_str(), t == take_index_)) selectTake(t);
+    for (int t = 0; t < static_cast<int>(takes.size()); ++t) {
+      const bool basis_only = t >= static_cast<int>(doc.project.takes.size());
+      const std::string label =
+          takes[t].filename().string() + (basis_only ? "  (basis)" : "") + "##" + takes[t].string();
+      if (ImGui::Selectable(label.c_str(), t == take_index_)) selectTake(t);
+    }
     ImGui::EndCombo();
   }
   ImGui::SameLine();
@@ -249,29 +264,37 @@ void Studio::drawTimeline(const ScreenRect& rect) {
   for (int i = 0; i < 4; ++i)
     if (std::abs(clock_.speed - kSpeeds[i]) < 1e-6) speed = i;
   if (ImGui::Combo("##speed", &speed, kSpeedNames, 4)) clock_.speed = kSpeeds[speed];
-  ImGui::SameLine();
-  ImGui::Text("frame %d / %d  %.2f s @ %.0f fps", clock_.frame(), std::max(clock_.frameCount() - 1, 0), clock_.time(),
-              clock_.rate());
-  ImGui::SameLine();
+  // The status parts go on the same line while they fit and wrap to the next one otherwise (never clipped).
+  char text[160];
+  std::snprintf(text, sizeof text, "frame %d / %d  %.2f s @ %.0f fps", clock_.frame(),
+                std::max(clock_.frameCount() - 1, 0), clock_.time(), clock_.rate());
+  sameLineIfFits(ImGui::CalcTextSize(text).x);
+  ImGui::TextUnformatted(text);
+  const float bar = 160.0f * s;
   if (solve_job_.running()) {
-    ImGui::SetNextItemWidth(160.0f * s);
-    ImGui::ProgressBar(static_cast<float>(solve_job_.progress()), ImVec2(160.0f * s, 0.0f), "solving...");
+    sameLineIfFits(bar);
+    ImGui::ProgressBar(static_cast<float>(solve_job_.progress()), ImVec2(bar, 0.0f), "solving...");
   } else if (solve_ && solve_->status.ok()) {
-    ImGui::TextDisabled("solved %d frames in %.2f s, fit %.2f mm", solve_->frame_count, solve_->seconds,
-                        solve_->summary.mean_fit_rms);
+    std::snprintf(text, sizeof text, "solved %d frames in %.2f s, fit %.2f mm", solve_->frame_count, solve_->seconds,
+                  solve_->summary.mean_fit_rms);
+    sameLineIfFits(ImGui::CalcTextSize(text).x);
+    ImGui::TextDisabled("%s", text);
   } else if (solve_ && !solve_->shapes_without_pose.empty()) {
-    ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "not solved: %zu shape%s without a pose",
-                       solve_->shapes_without_pose.size(), solve_->shapes_without_pose.size() == 1 ? "" : "s");
+    std::snprintf(text, sizeof text, "not solved: %zu shape%s without a pose", solve_->shapes_without_pose.size(),
+                  solve_->shapes_without_pose.size() == 1 ? "" : "s");
+    sameLineIfFits(ImGui::CalcTextSize(text).x);
+    ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "%s", text);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", solve_->status.text().c_str());
   } else if (solve_) {
+    sameLineIfFits(ImGui::CalcTextSize("solve failed").x);
     ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "solve failed");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", solve_->status.text().c_str());
   }
   if (export_job_.running()) {
-    ImGui::SameLine();
-    ImGui::ProgressBar(static_cast<float>(export_job_.progress()), ImVec2(160.0f * s, 0.0f), "exporting...");
+    sameLineIfFits(bar);
+    ImGui::ProgressBar(static_cast<float>(export_job_.progress()), ImVec2(bar, 0.0f), "exporting...");
   } else if (!export_message_.empty()) {
-    ImGui::SameLine();
+    sameLineIfFits(ImGui::CalcTextSize(export_message_.c_str()).x);
     ImGui::TextDisabled("%s", export_message_.c_str());
   }
   // Scrub bar with the weight curves behind it, and the head-marker fit in a strip under it.
@@ -363,7 +386,8 @@ void Studio::drawHelp() {
       {"MMB / Alt + MMB drag", "pan"},
       {"Wheel / Alt + RMB drag", "zoom"},
       {"F", "frame the head"},
-      {"LMB drag (UV view)", "paint; on a marker dot: move the marker"},
+      {"LMB drag (UV view)", "paint (with Move markers on: move the marker under it)"},
+      {"Shift + LMB drag (UV view)", "move the marker dot under the cursor"},
       {"MMB drag / wheel (UV view)", "pan / zoom"},
       {"B / E / S / G", "paint / erase / smooth / fill"},
       {"[  ]", "brush radius"},

@@ -1,5 +1,6 @@
 // Studio project handling: the unsaved-changes guard, recent projects, mask autosave and recovery, basis edits and
 // Place markers. The panels and dialogs for them are in studio_project_panels.cpp.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <system_error>
@@ -64,6 +65,14 @@ void Studio::resolveGuard(GuardChoice choice) {
   }
 }
 
+std::string Studio::guardQuestion() const {
+  const ProjectUiState& ui = project_ui_;
+  if (ui.guard == GuardAction::kNone) return {};
+  const std::string open = document_ ? document_->project.file.string() : std::string("The project");
+  if (ui.guard == GuardAction::kQuit) return "Save the changes to " + open + " before quitting?";
+  return "Save the changes to " + open + " before opening " + ui.guard_open.string() + "?";
+}
+
 void Studio::showOpenDialog() {
   project_ui_.browser.open(FileBrowser::Mode::kOpen,
                            document_ ? document_->project.file.parent_path() : std::filesystem::path());
@@ -71,16 +80,15 @@ void Studio::showOpenDialog() {
 
 void Studio::showSaveAsDialog() {
   if (!document_) return;
-  export_dialog_ = false;
   project_ui_.browser.open(FileBrowser::Mode::kSave, document_->project.file);
 }
 
 void Studio::showExportDialog() {
   if (!document_ || !solve_) return;
-  export_dialog_ = true;
   // Suggest the take's name as a glTF beside the project; the typed extension picks the format.
   const std::filesystem::path take = solve_->take_file.stem();
-  project_ui_.browser.open(FileBrowser::Mode::kSave, document_->project.file.parent_path() / (take.string() + ".glb"));
+  project_ui_.browser.open(FileBrowser::Mode::kExport,
+                           document_->project.file.parent_path() / (take.string() + ".glb"));
 }
 
 void Studio::rememberRecent(const std::filesystem::path& path) {
@@ -273,9 +281,15 @@ void Studio::tickProjectHandling(double seconds) {
       for (size_t q = 0; q < placed.face_markers.size(); ++q)
         doc.project.marker_uv[placed.face_markers[q]] = placed.placement.uv[q];
       doc.undo.pushCommand(std::make_unique<ProjectEditCommand>(&doc, before, "Place markers"));
-      char text[160];
-      std::snprintf(text, sizeof text, "placed %zu markers: RMS %.3g to the surface, %d ICP iterations",
-                    placed.face_markers.size(), placed.placement.rms, placed.placement.iterations);
+      // The distances are in the mesh's units (the rig OBJ's, not the take's millimetres): say so, and what that
+      // is against the head.
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    "placed %zu markers: RMS %.3g mesh units (%.2g%% of the head's size) to the surface, %d ICP "
+                    "iterations",
+                    placed.face_markers.size(), placed.placement.rms,
+                    100.0 * placed.placement.rms / std::max(static_cast<double>(doc.headSize()), 1e-12),
+                    placed.placement.iterations);
       ui.placement_summary = text;
     }
   }
@@ -283,6 +297,19 @@ void Studio::tickProjectHandling(double seconds) {
   // weights follow in syncRenderer, which sees the undo revision change.
   if (doc.project_revision != ui.seen_project_revision) {
     ui.seen_project_revision = doc.project_revision;
+    // A basis edit can add or drop a basis take from the timeline's list: keep the take on the timeline.
+    const std::vector<std::filesystem::path> takes = timelineTakes(doc.project);
+    const auto at = std::find(takes.begin(), takes.end(), timeline_take_);
+    if (at != takes.end())
+      take_index_ = static_cast<int>(at - takes.begin());
+    else if (!takes.empty())
+      selectTake(0);
+    // The Basis panel's frame fields show the selected pose as it is now (an undo of "Use current frame" too).
+    if (ui.selected_pose >= kNeutralPose) {
+      const engine::BasisFrames frames = basisPose(ui.selected_pose);
+      ui.edit_first = frames.first;
+      ui.edit_last = frames.last;
+    }
     refreshMarkers(doc);
     markers_dirty_ = true;
     ui.setup_stale = true;
@@ -358,19 +385,18 @@ bool Studio::setBasisPose(int pose, const engine::BasisFrames& frames, const std
 
 bool Studio::useCurrentFrame(int pose) {
   if (!document_) return false;
-  const auto& takes = document_->project.takes;
-  if (takes.empty() || take_index_ >= static_cast<int>(takes.size())) {
+  if (timeline_take_.empty()) {
     project_ui_.basis_error = "the project has no take on the timeline";
     setError(project_ui_.basis_error);
     return false;
   }
   if (clock_.frameCount() == 0) {
-    project_ui_.basis_error = takes[take_index_].string() + ": the take is not loaded yet (wait for the solve)";
+    project_ui_.basis_error = timeline_take_.string() + ": the take is not loaded yet (wait for the solve)";
     setError(project_ui_.basis_error);
     return false;
   }
   const int frame = clock_.frame();
-  return setBasisPose(pose, {takes[take_index_], frame, frame});
+  return setBasisPose(pose, {timeline_take_, frame, frame});
 }
 
 void Studio::selectBasisPose(int pose) {
@@ -381,8 +407,7 @@ void Studio::selectBasisPose(int pose) {
   ui.edit_first = frames.first;
   ui.edit_last = frames.last;
   if (!document_ || frames.take.empty()) return;
-  const auto& takes = document_->project.takes;
-  if (take_index_ < static_cast<int>(takes.size()) && takes[take_index_] == frames.take)
+  if (timeline_take_ == frames.take)
     clock_.seek(frames.first);
   else
     ui.takes.request(frames.take); // the panel previews the frame's markers

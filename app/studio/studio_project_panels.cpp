@@ -150,7 +150,7 @@ void Studio::drawBasisEditor() {
     changed.last = first_done && frames.first == frames.last && !last_done ? ui.edit_first : ui.edit_last;
     if (setBasisPose(pose, changed)) selectBasisPose(pose);
   }
-  const bool has_timeline = !doc.project.takes.empty() && clock_.frameCount() > 0;
+  const bool has_timeline = !timeline_take_.empty() && clock_.frameCount() > 0;
   ImGui::BeginDisabled(!has_timeline);
   if (ImGui::Button("Use current frame")) {
     if (useCurrentFrame(pose)) selectBasisPose(pose);
@@ -158,7 +158,7 @@ void Studio::drawBasisEditor() {
   ImGui::EndDisabled();
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip("Assign the timeline's frame %d of %s to this pose", clock_.frame(),
-                      doc.project.takes.empty() ? "-" : doc.project.takes[take_index_].filename().string().c_str());
+                      timeline_take_.empty() ? "-" : timeline_take_.filename().string().c_str());
   ImGui::SameLine();
   ImGui::BeginDisabled(pose == kNeutralPose || frames.from_rig);
   if (ImGui::Button("From rig")) usePoseFromRig(pose);
@@ -180,7 +180,7 @@ void Studio::drawBasisEditor() {
     ImGui::TextDisabled("from the rig: no frame to show");
     return;
   }
-  const bool on_timeline = !doc.project.takes.empty() && doc.project.takes[take_index_] == frames.take;
+  const bool on_timeline = !timeline_take_.empty() && timeline_take_ == frames.take;
   if (on_timeline)
     ImGui::TextDisabled("on the timeline: frame %d", frames.first);
   else
@@ -273,11 +273,10 @@ void Studio::drawProjectDialogs() {
   if (const std::optional<std::filesystem::path> chosen = ui.browser.draw(options_.ui_scale)) {
     if (ui.browser.mode() == FileBrowser::Mode::kOpen)
       requestOpen(*chosen);
-    else if (export_dialog_)
+    else if (ui.browser.mode() == FileBrowser::Mode::kExport)
       exportTake(*chosen);
     else
       saveAs(*chosen);
-    export_dialog_ = false;
   }
   if (!options_.popups) return; // tests answer through resolveGuard / recoverMasks / discardRecovery
   if (ui.guard != GuardAction::kNone && ui.guard_popup) {
@@ -286,9 +285,9 @@ void Studio::drawProjectDialogs() {
   }
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     const bool quitting = ui.guard == GuardAction::kQuit;
-    ImGui::Text("%s has unsaved changes.",
-                document_ ? document_->project.file.filename().string().c_str() : "The project");
-    if (!quitting) ImGui::TextDisabled("before opening %s", ui.guard_open.filename().string().c_str());
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 36.0f); // full paths can be long
+    ImGui::TextUnformatted(guardQuestion().c_str());
+    ImGui::PopTextWrapPos();
     GuardChoice choice = GuardChoice::kCancel;
     bool answered = false;
     if (ImGui::Button(quitting ? "Save and quit" : "Save and open")) answered = true, choice = GuardChoice::kSave;

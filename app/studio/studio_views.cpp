@@ -227,6 +227,24 @@ void Studio::drawViewport(const ScreenRect& rect) {
     ImGui::PopStyleColor();
     if (ImGui::IsItemClicked()) error_.clear();
   }
+  if (!warnings_.empty() && error_.empty()) {
+    // Problems the project opened with anyway (an unreadable mask file); a click dismisses them.
+    const float width = viewport_rect_.size().x - 2.0f * pad;
+    const float lines = 1.2f + 1.2f * static_cast<float>(warnings_.size()) * 2.0f;
+    ImGui::SetCursorScreenPos(
+        ImVec2(viewport_rect_.min.x + pad, viewport_rect_.min.y + pad + 24.0f * options_.ui_scale));
+    ImGui::PushStyleColor(ImGuiCol_ChildBg, ImVec4(0.42f, 0.30f, 0.05f, 0.92f));
+    ImGui::BeginChild("##warning", ImVec2(width, ImGui::GetTextLineHeightWithSpacing() * lines), true,
+                      ImGuiWindowFlags_NoScrollbar);
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted("Warning");
+    for (const std::string& warning : warnings_)
+      ImGui::TextUnformatted(warning.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndChild();
+    ImGui::PopStyleColor();
+    if (ImGui::IsItemClicked()) warnings_.clear();
+  }
   ImGui::End();
 }
 
@@ -248,8 +266,8 @@ void Studio::markerDragInput(bool hovered, bool active, const glm::vec2& mouse) 
   Document& doc = *document_;
   const ImGuiIO& io = ImGui::GetIO();
   if (views_.drag_marker < 0) {
-    // A click on a marker dot (not Alt, no stroke) grabs it.
-    if (!hovered || stroke_ || io.KeyAlt || !display_.drag_markers || !display_.show_markers ||
+    // A click on a marker dot (not Alt, no stroke) grabs it, with the marker tool on or Shift held.
+    if (!hovered || stroke_ || io.KeyAlt || !(display_.drag_markers || io.KeyShift) || !display_.show_markers ||
         !ImGui::IsMouseClicked(ImGuiMouseButton_Left))
       return;
     const int q = markerAt(mouse);
@@ -349,7 +367,7 @@ void Studio::drawUvOverlays(bool hovered, const glm::vec2& mouse) {
     draw->AddLine(ImVec2(top.x, top.y), ImVec2(bottom.x, bottom.y), IM_COL32(255, 200, 80, 110), 1.0f);
   }
   const int grab = hovered && !stroke_ && views_.drag_marker < 0 && display_.show_markers ? markerAt(mouse) : -1;
-  if (views_.drag_marker >= 0 || (grab >= 0 && display_.drag_markers && !io.KeyAlt)) {
+  if (views_.drag_marker >= 0 || (grab >= 0 && (display_.drag_markers || io.KeyShift) && !io.KeyAlt)) {
     ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
   } else if ((hovered || stroke_) && !(stroke_ && views_.stroke_pane >= 0)) {
     const float radius = brush_.radius * uv_zoom_;
@@ -385,7 +403,9 @@ void Studio::drawUvOverlays(bool hovered, const glm::vec2& mouse) {
     }
     if (display_.residual_heat && marker < views_.residuals.size() && !std::isnan(views_.residuals[marker]))
       ImGui::Text("  residual %.2f mm at frame %d", views_.residuals[marker], clock_.frame());
-    if (shown >= 0 && display_.drag_markers) ImGui::TextDisabled("drag to move the marker's UV");
+    if (shown >= 0)
+      ImGui::TextDisabled(display_.drag_markers ? "drag to move the marker's UV"
+                                                : "Shift+drag to move the marker's UV");
     ImGui::EndTooltip();
   }
   // Legend for the heat: the colour ramp from 0 to the full-heat residual.
@@ -426,8 +446,10 @@ void Studio::drawViewSettings() {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Split the 3D view: the global solve (one region) left, the localized solve right");
   ImGui::SameLine();
-  ImGui::Checkbox("Drag markers", &display_.drag_markers);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Click-drag a marker dot in the UV view to move its UV");
+  ImGui::Checkbox("Move markers", &display_.drag_markers);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Click-drag a marker dot in the UV view to move its UV (Shift+drag does it with this off; "
+                      "off, strokes paint over the markers)");
 }
 
 // [SECTION] Strokes
@@ -439,6 +461,7 @@ void Studio::paintInput(bool down, const std::optional<glm::vec2>& uv) {
     return;
   }
   if (!stroke_) {
+    if (stroke_cancelled_) return; // Esc cancelled the stroke this button press belongs to
     doc.painter->setMirror(mirror_, 0.5f);
     stroke_.emplace(*doc.painter, &doc.undo, brush_);
     if (!stroke_->status()) {
@@ -448,6 +471,9 @@ void Studio::paintInput(bool down, const std::optional<glm::vec2>& uv) {
     }
     stroke_time_ = 0.0;
     views_.live_weights_valid = false;
+    // Painting a region whose file could not be read makes it the user's: the next save writes it.
+    if (brush_.mode != engine::BrushMode::kSmooth && brush_.region < doc.regionCount())
+      std::erase(doc.unreadable_masks, doc.masks.region_names[brush_.region]);
   }
   stroke_time_ += ImGui::GetIO().DeltaTime;
   if (!uv) return; // off the head or on a face without the paintable layout: no dab

@@ -60,14 +60,19 @@ bool StudioWindow::create(int width, int height, const std::string& title, bool 
   io.IniFilename = nullptr; // the layout is fixed: nothing to remember
   loadFonts(scale_);
   applyTheme(scale_);
-  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  // Our callbacks (window_callbacks.cpp) queue the input; the backend's would write io.KeysDown directly and lose
+  // taps shorter than a frame.
+  ImGui_ImplGlfw_InitForOpenGL(window_, false);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   imgui_ = true;
   return true;
 }
 
-void StudioWindow::beginFrame() {
-  glfwPollEvents();
+void StudioWindow::beginFrame(double wait_seconds) {
+  if (wait_seconds > 0.0)
+    glfwWaitEventsTimeout(wait_seconds);
+  else
+    glfwPollEvents();
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
 }

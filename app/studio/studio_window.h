@@ -23,8 +23,10 @@ public:
   // The monitor's content scale (1 on a standard display, 2 on HiDPI).
   float contentScale() const { return scale_; }
 
-  // Polls events and starts the backends' frame (call before Studio::frameTick).
-  void beginFrame();
+  // Takes the window's events and starts the backends' frame (call before Studio::frameTick).
+  // @param[in] wait_seconds  0: poll; > 0: sleep until an event arrives (input, a resize, glfwPostEmptyEvent from
+  //                          a finished job) or this long passed (Studio::idleSeconds)
+  void beginFrame(double wait_seconds = 0.0);
   // Draws ImGui's draw data into the default framebuffer (call after Studio::frameTick), without swapping.
   void renderUi();
   void swap();

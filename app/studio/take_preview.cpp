@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "engine/take_io.h"
+#include "ui_wake.h"
 
 namespace studio {
 
@@ -24,6 +25,7 @@ void TakePreview::request(const std::filesystem::path& path) {
     if (entry.status) entry.take = std::move(take);
     entry.done = true;
     running_ = false;
+    wakeUi(); // the loop may sleep in glfwWaitEvents
   });
 }
 

@@ -51,10 +51,12 @@ struct ViewState {
   double live_ms = 0.0;
 
   // [SECTION] Residual heat
-  Eigen::VectorXf residuals; // #face markers, mm
+  Eigen::VectorXf residuals;         // #face markers, mm
+  Eigen::VectorXf compare_residuals; // #face markers, mm: the global solve's (side by side), else empty
   float heat_scale = 1.0f;
   bool residuals_dirty = true;
   bool heat_shown = false;                       // the marker colours show the heat
+  bool heat_side_by_side = false;                // ... with the global pane's own heat
   int residual_frame = -1, residual_solves = -1; // what the residuals were computed for
   std::uint64_t residual_solve = 0;
 

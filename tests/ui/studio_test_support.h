@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <GLFW/glfw3.h>
+#include <cmath>
 #include <filesystem>
 #include <imgui.h>
 
+#include "document.h"
 #include "engine/sample_project.h"
+#include "studio.h"
 #include "temp_dir.h"
 #include "ui_theme.h"
 
@@ -49,6 +52,23 @@ inline std::filesystem::path writeSample(const TempDir& dir) {
   const engine::Status status = engine::writeSampleProject(dir / "sample", &summary);
   EXPECT_TRUE(status.ok()) << status.text();
   return summary.project;
+}
+
+// Studio options for tests: popups off (the test answers through the API), no autosave timer.
+inline studio::StudioOptions quietStudioOptions() {
+  studio::StudioOptions options;
+  options.popups = false;
+  options.autosave_seconds = 0.0;
+  return options;
+}
+
+// A face marker of the sample on the paintable layout, inside it (near uv (0.4, 0.55)), for drags. -1 if none.
+inline int interiorMarker(const studio::Document& doc) {
+  for (int q = 0; q < static_cast<int>(doc.marker_points.size()); ++q)
+    if (doc.marker_points[q].face >= 0 && std::abs(doc.marker_uv(q, 0) - 0.4f) < 0.08f &&
+        std::abs(doc.marker_uv(q, 1) - 0.55f) < 0.15f)
+      return q;
+  return -1;
 }
 
 } // namespace test_support

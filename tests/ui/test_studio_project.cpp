@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <imgui_internal.h>
@@ -640,6 +641,10 @@ TEST(StudioProject, PlaceMarkersButtonSetsUvsUndoablyAndResolves) {
   const std::vector<bool> paintable =
       doc.rig.paintable_faces.empty() ? std::vector<bool>(doc.rig.neutral.faceCount(), true) : doc.rig.paintable_faces;
   ASSERT_TRUE(engine::placeMarkers(doc.rig.neutral, paintable, markers, {}, expected).ok());
+  // The Markers panel gives the RMS with its unit: the mesh's (placeMarkers measures on the rig), not millimetres.
+  char rms[64];
+  std::snprintf(rms, sizeof rms, "RMS %.3g mesh units", expected.rms);
+  EXPECT_NE(app.placementSummary().find(rms), std::string::npos) << app.placementSummary();
   // ... and close to where the sample generator put the markers.
   double worst = 0.0;
   for (size_t q = 0; q < doc.project.face_markers.size(); ++q) {

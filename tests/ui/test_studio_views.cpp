@@ -140,16 +140,13 @@ TEST(StudioViews, MarkerDragMovesTheUvAndUndoes) {
   a.open();
   studio::Document& doc = a.doc();
   // A marker inside the layout, away from its border.
-  int q = -1;
-  for (int i = 0; i < static_cast<int>(doc.marker_points.size()) && q < 0; ++i)
-    if (doc.marker_points[i].face >= 0 && std::abs(doc.marker_uv(i, 0) - 0.4f) < 0.08f &&
-        std::abs(doc.marker_uv(i, 1) - 0.55f) < 0.15f)
-      q = i;
+  const int q = test_support::interiorMarker(doc);
   ASSERT_GE(q, 0);
   const std::string name = doc.project.face_markers[q];
   const Eigen::Vector2d start = doc.project.marker_uv.at(name);
   const glm::vec2 p = a.app.uvToScreen({static_cast<float>(start.x()), static_cast<float>(start.y())});
   const std::vector<float> masks_before = doc.masks.image.data;
+  a.app.display().drag_markers = true; // the marker tool (off, the stroke paints: test_studio_regressions.cpp)
   HeadlessImGui::mouse(p.x, p.y, true);
   a.frames(1);
   EXPECT_EQ(a.app.draggedMarker(), q);
