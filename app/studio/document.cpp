@@ -35,6 +35,7 @@ engine::Status loadDocument(const std::filesystem::path& path, std::unique_ptr<D
   doc->bounds_min = mesh.V.colwise().minCoeff().transpose();
   doc->bounds_max = mesh.V.colwise().maxCoeff().transpose();
   doc->sampling = engine::vertexMaskSampling(mesh, doc->rig.paintable_faces);
+  doc->shape_motion = engine::ShapeMotion(doc->rig, doc->sampling.paintable);
   doc->coverage = engine::uvCoverage(mesh, doc->rig.paintable_faces, doc->masks.width(), doc->masks.height());
   doc->painter = std::make_unique<engine::MaskPainter>(&doc->masks.image);
   refreshMarkers(*doc);
@@ -51,7 +52,30 @@ void refreshMaskWeights(Document& doc) {
   else
     doc.marker_weights = Eigen::MatrixXf::Constant(static_cast<Eigen::Index>(doc.project.face_markers.size()),
                                                    doc.regionCount(), 1.0f / std::max(doc.regionCount(), 1));
+  refreshInfluence(doc);
   ++doc.mask_weights_revision;
+}
+
+std::vector<RegionShapeRow> regionShapeRows(const Document& doc, int k) {
+  const int shapes = doc.rig.shapeCount();
+  std::vector<RegionShapeRow> rows;
+  if (k < 0 || k >= doc.influence.rows() || doc.influence.cols() != shapes) return rows;
+  for (int i = 0; i < shapes; ++i)
+    rows.push_back({doc.rig.shapes[static_cast<size_t>(i)].name, doc.influence(k, i),
+                    doc.solved_shapes.size() == 0 || doc.solved_shapes(i, k) != 0});
+  return rows;
+}
+
+void refreshInfluence(Document& doc) {
+  std::vector<engine::MaskSource> lists(static_cast<size_t>(doc.regionCount()));
+  for (int k = 0; k < doc.regionCount(); ++k)
+    for (const auto& m : doc.project.masks)
+      if (m.region == doc.masks.region_names[static_cast<size_t>(k)]) lists[static_cast<size_t>(k)] = m;
+  std::vector<std::string> shape_names;
+  for (const auto& s : doc.rig.shapes)
+    shape_names.push_back(s.name);
+  doc.influence = doc.shape_motion.influence(doc.vertex_weights);
+  doc.solved_shapes = engine::solvedShapes(doc.influence, doc.project.min_influence, lists, shape_names);
 }
 
 void refreshMarkers(Document& doc) {

@@ -13,6 +13,7 @@
 #include "engine/mask_set.h"
 #include "engine/mask_undo_stack.h"
 #include "engine/project.h"
+#include "engine/region_influence.h"
 #include "engine/rig.h"
 #include "engine/status.h"
 #include "engine/uv_coverage.h"
@@ -37,6 +38,7 @@ struct Document {
   engine::Mesh::RowsX3f normals;                    // #V by 3, neutral
   std::vector<engine::Mesh::RowsX3f> shape_normals; // #S normal deltas
   engine::VertexMaskSampling sampling;
+  engine::ShapeMotion shape_motion; // |delta_i(v)| at the paintable vertices, for the region influence
   engine::UvCoverage coverage; // at the masks' resolution
   Eigen::Vector3f bounds_min = Eigen::Vector3f::Zero(), bounds_max = Eigen::Vector3f::Zero();
 
@@ -49,7 +51,9 @@ struct Document {
   // [SECTION] Derived from the masks (recomputed after every paint step, see refreshMaskWeights)
   Eigen::MatrixXf vertex_weights;          // #V by #K, r_k(v)
   Eigen::MatrixXf marker_weights;          // #face markers by #K, m_k(q)
-  std::uint64_t mask_weights_revision = 0; // bumped whenever the two above change
+  Eigen::MatrixXd influence;               // #K by #S region influence I(k, i) of the masks as painted
+  solver::ShapeMask solved_shapes;         // #S by #K: the shapes each region solves (min_influence, the lists)
+  std::uint64_t mask_weights_revision = 0; // bumped whenever the ones above change
 
   // [SECTION] Mask files that could not be read at open (missing, corrupt, another size): the region opened empty.
   // A save does not overwrite such a file unless the region was painted (the studio erases its name here then).
@@ -83,8 +87,24 @@ std::vector<std::filesystem::path> timelineTakes(const engine::Project& project)
 // the substitute's content never reaches the result).
 engine::Project projectForSolve(const Document& document);
 
-// Recomputes r_k(v) and m_k(q) from the current masks (after painting, undo, redo, region edits).
+// Recomputes r_k(v) and m_k(q) from the current masks (after painting, undo, redo, region edits), and the region
+// influence.
 void refreshMaskWeights(Document& document);
+
+// Recomputes the region influence and the shapes each region solves from vertex_weights (refreshMaskWeights does it;
+// the live path while painting calls it after its incremental update). The include/exclude lists are the project's
+// masks[] entries of the same region name.
+void refreshInfluence(Document& document);
+
+// One row of the Regions panel's shape list: a shape, its region influence in the region, whether the region solves
+// it (the panel greys the others).
+struct RegionShapeRow {
+  std::string name;
+  double influence = 0.0;
+  bool solved = true;
+};
+// The rows for region `region`, in rig order; empty when the influence is not known.
+std::vector<RegionShapeRow> regionShapeRows(const Document& document, int region);
 
 // Recomputes the marker cells and surface points from project.marker_uv (after markers moved).
 void refreshMarkers(Document& document);

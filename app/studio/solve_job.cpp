@@ -13,14 +13,15 @@ SolveJob::~SolveJob() {
 }
 
 void SolveJob::start(const engine::Project& project, int take_index, const Eigen::MatrixXf& marker_weights,
-                     const std::vector<std::string>& region_names, std::uint64_t mask_revision, bool reuse_setup) {
+                     const std::vector<std::string>& region_names, const solver::ShapeMask& solved,
+                     std::uint64_t mask_revision, bool reuse_setup) {
   cancel();
   cancel_ = false;
   progress_ = 0.0;
   running_ = true;
   ++started_;
-  worker_ =
-      std::thread(&SolveJob::run, this, project, take_index, marker_weights, region_names, mask_revision, reuse_setup);
+  worker_ = std::thread(&SolveJob::run, this, project, take_index, marker_weights, region_names, solved, mask_revision,
+                        reuse_setup);
 }
 
 void SolveJob::cancel() {
@@ -46,7 +47,8 @@ bool SolveJob::wait(double seconds) {
 }
 
 void SolveJob::run(engine::Project project, int take_index, Eigen::MatrixXf marker_weights,
-                   std::vector<std::string> region_names, std::uint64_t mask_revision, bool reuse_setup) {
+                   std::vector<std::string> region_names, solver::ShapeMask solved, std::uint64_t mask_revision,
+                   bool reuse_setup) {
   const auto started = std::chrono::steady_clock::now();
   SolveResult result;
   result.mask_revision = mask_revision;
@@ -109,6 +111,10 @@ void SolveJob::run(engine::Project project, int take_index, Eigen::MatrixXf mark
       marker_weights.cols() == static_cast<Eigen::Index>(region_names.size())) {
     setup.A = marker_weights.cast<double>();
     setup.region_names = region_names;
+    // and the shapes each region solves, from the live masks' influence (with min_influence 0: every shape)
+    const bool fits =
+        solved.rows() == setup.shapeCount() && solved.cols() == static_cast<Eigen::Index>(region_names.size());
+    setup.solved = fits ? solved : solver::ShapeMask();
   }
 
   const engine::Take* take = cache_.get(result.take_file, result.status);

@@ -58,8 +58,11 @@ public:
   //                            localized mode instead of the weights prepareRetarget derives from the mask files
   // @param[in] mask_revision   stored in the result
   // @param[in] reuse_setup     keep the previous prepareRetarget() result (same project, only the masks changed)
+  // @param[in] solved          #shapes by #regions: the shapes each region solves, from the live masks' influence
+  //                            (Document::solved_shapes); replaces the setup's with the marker weights
   void start(const engine::Project& project, int take_index, const Eigen::MatrixXf& marker_weights,
-             const std::vector<std::string>& region_names, std::uint64_t mask_revision, bool reuse_setup);
+             const std::vector<std::string>& region_names, const solver::ShapeMask& solved, std::uint64_t mask_revision,
+             bool reuse_setup);
   // Solver overrides for the next start() (e.g. {.mode = global} for the side-by-side comparison).
   void setOverrides(const engine::RetargetOverrides& overrides) { overrides_ = overrides; }
   // Stops a running solve (its result is dropped) and waits for the worker.
@@ -76,7 +79,8 @@ public:
 
 private:
   void run(engine::Project project, int take_index, Eigen::MatrixXf marker_weights,
-           std::vector<std::string> region_names, std::uint64_t mask_revision, bool reuse_setup);
+           std::vector<std::string> region_names, solver::ShapeMask solved, std::uint64_t mask_revision,
+           bool reuse_setup);
 
   std::thread worker_;
   std::atomic<bool> running_{false};

@@ -153,7 +153,7 @@ void Studio::startSolve(bool reuse_setup) {
   if (!document_ || timeline_take_.empty()) return;
   // A basis edit invalidates the setup (the basis matrix S), not just the marker weights.
   solve_job_.start(projectForSolve(*document_), take_index_, document_->marker_weights, document_->masks.region_names,
-                   document_->mask_weights_revision, reuse_setup && !project_ui_.setup_stale);
+                   document_->solved_shapes, document_->mask_weights_revision, reuse_setup && !project_ui_.setup_stale);
   project_ui_.setup_stale = false;
   resolve_pending_ = false;
 }

@@ -317,6 +317,7 @@ private:
   void drawMenuBar();
   void drawSidebar(const ScreenRect& rect);
   void drawRegions();
+  void drawRegionShapes(); // the brush region's shapes with their region influence, the unsolved ones greyed
   void drawBrush();
   void drawTimeline(const ScreenRect& rect);
   void drawWeightCurves(const glm::vec2& size);

@@ -63,7 +63,8 @@ void Studio::pollCompareSolve() {
   engine::RetargetOverrides global;
   global.mode = engine::SolveMode::global;
   views_.compare_job.setOverrides(global);
-  views_.compare_job.start(projectForSolve(doc), take_index_, doc.marker_weights, doc.masks.region_names, 0, false);
+  views_.compare_job.start(projectForSolve(doc), take_index_, doc.marker_weights, doc.masks.region_names,
+                           doc.solved_shapes, 0, false);
   views_.compare_started = true;
   views_.compare_take = take_index_;
   views_.compare_project_revision = doc.project_revision;
@@ -81,6 +82,7 @@ void Studio::refreshMaskWeightsLive() {
     views_.live_weights.update(doc.masks.image, mask_dirty_);
     doc.vertex_weights = views_.live_weights.vertexWeights();
     doc.marker_weights = views_.live_weights.markerWeights();
+    refreshInfluence(doc);
     ++doc.mask_weights_revision;
   } else {
     refreshMaskWeights(doc);
@@ -108,10 +110,10 @@ void Studio::liveResolve() {
   const Eigen::MatrixXd A = doc.marker_weights.cast<double>();
   std::string problem;
   if (views_.frame_resolve_setup != solve_->setup) {
-    problem = views_.frame_resolve.setup(setup.S, A, setup.settings);
+    problem = views_.frame_resolve.setup(setup.S, A, setup.settings, doc.solved_shapes);
     views_.frame_resolve_setup = problem.empty() ? solve_->setup : nullptr;
   } else {
-    problem = views_.frame_resolve.setMarkerWeights(A);
+    problem = views_.frame_resolve.setMarkerWeights(A, doc.solved_shapes);
   }
   if (!problem.empty()) return; // e.g. a region painted away entirely; the background solve reports it
   Eigen::VectorXd t;
@@ -169,6 +171,8 @@ void Studio::updateResiduals() {
   // The weights on screen (the take solve, or the live re-solve), each region blended by the marker's m_k(q).
   const Eigen::MatrixXd W = frame_weights_.transpose().cast<double>();
   views_.residuals = engine::markerResiduals(solve_->setup->S, W, doc.marker_weights.cast<double>(), t, present.data());
+  views_.region_fits = engine::regionFits(solve_->setup->S, W, doc.marker_weights.cast<double>(), t, present.data());
+  views_.frame_fit = engine::meanRegionFit(views_.region_fits);
   // Side by side: the global pane's markers show the global solve's own fit, on the same scale.
   views_.compare_residuals.resize(0);
   const SolveResult* global = hasCompareSolve() ? &*views_.compare : nullptr;

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/fit_report.h"
 #include "studio.h"
 
 namespace studio {
@@ -195,6 +196,31 @@ void Studio::drawRegions() {
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Rename the selected region");
   ImGui::TextDisabled("click a region to paint it");
+  drawRegionShapes();
+}
+
+void Studio::drawRegionShapes() {
+  const Document& doc = *document_;
+  const int k = brush_.region;
+  const std::vector<RegionShapeRow> rows = regionShapeRows(doc, k);
+  if (rows.empty()) return;
+  const std::string title = "Shapes solved in " + doc.masks.region_names[static_cast<size_t>(k)] + "###regionshapes";
+  if (!ImGui::TreeNode(title.c_str())) return;
+  // Each shape with its region influence: the share of its deformation under this region's mask. A greyed shape is
+  // not solved here (its weight is 0 and it is not exported for the region).
+  for (const RegionShapeRow& row : rows) {
+    if (row.solved)
+      ImGui::Text("%-16s %5.1f%%", row.name.c_str(), 100.0 * row.influence);
+    else
+      ImGui::TextDisabled("%-16s %5.1f%%", row.name.c_str(), 100.0 * row.influence);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(row.solved
+                            ? "solved here: %.1f%% of its deformation is under this region (min influence %.0f%%)"
+                            : "not solved here: %.1f%% of its deformation is under this region, below the min "
+                              "influence of %.0f%% (or excluded): its weight is 0 and it is not exported",
+                        100.0 * row.influence, 100.0 * doc.project.min_influence);
+  }
+  ImGui::TreePop();
 }
 
 void Studio::drawBrush() {
@@ -279,6 +305,11 @@ void Studio::drawTimeline(const ScreenRect& rect) {
                   solve_->summary.mean_fit_rms);
     sameLineIfFits(ImGui::CalcTextSize(text).x);
     ImGui::TextDisabled("%s", text);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(
+          "%s\n(the weighted marker residual, mean over the frames of the regions that weight a marker)",
+          engine::fitReport(solve_->summary, solve_->setup ? solve_->setup->region_names : doc.masks.region_names)
+              .c_str());
   } else if (solve_ && !solve_->shapes_without_pose.empty()) {
     std::snprintf(text, sizeof text, "not solved: %zu shape%s without a pose", solve_->shapes_without_pose.size(),
                   solve_->shapes_without_pose.size() == 1 ? "" : "s");

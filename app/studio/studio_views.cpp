@@ -420,9 +420,14 @@ void Studio::drawUvOverlays(bool hovered, const glm::vec2& mouse) {
           toU32(heatColour(t1 * views_.heat_scale)), toU32(heatColour(t1 * views_.heat_scale)),
           toU32(heatColour(t0 * views_.heat_scale)));
     }
-    char text[96];
-    std::snprintf(text, sizeof text, "fit |Sw - t|  0 .. %.2f mm%s", views_.heat_scale,
-                  views_.residuals.size() == 0 ? "  (no solve yet)" : "");
+    char text[128];
+    if (views_.residuals.size() == 0)
+      std::snprintf(text, sizeof text, "fit |Sw - t|  0 .. %.2f mm  (no solve yet)", views_.heat_scale);
+    else if (std::isnan(views_.frame_fit))
+      std::snprintf(text, sizeof text, "fit |Sw - t|  0 .. %.2f mm  (no region weights a marker)", views_.heat_scale);
+    else // the frame's fit over the regions that weight a marker, as the timeline's take fit counts it
+      std::snprintf(text, sizeof text, "fit |Sw - t|  0 .. %.2f mm   frame fit %.2f mm", views_.heat_scale,
+                    views_.frame_fit);
     overlayText(draw, ImVec2(at.x, at.y + h + 2.0f * s), IM_COL32(210, 214, 222, 255), text);
   }
   draw->PopClipRect();

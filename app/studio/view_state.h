@@ -54,6 +54,10 @@ struct ViewState {
   Eigen::VectorXf residuals;         // #face markers, mm
   Eigen::VectorXf compare_residuals; // #face markers, mm: the global solve's (side by side), else empty
   float heat_scale = 1.0f;
+  // The current frame's fit per region (engine::regionFits: NaN for a region that weights no marker) and their mean:
+  // the same quantity as the take's "fit" in the timeline, for this frame
+  Eigen::VectorXd region_fits;
+  double frame_fit = 0.0;
   bool residuals_dirty = true;
   bool heat_shown = false;                       // the marker colours show the heat
   bool heat_side_by_side = false;                // ... with the global pane's own heat

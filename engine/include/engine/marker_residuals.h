@@ -1,5 +1,6 @@
 #pragma once
-// markerResiduals: how well one solved frame fits each marker (the studio's residual heat).
+// markerResiduals: how well one solved frame fits each marker (the studio's residual heat); regionFits: how well
+// each region fits its weighted markers.
 #include <Eigen/Core>
 #include <cstdint>
 
@@ -20,5 +21,17 @@ namespace engine {
 // @return #markers residuals in mm; NaN for markers that are not present (or have a non-finite target)
 Eigen::VectorXf markerResiduals(const Eigen::MatrixXd& S, const Eigen::MatrixXd& W, const Eigen::MatrixXd& A,
                                 const Eigen::Ref<const Eigen::VectorXd>& t, const std::uint8_t* present);
+
+// The fit of each region on one frame, the quantity the solver minimizes without its regularization and the one
+// RetargetSummary averages (so the studio's frame number and the take's mean agree):
+//
+//   fit_k = sqrt( sum_q a_qk^2 ||(S_0 + D x_k - t)_q||^2 / sum_q a_qk^2 )   over the present markers
+//
+// @return #regions fits in mm; NaN for a region that weights no present marker (it is not counted)
+Eigen::VectorXd regionFits(const Eigen::MatrixXd& S, const Eigen::MatrixXd& W, const Eigen::MatrixXd& A,
+                           const Eigen::Ref<const Eigen::VectorXd>& t, const std::uint8_t* present);
+
+// The mean of the finite entries of regionFits() (the frame's fit over the regions that weight a marker); NaN if none.
+double meanRegionFit(const Eigen::VectorXd& fits);
 
 } // namespace engine
