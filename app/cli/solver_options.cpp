@@ -14,9 +14,10 @@ const char* const kSolverOptionsHelp =
     "  --damping X         penalty on the weights' size (>= 0)\n"
     "  --smoothing X       penalty on the change from the previous frame (>= 0)\n"
     "  --regularization R  the scale of --damping and --smoothing (default: the project's solver.regularization):\n"
-    "                      relative: per region, 1 makes a full weight (or a change of 1 between frames) cost as\n"
-    "                        much as an average shape's whole marker motion in that region, so the same value works\n"
-    "                        on small and large regions and on takes in mm or cm (new projects);\n"
+    "                      relative: per shape, relative to its own marker motion in the region: damping 1 halves\n"
+    "                        a weight, smoothing 1 moves each frame's weights halfway from the previous frame's to\n"
+    "                        the data's; the same value works on small and large regions, on shapes that move few\n"
+    "                        markers or many, and on takes in mm or cm (new projects: damping 0, smoothing 1);\n"
     "                      absolute: in mm^2 summed over the region's weighted markers (projects without the key)\n"
     "  --min-influence X   a region solves only the shapes whose deformation its mask covers at least this share\n"
     "                      of (0 to 1, default the project's solver.min_influence, 0.05); 0 solves every shape\n";

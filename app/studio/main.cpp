@@ -22,12 +22,14 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: mocapblend-studio [PROJECT] [--take NAME] [--frame N] [--screenshot FILE.png] [--size WxH]\n"
+    "usage: mocapblend-studio [PROJECT] [--take NAME] [--frame N] [--side-by-side] [--screenshot FILE.png]\n"
+    "                         [--size WxH]\n"
     "\n"
     "  PROJECT              a mocapblend project.json to open\n"
     "  --take NAME          the take to show: the file name or path of one of the project's takes (default: the\n"
     "                       first)\n"
     "  --frame N            show frame N (0-based) of the take; past its end is an error\n"
+    "  --side-by-side       split the 3D view: the global solve (left) against the localized one (right)\n"
     "  --screenshot FILE    render the UI, write the window to FILE (PNG) and exit; exits 1 when the project does\n"
     "                       not open or its take cannot be solved\n"
     "  --size WxH           window size in screen coordinates (default 1600x960)\n";
@@ -37,6 +39,7 @@ struct Arguments {
   std::optional<std::string> take;
   std::optional<int> frame;
   std::optional<std::filesystem::path> screenshot;
+  bool side_by_side = false;
   int width = 1600, height = 960;
 };
 
@@ -69,6 +72,8 @@ std::string parse(int argc, char** argv, Arguments& out) {
       const char* v = value("--screenshot");
       if (v == nullptr) return "--screenshot needs a file name";
       out.screenshot = v;
+    } else if (arg == "--side-by-side") {
+      out.side_by_side = true;
     } else if (arg == "--size") {
       const char* v = value("--size");
       if (v == nullptr || std::sscanf(v, "%dx%d", &out.width, &out.height) != 2 || out.width < 320 || out.height < 240)
@@ -160,9 +165,20 @@ int main(int argc, char** argv) {
   if (args.frame && app.document() && !start_pending)
     return fail(app.document()->project.file.string() + ": --frame: the project lists no takes");
 
+  app.display().side_by_side = args.side_by_side;
   if (args.screenshot) {
     // Wait for the take's solve so the screenshot shows the solved frame, then let the layout settle.
     if (start_pending && !app.waitForSolve(120.0)) return fail("the take's solve did not finish within 120 s");
+    if (args.side_by_side && start_pending) {
+      // the global solve starts when the split view is first drawn; wait for it too
+      for (int i = 0; i < 3; ++i) {
+        window.beginFrame();
+        app.frameTick(1.0 / 60.0);
+        window.renderUi();
+        window.swap();
+      }
+      if (!app.waitForCompareSolve(120.0)) return fail("the global solve did not finish within 120 s");
+    }
     for (int i = 0; i < 6; ++i) {
       window.beginFrame();
       app.frameTick(1.0 / 60.0);

@@ -219,8 +219,8 @@ int main(int argc, char** argv) {
                       ? (std::to_string(worstPeakLoss(mi, ma, after.weights.shapeCount())).substr(0, 4) + "%").c_str()
                       : "");
     if (sweep) {
-      for (double damping : {0.0, 0.002, 0.005, 0.01})
-        for (double smoothing : {0.0, 0.1, 0.2, 0.5, 1.0}) {
+      for (double damping : {0.0, 0.01, 0.03})
+        for (double smoothing : {0.0, 0.3, 0.5, 1.0, 2.0}) {
           Solved s;
           if (!solve(project, {"sweep", overrides(project.min_influence, damping, smoothing)}, take_file, s)) return 1;
           const Metrics m = measure(s.weights, influential);

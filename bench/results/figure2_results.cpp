@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
   };
   std::printf("ICT rig, %d shapes merged from L/R pairs, %zu face markers; performance posed by the split shapes\n",
               rig.shapeCount(), fixture.face.size());
-  // each pose is a step: the smoothed solve (smoothing 0.3) takes a frame or two to reach it, so the held frames are
+  // each pose is a step: the smoothed solve (smoothing 1) takes a few frames to reach it, so the held frames are
   // the segment's after its first three; the first frames after a step are reported apart
   std::printf("%-34s  %-10s  %14s  %14s  %22s\n", "frames (held)", "solve", "mean error mm", "max error mm",
               "max in the step frames");

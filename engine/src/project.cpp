@@ -306,10 +306,11 @@ void parseDocumentSafely(const json& root, Reader& r, Project& p) {
 solver::Settings defaultSolverSettings() {
   solver::Settings settings;
   settings.regularization = solver::Regularization::relative;
-  // On the AnimFace takes (docs/RESULTS.md): smoothing 0.3 halves the localized curves' frame-to-frame jitter and
-  // lowers no region's leading held pose by more than 5%; any damping lowers weakly determined shapes' peaks first.
+  // On the AnimFace takes (docs/RESULTS.md): smoothing 1 (each frame moves halfway from the previous weights to the
+  // data's) takes a quarter to a third off the localized curves' jitter with a lag of about a frame and lowers no held
+  // pose by more than 1%; damping lowers every weight by 1/(1 + damping), so it stays 0.
   settings.damping = 0.0;
-  settings.smoothing = 0.3;
+  settings.smoothing = 1.0;
   return settings;
 }
 

@@ -97,20 +97,13 @@ std::string BlendSolver::setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const
     for (const int q : region.weighted)
       region.weight_total += region.a2[q];
     const Eigen::MatrixXd G = deltas_ * coordinate_weight.asDiagonal() * deltas_.transpose();
-    // the regularization's scale s_k: the mean data-term diagonal over the shapes the region may use
-    std::vector<int> candidates;
+    // G_ii = sum_q a_q^2 ||D_qi||^2 is exactly 0 when shape i moves none of the weighted markers. Absolute smoothing
+    // keeps such a shape in the QP (its penalty holds it to the anchor); relative regularization scales with G_ii, so
+    // it leaves it out like the unregularized solve does.
+    const bool relative = settings.regularization == Regularization::relative;
     for (int i = 0; i < shape_count_; ++i)
-      if (allowed.size() == 0 || allowed(i, k) != 0) candidates.push_back(i);
-    region.scale = 0.0;
-    for (const int i : candidates)
-      region.scale += G(i, i);
-    if (!candidates.empty()) region.scale /= static_cast<double>(candidates.size());
-    const double unit = settings.regularization == Regularization::relative ? region.scale : 1.0;
-    region.damping = settings.damping * unit;
-    region.smoothing = settings.smoothing * unit;
-    // G_ii = sum_q a_q^2 ||D_qi||^2 is exactly 0 when shape i moves none of the weighted markers
-    for (const int i : candidates)
-      if (region.smoothing > 0.0 || G(i, i) != 0.0) region.shapes.push_back(i);
+      if ((allowed.size() == 0 || allowed(i, k) != 0) && ((!relative && settings.smoothing > 0.0) || G(i, i) != 0.0))
+        region.shapes.push_back(i);
     const int s = static_cast<int>(region.shapes.size());
     region.deltas.resize(s, 3 * markers);
     region.G.resize(s, s);
@@ -119,7 +112,17 @@ std::string BlendSolver::setup(const Eigen::Ref<const Eigen::MatrixXd>& S, const
       for (int b = 0; b < s; ++b)
         region.G(a, b) = G(region.shapes[a], region.shapes[b]);
     }
-    region.G.diagonal().array() += region.damping + region.smoothing;
+    // per shape: in the targets' units, or relative to the shape's own data term G_ii (then each weight shrinks by
+    // 1/(1 + damping) and follows the data by 1/(1 + smoothing) per frame, however many markers it moves)
+    region.damping.resize(s);
+    region.smoothing.resize(s);
+    for (int a = 0; a < s; ++a) {
+      const double unit = relative ? region.G(a, a) : 1.0;
+      region.damping[a] = settings.damping * unit;
+      region.smoothing[a] = settings.smoothing * unit;
+    }
+    region.smooths = settings.smoothing > 0.0 && s > 0;
+    region.G.diagonal() += region.damping + region.smoothing;
     const int w = static_cast<int>(region.weighted.size());
     region.E.resize(s, 3 * w);
     for (int j = 0; j < w; ++j) {
@@ -236,11 +239,11 @@ void BlendSolver::solveRegion(int k, const FrameProjection& frame, const std::ui
     constant += region.a2[q] * r.squaredNorm();
   }
   region.c.noalias() = region.E * region.rw;
-  if (region.smoothing > 0.0) {
-    // (with smoothing the QP has every shape the region may use, and x is 0 on the others, so xs is the anchor)
+  if (region.smooths) {
+    // (x is 0 on the shapes outside the QP, so xs is the anchor)
     region.anchor = region.xs;
-    region.c += region.smoothing * region.anchor;
-    constant += region.smoothing * region.anchor.squaredNorm();
+    region.c += region.smoothing.cwiseProduct(region.anchor);
+    constant += region.anchor.dot(region.smoothing.cwiseProduct(region.anchor));
   }
   Eigen::Map<Eigen::VectorXd> w(w_out, shape_count_);
   if (!warm) {
@@ -254,8 +257,8 @@ void BlendSolver::solveRegion(int k, const FrameProjection& frame, const std::ui
   const Eigen::VectorXd& xs = region.xs;
   const double objective = xs.dot(g) - xs.dot(region.c) + constant;
   if (info) {
-    double fit = objective - region.damping * xs.squaredNorm();
-    if (region.smoothing > 0.0) fit -= region.smoothing * (xs - region.anchor).squaredNorm();
+    double fit = objective - xs.dot(region.damping.cwiseProduct(xs));
+    if (region.smooths) fit -= (xs - region.anchor).dot(region.smoothing.cwiseProduct(xs - region.anchor));
     info->error = SolveError::none;
     info->status = result.converged ? SolveStatus::converged : SolveStatus::iteration_limit;
     info->iterations = result.iterations;

@@ -131,7 +131,8 @@ TEST(BlendSolverRegions, RelativeRegularizationGivesTheSameWeightsOnALargerRegio
   BlendSolver small, large;
   ASSERT_EQ(small.setup(rig.S, rig.A, settings), "");
   ASSERT_EQ(large.setup(tripled.S, tripled.A, settings), "");
-  EXPECT_NEAR(large.regularizationScale(0), 3.0 * small.regularizationScale(0), 1e-9 * large.regularizationScale(0));
+  for (Eigen::Index a = 0; a < large.damping(0).size(); ++a)
+    EXPECT_NEAR(large.damping(0)[a], 3.0 * small.damping(0)[a], 1e-9 * large.damping(0)[a]);
   const Eigen::VectorXd t = blendOf(rig, Eigen::VectorXd::Constant(4, 0.2)) + Eigen::VectorXd::Random(rig.S.rows());
   Eigen::VectorXd t3(3 * t.size());
   t3 << t, t, t;
@@ -143,8 +144,8 @@ TEST(BlendSolverRegions, RelativeRegularizationGivesTheSameWeightsOnALargerRegio
   EXPECT_NEAR(is.fit_rms, il.fit_rms, 1e-9); // the residual is an RMS: the same on both
 }
 
-// s_k is the mean data-term diagonal; a damping of 1 on a shape that alone explains the motion halves its weight
-// (min (1 - x)^2 g + g x^2 with g = s_k gives x = 1/2).
+// The penalty of shape i is the value times its data term G_ii: a damping of 1 on a shape that alone explains the
+// motion halves its weight (min (1 - x)^2 g + g x^2 gives x = 1/2).
 TEST(BlendSolverRegions, ADampingOfOneHalvesALoneShapesWeight) {
   Rig rig;
   const int markers = 4;
@@ -157,12 +158,38 @@ TEST(BlendSolverRegions, ADampingOfOneHalvesALoneShapesWeight) {
   settings.regularization = Regularization::relative;
   BlendSolver solver;
   ASSERT_EQ(solver.setup(rig.S, rig.A, settings), "");
-  EXPECT_DOUBLE_EQ(solver.regularizationScale(0), 4.0 * markers);
+  ASSERT_EQ(solver.damping(0).size(), 1);
+  EXPECT_DOUBLE_EQ(solver.damping(0)[0], 4.0 * markers);
   Eigen::MatrixXd W(1, 1);
   SolveInfo info;
   ASSERT_EQ(solver.solveFrame(rig.S.col(1), nullptr, W, &info), SolveError::none);
   EXPECT_NEAR(W(0, 0), 0.5, 1e-12);
   EXPECT_DOUBLE_EQ(info.marker_weight, markers);
+}
+
+// Relative smoothing is the same filter for a shape that moves one marker a little (an eyelid) and for one that
+// moves every marker a lot (the jaw): after a step, each moves 1/(1 + s) of the way per frame.
+TEST(BlendSolverRegions, RelativeSmoothingIsTheSameFilterForSmallAndLargeShapes) {
+  Rig rig;
+  const int markers = 6;
+  rig.S = Eigen::MatrixXd::Zero(3 * markers, 3);
+  rig.S(1, 1) = 0.5; // shape 1: marker 0 up by 0.5 mm
+  for (int q = 1; q < markers; ++q)
+    rig.S(3 * q + 2, 2) = 12.0; // shape 2: the other markers forward by 12 mm
+  rig.A = Eigen::MatrixXd::Ones(markers, 1);
+  solver::Settings settings;
+  settings.smoothing = 1.0;
+  settings.constraint = Constraint::box;
+  settings.regularization = Regularization::relative;
+  BlendSolver solver;
+  ASSERT_EQ(solver.setup(rig.S, rig.A, settings), "");
+  const Eigen::VectorXd step = blendOf(rig, Eigen::Vector2d(0.8, 0.8));
+  Eigen::MatrixXd W(2, 1);
+  for (double expected : {0.4, 0.6, 0.7}) {
+    ASSERT_EQ(solver.solveFrame(step, nullptr, W, nullptr), SolveError::none);
+    EXPECT_NEAR(W(0, 0), expected, 1e-9);
+    EXPECT_NEAR(W(1, 0), expected, 1e-9);
+  }
 }
 
 TEST(BlendSolverRegions, ARegionThatWeighsNoMarkerSaysSo) {
@@ -174,7 +201,7 @@ TEST(BlendSolverRegions, ARegionThatWeighsNoMarkerSaysSo) {
   settings.regularization = Regularization::relative;
   BlendSolver solver;
   ASSERT_EQ(solver.setup(rig.S, rig.A, settings), "");
-  EXPECT_EQ(solver.regularizationScale(1), 0.0);
+  EXPECT_TRUE(solver.regionShapes(1).empty()) << "no weighted marker: nothing to solve";
   Eigen::MatrixXd W(3, 2);
   SolveInfo info[2];
   ASSERT_EQ(solver.solveFrame(blendOf(rig, Eigen::VectorXd::Constant(3, 0.2)), nullptr, W, info), SolveError::none);

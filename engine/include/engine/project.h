@@ -32,7 +32,7 @@ enum class SolveMode { localized, global };
 const char* solveModeName(SolveMode mode);
 bool parseSolveMode(const std::string& text, SolveMode& out);
 
-// The solver settings of a new project: relative regularization, damping 0, smoothing 0.3 (chosen on the AnimFace
+// The solver settings of a new project: relative regularization, damping 0, smoothing 1 (chosen on the AnimFace
 // takes: docs/RESULTS.md).
 solver::Settings defaultSolverSettings();
 

@@ -53,12 +53,11 @@ public:
   int shapeCount() const { return shape_count_; } // #shapes, the non-neutral poses
   int regionCount() const { return region_count_; }
   const Settings& settings() const { return settings_; }
-  // Region k's damping and smoothing in the targets' squared units (the settings' values times regularizationScale
-  // for Regularization::relative).
-  double damping(int region) const { return regions_[region].damping; }
-  double smoothing(int region) const { return regions_[region].smoothing; }
-  // s_k: the mean of diag(D^T A_k^2 D) over the shapes region k may use (0 when it weights no marker that moves).
-  double regularizationScale(int region) const { return regions_[region].scale; }
+  // Region k's damping and smoothing of each shape in its QP (regionShapes()), in the targets' squared units: the
+  // settings' values, times the shape's data term G_ii for Regularization::relative.
+  const Eigen::VectorXd& damping(int region) const { return regions_[region].damping; }
+  const Eigen::VectorXd& smoothing(int region) const { return regions_[region].smoothing; }
+  const std::vector<int>& regionShapes(int region) const { return regions_[region].shapes; }
 
   // Forgets the warm start: every region restarts from the neutral pose (x = 0).
   void reset();
@@ -95,8 +94,8 @@ private:
   // Region k's QP lives on its #s shapes (all #shapes with smoothing): x_s = x(shapes).
   struct RegionState {
     std::vector<int> shapes;             // #s: the shapes in the QP, increasing
-    double scale = 0.0;                  // s_k, see regularizationScale()
-    double damping = 0.0, smoothing = 0.0; // in the targets' squared units
+    Eigen::VectorXd damping, smoothing;  // #s: per shape, in the targets' squared units
+    bool smooths = false;                // smoothing is on and the QP has shapes
     Eigen::MatrixXd deltas;              // #s by 3*#markers: the rows of D^T for those shapes (for the downdates)
     Eigen::MatrixXd G;                   // D_s^T A^2 D_s + (damping + smoothing) I, #s by #s
     Eigen::MatrixXd Q;                   // G downdated for the missing markers flagged in q_missing

@@ -19,10 +19,12 @@ enum class Regularization {
   // In the squared units of the targets, summed over the region's weighted markers (mm^2 for takes in mm): the
   // same value weighs more on a region with few markers, or on a take in cm, than on a large region or a take in mm.
   absolute,
-  // Relative to each region's data term: the value is multiplied by s_k, the mean of the diagonal of
-  // D^T A_k^2 D over the shapes in region k's solve (the weighted squared marker motion of an average shape at full
-  // weight). A value of 1 makes a full weight cost as much as an average shape's whole motion in the region, so the
-  // same value gives the same weights on a 6- and a 40-marker region and on takes in mm or cm.
+  // Relative to each region's data term, shape by shape: shape i's penalty is the value times G_ii, the diagonal of
+  // D^T A_k^2 D (the weighted squared marker motion of the shape at full weight). For a shape that alone explains
+  // the motion, damping d gives the weight 1/(1 + d) of its unpenalized value, and smoothing s moves the weight
+  // 1/(1 + s) of the way from the previous frame's to the data's answer each frame: a value of 1 halves. The same
+  // value means the same on a 6- and a 40-marker region, on a shape that moves many markers or few (an eyelid, a
+  // brow), and on takes in mm or cm.
   relative,
 };
 
