@@ -2,6 +2,7 @@
 # mocapblend-studio: the GLFW window, the ImGui backends and the main loop.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)
+pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET GLOBAL glfw3)  # the window; only the studio links it
 find_package(nlohmann_json REQUIRED) # studio.json (studio_settings.cpp)
 
 # Every .cpp here except the window's own files (main.cpp, studio_window.cpp) is window-independent logic.
@@ -14,6 +15,8 @@ target_link_libraries(mocapblend_studio_lib PRIVATE nlohmann_json::nlohmann_json
 target_link_libraries(mocapblend_studio_lib PUBLIC mocapblend_render PkgConfig::IMGUI PkgConfig::GLFW3
                       PkgConfig::EPOXY Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_options(mocapblend_studio_lib PRIVATE ${PROJECT_WARNINGS})
+# GLFW must not pull in GL/gl.h: epoxy provides the GL declarations.
+target_compile_definitions(mocapblend_studio_lib PUBLIC GLFW_INCLUDE_NONE)
 
 add_executable(mocapblend-studio main.cpp studio_window.cpp)
 target_link_libraries(mocapblend-studio PRIVATE mocapblend_studio_lib)

@@ -7,7 +7,8 @@ find_package(X11 REQUIRED)
 
 function(mocapblend_add_gl_test target)
   add_executable(${target} ${ARGN})
-  target_link_libraries(${target} PRIVATE mocapblend_studio_lib GTest::gtest GTest::gtest_main)
+  # (GLFW directly too: the tests open their own windows, tests/gl/gl_test_context.h)
+  target_link_libraries(${target} PRIVATE mocapblend_studio_lib PkgConfig::GLFW3 GTest::gtest GTest::gtest_main)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_SOURCE_DIR}/tests/ui
                              ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${target} PRIVATE ${PROJECT_WARNINGS} -UNDEBUG)
