@@ -41,4 +41,5 @@ add_subdirectory(js)  # glTF export checked by the Khronos validator and three.j
 if(TARGET mocapblend_render AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gl/CMakeLists.txt)
   add_subdirectory(ui)
   add_subdirectory(gl)
+  add_subdirectory(kill)  # SIGKILLs during writes: the old set or the new one on disk
 endif()

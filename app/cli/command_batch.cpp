@@ -16,6 +16,7 @@
 
 #include "arguments.h"
 #include "command.h"
+#include "engine/file_transaction.h"
 #include "engine/printable.h"
 #include "engine/project.h"
 #include "engine/region_rig_cache.h"
@@ -150,10 +151,11 @@ int runBatch(const Words& words) {
   if (takes.empty()) takes = project.takes;
   if (takes.empty()) return fail(project.file.string() + ": takes: the project lists no takes; pass TAKE files");
   const std::filesystem::path out_dir(*out);
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (!std::filesystem::is_directory(out_dir))
-    return fail(out_dir.string() + ": cannot create the output folder" + (ec ? ": " + ec.message() : std::string()));
+  // every good take's outputs are one set, committed together at the end (engine::FileTransaction): a failed or
+  // killed batch leaves the previous outputs, never some takes new and some old, and no empty output folder
+  engine::FileTransaction tx;
+  if (auto s = tx.begin(out_dir); !s) return fail(s.file + ": cannot create the output folder: " + s.message);
+  std::mutex tx_mutex;
 
   engine::TakeCache cache;
   engine::RetargetSetup setup;
@@ -204,12 +206,18 @@ int runBatch(const Words& words) {
       options.rigs = &rigs;
       if (f.name == "anim" || f.name == "json") options.tolerance = tolerance;
       const std::filesystem::path file = out_dir / (r.base + f.extension);
+      std::filesystem::path staged;
+      {
+        std::lock_guard<std::mutex> lock(tx_mutex);
+        staged = tx.stage(file);
+      }
+      written.push_back(staged);
       std::string line;
-      if (auto s = engine::writeWeightsOutput(project, weights, file, options, line, &r.warnings); !s) {
+      if (auto s = engine::writeWeightsOutput(project, weights, staged, options, line, &r.warnings); !s) {
+        s.file = file.string();
         r.error = s.text();
         return;
       }
-      written.push_back(file);
       if (!line.empty()) r.reports.push_back(file.filename().string() + ": " + line);
     }
     r.ok = true;
@@ -234,8 +242,8 @@ int runBatch(const Words& words) {
     }
     if (!r.ok) {
       std::error_code remove_error;
-      for (const auto& w : written)
-        std::filesystem::remove(w, remove_error); // no half-exported take
+      for (const auto& w : written) // no half-exported take: its staged files (and a .gltf's .bin) are dropped
+        if (!w.empty()) std::filesystem::remove_all(w.parent_path(), remove_error);
     }
     report(t, 1.0);
   };
@@ -254,6 +262,18 @@ int runBatch(const Words& words) {
       th.join();
   }
   bar.reset(); // ends the bar's line before the table
+  bool any_ok = false;
+  for (const auto& r : results)
+    any_ok = any_ok || r.ok;
+  if (any_ok) {
+    if (auto s = tx.commit(); !s) {
+      for (auto& r : results)
+        if (r.ok) {
+          r.ok = false;
+          r.error = s.text();
+        }
+    }
+  }
 
   for (const auto& w : engine::setupWarnings(project, setup)) warn(project.file.string() + ": " + w);
   int failed = 0;

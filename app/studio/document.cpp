@@ -4,6 +4,7 @@
 #include <cmath>
 #include <system_error>
 
+#include "engine/file_transaction.h"
 #include "engine/marker_region_weights.h"
 #include "engine/mask_png_writer.h"
 #include "engine/vertex_normals.h"
@@ -97,13 +98,20 @@ engine::Status saveDocument(Document& doc, const std::filesystem::path& path_in)
       source.path = folder / "masks" / (source.region + ".png");
     sources.push_back(source);
   }
+  // the project and its masks are one set: staged, then committed together (engine::FileTransaction), so a failed
+  // or killed save leaves the previous project and masks, never new masks beside an old project.json
+  engine::FileTransaction tx;
+  if (engine::Status s = tx.begin(folder); !s) return s;
   for (int k = 0; k < doc.regionCount(); ++k) {
-    std::filesystem::create_directories(sources[k].path.parent_path(), ec);
-    if (engine::Status s = engine::writeMaskPng16(sources[k].path, doc.masks.image, k); !s) return s;
+    if (engine::Status s = engine::writeMaskPng16(tx.stage(sources[k].path), doc.masks.image, k); !s) {
+      s.file = sources[k].path.string();
+      return s;
+    }
   }
   engine::Project copy = doc.project;
   copy.masks = sources;
-  if (engine::Status s = engine::writeProject(path, copy); !s) return s;
+  if (engine::Status s = engine::writeProject(path, copy, tx.stage(path)); !s) return s;
+  if (engine::Status s = tx.commit(); !s) return s;
   doc.project = std::move(copy);
   doc.undo.markSaved();
   return engine::Status::success();

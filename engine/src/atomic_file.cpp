@@ -5,6 +5,7 @@
 #include <system_error>
 #include <unistd.h>
 
+#include "engine/file_transaction.h"
 #include "engine/input_file.h"
 
 namespace engine {
@@ -13,6 +14,8 @@ Status writeFileAtomically(const std::filesystem::path& path, const std::functio
                            bool binary) {
   namespace fs = std::filesystem;
   // The temporary file sits in the same folder so that the final rename cannot cross file systems.
+  // what killed runs left beside it (a stale `*.tmp-<pid>`, a half-committed set) is cleaned up first
+  recoverFolder(path.parent_path());
   fs::path tmp = path;
   tmp += ".tmp-" + std::to_string(::getpid());
   std::string problem;
@@ -28,6 +31,11 @@ Status writeFileAtomically(const std::filesystem::path& path, const std::functio
     if (problem.empty() && !out) problem = "write failed when closing the file: " + systemReason();
   }
   std::error_code ec;
+  // durable before it replaces the old file: after a crash the name holds the old bytes or all the new ones
+  if (problem.empty()) {
+    testWriteDelay();
+    if (Status s = syncPath(tmp); !s) problem = s.message;
+  }
   if (problem.empty()) {
     fs::rename(tmp, path, ec);
     if (ec) problem = "cannot replace the file: " + ec.message();
@@ -36,6 +44,7 @@ Status writeFileAtomically(const std::filesystem::path& path, const std::functio
     fs::remove(tmp, ec);
     return Status::failure(path.string(), problem);
   }
+  (void)syncPath(path.parent_path().empty() ? fs::path(".") : path.parent_path());
   return Status::success();
 }
 

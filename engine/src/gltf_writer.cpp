@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "engine/atomic_file.h"
+#include "engine/file_transaction.h"
 #include "gltf_model.h"
 
 namespace engine {
@@ -96,8 +97,7 @@ Status writeGlb(const fs::path& path, const tinygltf::Model& model) {
       true);
 }
 
-// JSON plus "<stem>.bin". The .bin is staged beside it first and renamed last, so a failure leaves the previous
-// .gltf and .bin as they were (only a failure of that last rename could leave a new .gltf with the old .bin).
+// JSON plus "<stem>.bin", written as one FileTransaction: a failure or a kill leaves the previous pair or the new one.
 Status writeGltfWithBin(const fs::path& path, tinygltf::Model& model) {
   fs::path bin = path;
   bin.replace_extension(".bin");
@@ -114,11 +114,12 @@ Status writeGltfWithBin(const fs::path& path, tinygltf::Model& model) {
     return Status::failure(path.string(), "tinygltf wrote JSON that does not parse");
   document["buffers"][0] = {{"byteLength", model.buffers[0].data.size()}, {"uri", uriOf(bin.filename().string())}};
 
-  fs::path staged = bin;
-  staged += ".new-" + std::to_string(::getpid());
+  // the .gltf and its .bin are one set: committed together (FileTransaction), old pair or new pair after any failure
+  FileTransaction tx;
+  if (Status s = tx.begin(path.parent_path()); !s) return s;
   const std::vector<unsigned char>& bytes = model.buffers[0].data;
   if (Status s = writeFileAtomically(
-          staged,
+          tx.stage(bin),
           [&](std::ostream& out) {
             out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
             return std::string();
@@ -126,21 +127,14 @@ Status writeGltfWithBin(const fs::path& path, tinygltf::Model& model) {
           true);
       !s)
     return Status::failure(bin.string(), s.message);
-  std::error_code ec;
-  if (Status s = writeFileAtomically(path,
+  if (Status s = writeFileAtomically(tx.stage(path),
                                      [&](std::ostream& out) {
                                        out << document.dump(1) << '\n';
                                        return std::string();
                                      });
-      !s) {
-    fs::remove(staged, ec);
-    return s;
-  }
-  fs::rename(staged, bin, ec);
-  if (ec) {
-    fs::remove(staged, ec);
-    return Status::failure(bin.string(), "cannot replace the file: " + ec.message());
-  }
+      !s)
+    return Status::failure(path.string(), s.message);
+  if (Status s = tx.commit(); !s) return s;
   return Status::success();
 }
 

@@ -11,7 +11,7 @@
 #include "engine/mask_png_reader.h"
 #include "engine/mask_png_writer.h"
 #include "engine/region_palette.h"
-#include "engine/staged_directory.h"
+#include "engine/file_transaction.h"
 
 namespace engine {
 namespace {
@@ -39,7 +39,7 @@ std::string imageName(const std::string& region, std::set<std::string>& taken) {
 Status exportMaskSet(const std::vector<MaskSource>& masks, const std::filesystem::path& dir,
                      MaskSetManifest* manifest) {
   if (masks.empty()) return Status::failure(dir.string(), "the project has no masks to export");
-  StagedDirectory staged;
+  FileTransaction staged;
   if (Status s = staged.begin(dir); !s) return s;
   MaskSetManifest result;
   std::set<std::string> taken;
@@ -74,7 +74,7 @@ Status exportMaskSet(const std::vector<MaskSource>& masks, const std::filesystem
       image.data[t] = sample / 65535.0f;
     }
     MaskSetRegion region{masks[k].region, imageName(masks[k].region, taken), regionPaletteColour(static_cast<int>(k))};
-    if (Status s = writeMaskPng16(staged.stage(region.image), image, 0); !s) {
+    if (Status s = writeMaskPng16(staged.stage(dir / region.image), image, 0); !s) {
       s.file = (dir / region.image).string();
       return s;
     }
@@ -100,7 +100,7 @@ Status exportMaskSet(const std::vector<MaskSource>& masks, const std::filesystem
   for (const auto& r : result.regions)
     regions.push_back({{"name", r.name}, {"image", r.image}, {"colour", r.colour}});
   doc["regions"] = std::move(regions);
-  if (Status s = writeFileAtomically(staged.stage(kManifest),
+  if (Status s = writeFileAtomically(staged.stage(dir / kManifest),
                                      [&](std::ostream& stream) -> std::string {
                                        stream << doc.dump(2, ' ', false, json::error_handler_t::replace) << '\n';
                                        return stream ? "" : writeFailure();
@@ -117,6 +117,7 @@ Status exportMaskSet(const std::vector<MaskSource>& masks, const std::filesystem
 Status readMaskSetManifest(const std::filesystem::path& dir, MaskSetManifest& out) {
   using nlohmann::json;
   const std::string file = (dir / kManifest).string();
+  recoverFolder(dir); // a set whose export was killed after its commit point is completed first
   // stat first: a FIFO named masks.json must not block, a folder gets a clear message
   if (const InputFile input = inputFile(dir / kManifest); !input.error.empty())
     return Status::failure(file, input.error + (input.error == "no such file"

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "engine/atomic_file.h"
+#include "engine/file_transaction.h"
 #include "engine/input_file.h"
 
 namespace engine {
@@ -467,6 +468,12 @@ std::vector<std::string> projectProblems(const std::filesystem::path& path) {
 }
 
 Status readProject(const std::filesystem::path& path, Project& out) {
+  // a save that was killed after its commit point (project and masks, FileTransaction) is completed first
+  {
+    std::error_code ec;
+    const fs::path folder = fs::absolute(path, ec).parent_path();
+    if (!ec) recoverFolder(folder);
+  }
   Project p;
   json root;
   if (std::string problem = loadJson(path, p.document, root); !problem.empty())
@@ -482,7 +489,7 @@ Status readProject(const std::filesystem::path& path, Project& out) {
   return Status::success();
 }
 
-Status writeProject(const std::filesystem::path& path, Project& project) {
+Status writeProject(const std::filesystem::path& path, Project& project, const std::filesystem::path& write_to) {
   const fs::path target = fs::absolute(path).lexically_normal();
   json root = json::object();
   if (!project.document.empty()) {
@@ -566,11 +573,14 @@ Status writeProject(const std::filesystem::path& path, Project& project) {
                                                         "holds UTF-8 only (") +
                                                 e.what() + ")");
   }
-  Status status = writeFileAtomically(target, [&](std::ostream& out) {
+  Status status = writeFileAtomically(write_to.empty() ? target : write_to, [&](std::ostream& out) {
     out << text;
     return std::string();
   });
-  if (!status) return status;
+  if (!status) {
+    status.file = target.string();
+    return status;
+  }
   project.file = target;
   project.document = text;
   return Status::success();

@@ -1,19 +1,19 @@
 #include "engine/region_rig_obj_export.h"
 
 #include "engine/obj_mesh_writer.h"
-#include "engine/staged_directory.h"
+#include "engine/file_transaction.h"
 
 namespace engine {
 
 Status exportRegionRigObj(const RegionRig& rig, bool global, const std::filesystem::path& dir,
                           std::vector<RegionShapeTarget>* written) {
   const std::vector<RegionShapeTarget> targets = nonZeroRegionShapeTargets(rig, global);
-  StagedDirectory staged;
+  FileTransaction staged;
   if (Status s = staged.begin(dir); !s) return s;
   const Mesh& neutral = rig.rig.neutral;
   // messages name the final file, not the staging folder
   const auto write = [&](const std::string& name, const Mesh::RowsX3f* positions) {
-    Status s = writeObjMesh(staged.stage(name), neutral, positions);
+    Status s = writeObjMesh(staged.stage(dir / name), neutral, positions);
     if (!s) s.file = (dir / name).string();
     return s;
   };

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "engine/c3d_writer.h"
+#include "engine/file_transaction.h"
 #include "engine/mask_png_writer.h"
 #include "engine/obj_mesh_writer.h"
 #include "engine/project.h"
@@ -47,11 +48,13 @@ double bump(double t, const Event& e) {
 }  // namespace
 
 Status writeSampleProject(const fs::path& dir, SampleProjectSummary* summary) {
-  std::error_code ec;
-  for (const char* sub : {"rig", "takes", "masks"}) {
-    fs::create_directories(dir / sub, ec);
-    if (ec) return Status::failure((dir / sub).string(), "cannot create the folder: " + ec.message());
-  }
+  // every file is staged and committed at once: a failed or killed run leaves no half project and no empty folder
+  FileTransaction tx;
+  if (Status s = tx.begin(dir); !s) return s;
+  const auto named = [](Status s, const fs::path& path) {
+    if (!s) s.file = path.string();
+    return s;
+  };
   SampleHeadOptions options;
   options.columns = 96;  // about 7,700 vertices: a recognisable head that keeps the committed sample small
   options.rings = 72;
@@ -63,7 +66,7 @@ Status writeSampleProject(const fs::path& dir, SampleProjectSummary* summary) {
   project.file = fs::absolute(dir / "project.json");
   project.rig.neutral = fs::absolute(dir / "rig/neutral.obj");
   project.rig.mask_materials = {"M_Face"};
-  if (Status s = writeObjMesh(project.rig.neutral, head.neutral); !s) return s;
+  if (Status s = named(writeObjMesh(tx.stage(project.rig.neutral), head.neutral), project.rig.neutral); !s) return s;
   std::map<std::string, const Mesh::RowsX3f*> halves;
   for (size_t h = 0; h < head.half_shape_names.size(); ++h) halves[head.half_shape_names[h]] = &head.half_shapes[h];
   for (size_t i = 0; i < head.shape_names.size(); ++i) {
@@ -72,12 +75,12 @@ Status writeSampleProject(const fs::path& dir, SampleProjectSummary* summary) {
     if (name == "smile") {
       for (const char* side : {"_L", "_R"}) {
         const fs::path path = fs::absolute(dir / ("rig/" + name + side + ".obj"));
-        if (Status s = writeObjMesh(path, head.neutral, halves.at(name + side)); !s) return s;
+        if (Status s = named(writeObjMesh(tx.stage(path), head.neutral, halves.at(name + side)), path); !s) return s;
         source.meshes.push_back(path);
       }
     } else {
       const fs::path path = fs::absolute(dir / ("rig/" + name + ".obj"));
-      if (Status s = writeObjMesh(path, head.neutral, &head.shapes[i]); !s) return s;
+      if (Status s = named(writeObjMesh(tx.stage(path), head.neutral, &head.shapes[i]), path); !s) return s;
       source.meshes.push_back(path);
     }
     project.rig.shapes.push_back(source);
@@ -109,8 +112,8 @@ Status writeSampleProject(const fs::path& dir, SampleProjectSummary* summary) {
   training_spec.head_motion = wobblingHeadMotion(poses, 2.0, pivot_mm, 4.0, 10.0);
   const Take training = synthesizeTake(head.neutral.V, shape_deltas, training_weights, glued, training_spec);
   const fs::path training_c3d = fs::absolute(dir / "takes/training.c3d");
-  if (Status s = writeC3d(training_c3d, training); !s) return s;
-  if (Status s = writeTrc(dir / "takes/training.trc", training); !s) return s;
+  if (Status s = named(writeC3d(tx.stage(training_c3d), training), training_c3d); !s) return s;
+  if (Status s = named(writeTrc(tx.stage(dir / "takes/training.trc"), training), dir / "takes/training.trc"); !s) return s;
   project.basis_neutral = {training_c3d, 0, 0};
   for (int i = 0; i + 1 < poses; ++i) project.basis_shapes[head.shape_names[i]] = {training_c3d, i + 1, i + 1};
 
@@ -139,8 +142,8 @@ Status writeSampleProject(const fs::path& dir, SampleProjectSummary* summary) {
   const Take performance = synthesizeTake(head.neutral.V, performance_deltas, weights, glued, spec);
   const fs::path performance_c3d = fs::absolute(dir / "takes/performance.c3d");
   const fs::path performance_trc = fs::absolute(dir / "takes/performance.trc");
-  if (Status s = writeC3d(performance_c3d, performance); !s) return s;
-  if (Status s = writeTrc(performance_trc, performance); !s) return s;
+  if (Status s = named(writeC3d(tx.stage(performance_c3d), performance), performance_c3d); !s) return s;
+  if (Status s = named(writeTrc(tx.stage(performance_trc), performance), performance_trc); !s) return s;
   project.takes = {performance_c3d, performance_trc};
 
   // masks: soft quadrants, the product of the left/right and upper/lower sets
@@ -149,12 +152,13 @@ Status writeSampleProject(const fs::path& dir, SampleProjectSummary* summary) {
   const auto& names = sampleQuadrantNames();
   for (int k = 0; k < 4; ++k) {
     const fs::path path = fs::absolute(dir / ("masks/" + names[k] + ".png"));
-    if (Status s = writeMaskPng16(path, quadrants, k); !s) return s;
+    if (Status s = named(writeMaskPng16(tx.stage(path), quadrants, k), path); !s) return s;
     project.masks.push_back({names[k], path});
   }
 
   project.mode = SolveMode::localized;
-  if (Status s = writeProject(dir / "project.json", project); !s) return s;
+  if (Status s = writeProject(dir / "project.json", project, tx.stage(dir / "project.json")); !s) return s;
+  if (Status s = tx.commit(); !s) return s;
   if (summary) {
     summary->project = (dir / "project.json").string();
     summary->vertices = head.neutral.vertexCount();

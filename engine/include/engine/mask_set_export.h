@@ -27,7 +27,7 @@ struct MaskSetManifest {
 // '-', '_' and '.' get '_' there) and `dir`/masks.json. Each PNG is 16-bit grayscale and holds the region's raw
 // (unnormalized) mask exactly: a 16-bit source is copied sample for sample, an 8-bit one is scaled by 257 (v/255 ==
 // 257v/65535), so loadMaskSet() of the exported set equals loadMaskSet() of the project's masks bit for bit. The
-// files are staged and moved into `dir` together (StagedDirectory).
+// files are staged and moved into `dir` together (FileTransaction: all or nothing, even across kill -9).
 // @param[in]  masks     the project's masks (Project::masks), >= 1, all the same size
 // @param[in]  dir       the folder, created if needed; files of the same names are replaced
 // @param[out] manifest  optional: what masks.json says

@@ -75,6 +75,8 @@ std::vector<std::string> projectProblems(const std::filesystem::path& path);
 // Writes the project to `path` atomically, with paths relative to `path`'s folder, except those that project.document
 // (the file as read) spelled absolute: they stay absolute. Keys in project.document that this version does not know
 // are kept. Updates project.file and project.document on success.
-Status writeProject(const std::filesystem::path& path, Project& project);
+// @param[in] write_to  where the bytes go, if not `path` (a FileTransaction's staging path for `path`); the paths
+//                      inside are still relative to `path`'s folder
+Status writeProject(const std::filesystem::path& path, Project& project, const std::filesystem::path& write_to = {});
 
 }  // namespace engine

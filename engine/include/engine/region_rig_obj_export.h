@@ -13,7 +13,7 @@ namespace engine {
 // Writes `dir`/neutral.obj (the neutral with its UVs and materials) and `dir`/<name>.obj for every target of
 // nonZeroRegionShapeTargets(rig, global): the neutral's positions plus r_k(v) * delta_i(v) (regionShapeDelta()),
 // same topology and UVs. Blending the targets with the localized weights w_k(i) reproduces the engine's localized
-// blend. All files are staged and moved into `dir` together (StagedDirectory): on failure none is left behind.
+// blend. All files are staged and moved into `dir` together (FileTransaction: all or nothing, even across kill -9): on failure none is left behind.
 // @param[in]  rig      the region rig (loadRegionRig())
 // @param[in]  global   name the targets for the global solve ("<shape>" instead of "<shape>_<region>")
 // @param[in]  dir      the folder, created if needed; files of the same names are replaced
