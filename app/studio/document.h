@@ -72,8 +72,9 @@ void refreshMaskWeights(Document& document);
 // Recomputes the marker cells and surface points from project.marker_uv (after markers moved).
 void refreshMarkers(Document& document);
 
-// Writes the masks (16-bit PNGs at the project's mask paths) and then the project file, each atomically, and marks
-// the undo stack saved. Saving to another folder writes the masks into <folder>/masks/.
+// Writes the masks (16-bit PNGs at the project's mask paths) and the project file as one engine::FileTransaction
+// (after a failure or a kill: the previous project and masks, or the new ones, never a mix), and marks the undo
+// stack saved. Saving to another folder writes the masks into <folder>/masks/.
 // @param[in,out] document  project.file and the mask paths are updated to the new location
 // @param[in]     path      the project file to write
 // @return ok, or the first write failure (naming the file)

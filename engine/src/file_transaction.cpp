@@ -25,7 +25,8 @@ namespace {
 
 constexpr const char* kStagingPrefix = ".mocapblend-staging-";
 constexpr const char* kJournal = "JOURNAL";
-constexpr const char* kPrimary = "PRIMARY"; // in a secondary staging folder: the path of its transaction's journal folder
+constexpr const char* kPrimary =
+    "PRIMARY"; // in a secondary staging folder: the path of its transaction's journal folder
 
 // staging folders of this process that are in use (a stale one of an earlier process with the same pid is not)
 std::mutex& registryMutex() {

@@ -7,11 +7,11 @@
 #include <set>
 
 #include "engine/atomic_file.h"
+#include "engine/file_transaction.h"
 #include "engine/input_file.h"
 #include "engine/mask_png_reader.h"
 #include "engine/mask_png_writer.h"
 #include "engine/region_palette.h"
-#include "engine/file_transaction.h"
 
 namespace engine {
 namespace {

@@ -1,7 +1,7 @@
 #include "engine/region_rig_obj_export.h"
 
-#include "engine/obj_mesh_writer.h"
 #include "engine/file_transaction.h"
+#include "engine/obj_mesh_writer.h"
 
 namespace engine {
 

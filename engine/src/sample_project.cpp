@@ -113,7 +113,8 @@ Status writeSampleProject(const fs::path& dir, SampleProjectSummary* summary) {
   const Take training = synthesizeTake(head.neutral.V, shape_deltas, training_weights, glued, training_spec);
   const fs::path training_c3d = fs::absolute(dir / "takes/training.c3d");
   if (Status s = named(writeC3d(tx.stage(training_c3d), training), training_c3d); !s) return s;
-  if (Status s = named(writeTrc(tx.stage(dir / "takes/training.trc"), training), dir / "takes/training.trc"); !s) return s;
+  if (Status s = named(writeTrc(tx.stage(dir / "takes/training.trc"), training), dir / "takes/training.trc"); !s)
+    return s;
   project.basis_neutral = {training_c3d, 0, 0};
   for (int i = 0; i + 1 < poses; ++i) project.basis_shapes[head.shape_names[i]] = {training_c3d, i + 1, i + 1};
 

@@ -85,8 +85,8 @@ TEST(TakeIo, ReadsTheRealSamplesByExtension) {
   EXPECT_EQ(upper.markerCount(), 13);
 }
 
-// Not a benchmark: a guard against pathological reading (per-sample allocations, quadratic growth). 10000 frames of
-// 85 markers is 2.8 minutes at 60 Hz; an hour at 120 Hz is 43 times more. Measured numbers are in the report.
+// Long takes round trip bit for bit. 10000 frames of 85 markers is 2.8 minutes at 60 Hz; an hour at 120 Hz is 43
+// times more. The read time is printed, not asserted (the ctest timeout catches a pathological reader).
 TEST(TakeIo, LongTakesReadWithoutPathologicalCost) {
   TempDir dir;
   const Take take = take_test::syntheticTake(85, 10000, 60.0, 1);
@@ -98,10 +98,8 @@ TEST(TakeIo, LongTakesReadWithoutPathologicalCost) {
     ASSERT_TRUE(engine::readTake(dir / name, back).ok());
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_TRUE(take_test::sameBits(take, back));
-#if !defined(__SANITIZE_ADDRESS__)
-    // 850k samples: ~0.1 s for C3D and ~1 s for text on one loaded core; 10 s means something is badly wrong.
-    EXPECT_LT(seconds, 10.0) << "reading " << name << " took " << seconds << " s";
-#endif
+    // no assertion on the time (unit tests stay free of timing, sanitizer builds and loaded machines vary); the
+    // printed figure is for the report: ~0.1 s for C3D and ~1 s for text on one loaded core
     std::printf("[          ] %s: 850000 samples read in %.3f s\n", name, seconds);
   }
 }

@@ -39,8 +39,8 @@ inline std::filesystem::path scratchFile(const std::string& kind, const uint8_t*
     return d;
   }();
   const std::filesystem::path file = dir / ("input" + extensionOf(kind));
-  std::ofstream(file, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data),
-                                                                  static_cast<std::streamsize>(size));
+  std::ofstream(file, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return file;
 }
 

@@ -81,8 +81,8 @@ int main(int argc, char** argv) {
   engine::MaskImage mask(8, 8, 2);
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 8; ++x) {
-      mask.data[static_cast<size_t>(y * 8 + x)] = static_cast<float>(x) / 7.0f;        // region 0
-      mask.data[static_cast<size_t>(64 + y * 8 + x)] = static_cast<float>(y) / 7.0f;   // region 1
+      mask.data[static_cast<size_t>(y * 8 + x)] = static_cast<float>(x) / 7.0f;      // region 0
+      mask.data[static_cast<size_t>(64 + y * 8 + x)] = static_cast<float>(y) / 7.0f; // region 1
     }
   check(engine::writeMaskPng16(out / "png" / "gradient_x.png", mask, 0));
   check(engine::writeMaskPng16(out / "png" / "gradient_y.png", mask, 1));

@@ -5,8 +5,8 @@
 // The writes are slowed down (MOCAPBLEND_TEST_SLOW_WRITE_MS) so that kills land inside the commit too. The
 // assertions are on the files only, never on timing.
 //   test_kill --studio-save PROJECT VARIANT   (the studio's save, run as a child: loads, repaints, saves)
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -123,10 +123,10 @@ using Clock = std::chrono::steady_clock;
 // One command under test: how to run version A or B, which folder holds its output, how to recover and parse it.
 struct Scenario {
   std::function<std::vector<std::string>(int variant)> command;
-  fs::path output;                             // the folder compared against the two versions
-  std::function<void()> recover;               // what the next run does first
-  std::function<std::string()> parse;          // "" when every file of the set parses
-  bool ready_signal = false;                   // the child says when it starts writing
+  fs::path output;                    // the folder compared against the two versions
+  std::function<void()> recover;      // what the next run does first
+  std::function<std::string()> parse; // "" when every file of the set parses
+  bool ready_signal = false;          // the child says when it starts writing
 };
 
 void runKills(const Scenario& sc) {
@@ -182,8 +182,8 @@ class Kill : public ::testing::Test {
 protected:
   static void SetUpTestSuite() {
     sample_ = new TempDir;
-    const std::string cmd = std::string("'") + MOCAPBLEND_CLI + "' make-sample '" + (*sample_ / "p").string() +
-                            "' >/dev/null 2>&1";
+    const std::string cmd =
+        std::string("'") + MOCAPBLEND_CLI + "' make-sample '" + (*sample_ / "p").string() + "' >/dev/null 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
   }
   static void TearDownTestSuite() {
@@ -205,8 +205,9 @@ TEST_F(Kill, RetargetGltfIsTheOldOrTheNewPair) {
   fs::create_directories(dir_ / "out");
   Scenario sc;
   sc.command = [&](int v) {
-    return std::vector<std::string>{MOCAPBLEND_CLI, "retarget",  p.string(),           "--out",
-                                    (dir_ / "out" / "w.gltf").string(), "--damping", v ? "0.05" : "0.001"};
+    return std::vector<std::string>{
+        MOCAPBLEND_CLI, "retarget",          p.string(), "--out", (dir_ / "out" / "w.gltf").string(),
+        "--damping",    v ? "0.05" : "0.001"};
   };
   sc.output = dir_ / "out";
   sc.recover = [&] { engine::recoverFolder(dir_ / "out"); };
@@ -252,8 +253,8 @@ TEST_F(Kill, PlaceMarkersIsTheOldOrTheNewProject) {
   fs::create_directories(dir_ / "placed");
   Scenario sc;
   sc.command = [&](int v) {
-    return std::vector<std::string>{MOCAPBLEND_CLI, "place-markers", (v ? dir_ / "p" / "b.json" : p).string(),
-                                    "--out", (dir_ / "placed" / "project.json").string()};
+    return std::vector<std::string>{MOCAPBLEND_CLI, "place-markers", (v ? dir_ / "p" / "b.json" : p).string(), "--out",
+                                    (dir_ / "placed" / "project.json").string()};
   };
   sc.output = dir_ / "placed";
   sc.recover = [] {};

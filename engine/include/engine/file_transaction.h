@@ -44,7 +44,7 @@ public:
 
 private:
   struct Entry {
-    std::filesystem::path target, slot;  // slot: a folder of its own in a staging folder
+    std::filesystem::path target, slot; // slot: a folder of its own in a staging folder
   };
   std::filesystem::path root_, primary_;
   std::vector<std::filesystem::path> secondaries_, created_;
@@ -69,4 +69,4 @@ void testWriteDelay();
 // when MOCAPBLEND_TEST_CRASH names it.
 void testCrashPoint(const char* point);
 
-}  // namespace engine
+} // namespace engine
