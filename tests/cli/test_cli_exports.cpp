@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -303,6 +304,61 @@ TEST_F(CliExports, BatchSolvesEveryTakeReportsABadOneAndMatchesRetarget) {
     run = mocapblend("batch " + project() + " --out " + quoted(out) + " -j " + jobs, scratch_);
     EXPECT_EQ(run.err, "mocapblend: error: batch: -j expects a whole number from 1 to 1024\n") << jobs;
   }
+}
+
+} // namespace
+
+namespace {
+
+// Entries under `dir` that a write should never leave behind: staging folders and temporaries.
+std::vector<std::string> leftovers(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.find(".mocapblend-staging-") != std::string::npos || name.find(".tmp-") != std::string::npos)
+      names.push_back(e.path().string());
+  }
+  return names;
+}
+
+TEST_F(CliExports, BatchOutputsAreReplacedAllOrNothing) {
+  const auto out = scratch_ / "batch";
+  ASSERT_EQ(mocapblend("batch " + project() + " --out " + quoted(out) + " --format csv,json", scratch_).code, 0);
+  std::map<std::string, std::string> before;
+  for (const auto& e : fs::directory_iterator(out))
+    before[e.path().filename().string()] = readText(e.path());
+  ASSERT_EQ(before.size(), 4u);
+  // the second batch solves differently, and one of its outputs cannot be written (its name is a folder)
+  fs::create_directory(out / "performance_trc.anim");
+  const CliRun run =
+      mocapblend("batch " + project() + " --out " + quoted(out) + " --format csv,json,anim --damping 0.3", scratch_);
+  EXPECT_EQ(run.code, 1) << run.err;
+  EXPECT_NE(run.err.find("performance_trc.anim"), std::string::npos) << run.err;
+  for (const auto& [name, bytes] : before)
+    EXPECT_EQ(readText(out / name), bytes) << name << ": the old outputs stay whole";
+  EXPECT_FALSE(fs::exists(out / "performance_c3d.anim"));
+  EXPECT_TRUE(leftovers(out).empty());
+}
+
+TEST_F(CliExports, FailedExportsLeaveNoEmptyFolder) {
+  // a copy of the project where its masks and rig are not: export-masks and export-rig fail on the first file
+  fs::copy_file(sample() / "project.json", scratch_ / "project.json");
+  CliRun run = mocapblend(
+      "export-masks " + quoted(scratch_ / "project.json") + " --out " + quoted(scratch_ / "new" / "masks"), scratch_);
+  EXPECT_EQ(run.code, 1) << run.err;
+  EXPECT_FALSE(fs::exists(scratch_ / "new")) << run.err;
+  run = mocapblend("export-rig " + quoted(scratch_ / "project.json") + " --out " + quoted(scratch_ / "new" / "rig"),
+                   scratch_);
+  EXPECT_EQ(run.code, 1) << run.err;
+  EXPECT_FALSE(fs::exists(scratch_ / "new")) << run.err;
+  // make-sample where one of its files would be a folder: nothing of the sample is left
+  fs::create_directories(scratch_ / "sample" / "masks" / "left_upper.png");
+  run = mocapblend("make-sample " + quoted(scratch_ / "sample"), scratch_);
+  EXPECT_EQ(run.code, 1) << run.err;
+  EXPECT_NE(run.err.find("left_upper.png"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(scratch_ / "sample" / "rig")) << run.err;
+  EXPECT_FALSE(fs::exists(scratch_ / "sample" / "project.json"));
+  EXPECT_TRUE(leftovers(scratch_.path()).empty());
 }
 
 } // namespace

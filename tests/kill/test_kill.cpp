@@ -150,7 +150,7 @@ void runKills(const Scenario& sc) {
   const double window = 1.2 * std::max(seconds[0], seconds[1]);
   std::mt19937 random(20261217u);
   std::uniform_real_distribution<double> when(0.0, window);
-  int current = 1, killed = 0, became_new = 0;
+  int current = 1, killed = 0, interrupted = 0, became_new = 0;
   const int n = tries();
   for (int t = 0; t < n; ++t) {
     const int next = 1 - current;
@@ -158,13 +158,18 @@ void runKills(const Scenario& sc) {
     ASSERT_GT(c.pid, 0);
     const bool ready = waitReady(c);
     std::this_thread::sleep_for(std::chrono::duration<double>(when(random)));
-    if (ready && ::kill(c.pid, SIGKILL) == 0) ++killed;
-    finish(c);
-    sc.recover();
+    if (ready) ::kill(c.pid, SIGKILL);
+    const int status = finish(c);
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) ++killed;
     std::vector<std::string> left;
+    snapshot(sc.output, left);
+    if (!left.empty()) ++interrupted; // killed inside a write: a staging folder or a temporary is on disk
+    // what the next run does first (the readers recover their folder), then every file must parse
+    sc.recover();
+    EXPECT_EQ(sc.parse(), "") << "try " << t;
+    left.clear();
     const Snapshot now = snapshot(sc.output, left);
     EXPECT_TRUE(left.empty()) << "try " << t << ": left " << left.front();
-    EXPECT_EQ(sc.parse(), "") << "try " << t;
     if (now == version[next]) {
       current = next;
       ++became_new;
@@ -172,8 +177,11 @@ void runKills(const Scenario& sc) {
       ASSERT_EQ(now == version[current], true) << "try " << t << ": neither the old nor the new version";
     }
   }
-  std::printf("%d tries, %d SIGKILLs sent, %d ended as the new version, %d as the old (kill window %.3f s)\n", n,
-              killed, became_new, n - became_new, window);
+  std::printf("[          ] %d tries: %d killed (%d inside a write, recovered), %d ended as the new version, %d as "
+              "the old; kill window %.3f s\n",
+              n, killed, interrupted, became_new, n - became_new, window);
+  ::testing::Test::RecordProperty("killed", killed);
+  ::testing::Test::RecordProperty("interrupted", interrupted);
   ::testing::Test::RecordProperty("tries", n);
   ::testing::Test::RecordProperty("new_version", became_new);
 }
