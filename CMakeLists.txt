@@ -52,6 +52,6 @@ if(BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(FUZZ)
-  add_subdirectory(tests/fuzz)
+if(FUZZ OR BUILD_TESTS)
+  add_subdirectory(tests/fuzz)  # the seed generator always; the fuzz targets with FUZZ=ON
 endif()
