@@ -131,15 +131,16 @@ struct Scenario {
 
 void runKills(const Scenario& sc) {
   // the two versions, from uninterrupted runs; the time a run takes (from the ready signal) sets the kill window
+  // A, B, then A again: the states the alternation moves between (files of B that A does not write stay)
   Snapshot version[2];
   double seconds[2] = {0, 0};
-  for (int v = 0; v < 2; ++v) {
+  for (int v : {0, 1, 0}) {
     Child c = spawn(sc.command(v), sc.ready_signal);
     ASSERT_GT(c.pid, 0);
     ASSERT_TRUE(waitReady(c));
     const auto start = Clock::now();
     const int status = finish(c);
-    seconds[v] = std::chrono::duration<double>(Clock::now() - start).count();
+    seconds[v] = std::max(seconds[v], std::chrono::duration<double>(Clock::now() - start).count());
     ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "version " << v << " did not run";
     std::vector<std::string> left;
     version[v] = snapshot(sc.output, left);
@@ -150,7 +151,7 @@ void runKills(const Scenario& sc) {
   const double window = 1.2 * std::max(seconds[0], seconds[1]);
   std::mt19937 random(20261217u);
   std::uniform_real_distribution<double> when(0.0, window);
-  int current = 1, killed = 0, interrupted = 0, became_new = 0;
+  int current = 0, killed = 0, interrupted = 0, became_new = 0;
   const int n = tries();
   for (int t = 0; t < n; ++t) {
     const int next = 1 - current;
@@ -230,12 +231,15 @@ TEST_F(Kill, RetargetGltfIsTheOldOrTheNewPair) {
 
 TEST_F(Kill, ExportMasksIsTheOldOrTheNewSet) {
   const fs::path p = project();
-  // version B: the same regions with their images rotated, so every file of the set changes
+  // version B: the same regions (so the same file names) with their images rotated: every PNG changes
   engine::Project b;
   ASSERT_TRUE(engine::readProject(p, b).ok());
+  std::vector<std::string> names;
+  for (const auto& m : b.masks)
+    names.push_back(m.region);
   std::rotate(b.masks.begin(), b.masks.begin() + 1, b.masks.end());
   for (size_t k = 0; k < b.masks.size(); ++k)
-    b.masks[k].region = "region" + std::to_string(k);
+    b.masks[k].region = names[k];
   ASSERT_TRUE(engine::writeProject(dir_ / "p" / "b.json", b).ok());
   Scenario sc;
   sc.command = [&](int v) {
