@@ -115,6 +115,10 @@ Status writeGltfWithBin(const fs::path& path, tinygltf::Model& model) {
   document["buffers"][0] = {{"byteLength", model.buffers[0].data.size()}, {"uri", uriOf(bin.filename().string())}};
 
   // the .gltf and its .bin are one set: committed together (FileTransaction), old pair or new pair after any failure
+  // like every single-file writer, the folder must exist (the transaction would create it)
+  std::error_code ec;
+  if (!fs::is_directory(path.parent_path().empty() ? fs::path(".") : path.parent_path(), ec))
+    return Status::failure(path.string(), "cannot open for writing: No such file or directory");
   FileTransaction tx;
   if (Status s = tx.begin(path.parent_path()); !s) return s;
   const std::vector<unsigned char>& bytes = model.buffers[0].data;
