@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 
+#include "bench_markers.h"
 #include "engine/c3d_writer.h"
 #include "engine/paintable_faces.h"
 #include "engine/project.h"
@@ -40,43 +41,32 @@ const BenchCase& benchCase() {
   const engine::SampleHead head = engine::makeSampleHead(options);
   c.rig.neutral = head.neutral;
   engine::paintableFaces(head.neutral, {"M_Face"}, "neutral", c.rig.paintable_faces);
-  for (size_t i = 0; i < head.shapes.size(); ++i) c.rig.shapes.push_back({head.shape_names[i], head.shapes[i] - head.neutral.V});
+  for (size_t i = 0; i < head.shapes.size(); ++i)
+    c.rig.shapes.push_back({head.shape_names[i], head.shapes[i] - head.neutral.V});
   for (size_t i = 0; i < head.half_shapes.size(); ++i)
     c.rig.shapes.push_back({head.half_shape_names[i], head.half_shapes[i] - head.neutral.V});
   for (int i = 0; c.rig.shapeCount() < kShapes; ++i)
-    c.rig.shapes.push_back({c.rig.shapes[i].name + "_" + c.rig.shapes[i + 3].name,
-                            c.rig.shapes[i].delta + c.rig.shapes[i + 3].delta});
+    c.rig.shapes.push_back(
+        {c.rig.shapes[i].name + "_" + c.rig.shapes[i + 3].name, c.rig.shapes[i].delta + c.rig.shapes[i + 3].delta});
 
-  std::vector<engine::SyntheticMarker> markers, head_markers;
-  std::vector<bool> used(head.neutral.vertexCount(), false);
-  for (const auto& m : engine::sampleMarkerVertices(head)) {
-    (m.rigid ? head_markers : markers).push_back({m.name, m.vertex});
-    if (!m.rigid) c.project.marker_uv[m.name] = m.uv.cast<double>();
-    used[m.vertex] = true;
-  }
+  const bench::BenchMarkers layout = bench::benchMarkers(head, kFaceMarkers);
+  c.project.marker_uv = layout.uv;
+  for (const auto& m : layout.face)
+    c.project.face_markers.push_back(m.label);
+  for (const auto& m : layout.head)
+    c.project.head_markers.push_back(m.label);
+  const std::vector<engine::SyntheticMarker> all = layout.all();
   const engine::Mesh& mesh = head.neutral;
-  for (int f = 0; f < mesh.faceCount() && static_cast<int>(markers.size()) < kFaceMarkers; f += 53) {
-    const int v = mesh.F(f, 0);
-    const Eigen::Vector2f t = mesh.UV.row(mesh.FUV(f, 0)).transpose();
-    if (mesh.face_material[f] != 0 || used[v] || t.x() < 0.3f || t.x() > 0.7f || t.y() < 0.2f || t.y() > 0.8f)
-      continue;
-    used[v] = true;
-    const std::string name = "X" + std::to_string(markers.size());
-    markers.push_back({name, v});
-    c.project.marker_uv[name] = t.cast<double>();
-  }
-  for (const auto& m : markers) c.project.face_markers.push_back(m.label);
-  for (const auto& m : head_markers) c.project.head_markers.push_back(m.label);
-  std::vector<engine::SyntheticMarker> all = markers;
-  all.insert(all.end(), head_markers.begin(), head_markers.end());
 
   // each shape in turn: ramp up, hold, ramp down
   Eigen::MatrixXd weights = Eigen::MatrixXd::Zero(kShapes, kFrames);
   const int slot = kFrames / kShapes;
   for (int i = 0; i < kShapes; ++i)
-    for (int k = 0; k < slot; ++k) weights(i, i * slot + k) = std::min(1.0, 3.0 * std::sin(3.14159 * k / slot));
+    for (int k = 0; k < slot; ++k)
+      weights(i, i * slot + k) = std::min(1.0, 3.0 * std::sin(3.14159 * k / slot));
   std::vector<engine::Mesh::RowsX3f> deltas;
-  for (const auto& s : c.rig.shapes) deltas.push_back(s.delta);
+  for (const auto& s : c.rig.shapes)
+    deltas.push_back(s.delta);
   engine::SyntheticTakeSpec spec;
   spec.rate = kRate;
   spec.noise_mm = 0.2;
@@ -90,14 +80,15 @@ const BenchCase& benchCase() {
 
 void BM_SuggestBasisOneMinute(benchmark::State& state) {
   const BenchCase& c = benchCase();
-  engine::TakeCache cache;  // the take is read once, as the CLI does
+  engine::TakeCache cache; // the take is read once, as the CLI does
   engine::TakeBasisSuggestion suggestion;
   for (auto _ : state) {
     if (auto s = engine::suggestBasisFromTakes(c.project, c.rig, {c.take}, {}, cache, suggestion); !s)
       state.SkipWithError(s.text().c_str());
   }
   int confident = 0;
-  for (const auto& s : suggestion.shapes) confident += s.confident;
+  for (const auto& s : suggestion.shapes)
+    confident += s.confident;
   state.counters["frames"] = kFrames;
   state.counters["shapes"] = static_cast<double>(suggestion.shapes.size());
   state.counters["markers"] = static_cast<double>(c.project.face_markers.size());
@@ -105,6 +96,6 @@ void BM_SuggestBasisOneMinute(benchmark::State& state) {
 }
 BENCHMARK(BM_SuggestBasisOneMinute)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 
-}  // namespace
+} // namespace
 
 BENCHMARK_MAIN();

@@ -7,29 +7,37 @@
 namespace engine {
 namespace {
 
-constexpr int kCandidates = 8;  // local maxima examined per shape
+constexpr int kCandidates = 8; // local maxima examined per shape
 
 int framesFor(double seconds, double rate, int at_least) {
   return std::max(at_least, static_cast<int>(std::lround(seconds * rate)));
 }
 
-constexpr double kDirectionSlack = 0.1;      // a hold's frames keep the peak's cosine to within this (or 3 sigma)
-constexpr double kBetterShapeMargin = 0.05;  // a frame another shape explains this much better is that shape's
+constexpr double kDirectionSlack = 0.1;     // a hold's frames keep the peak's cosine to within this (or 3 sigma)
+constexpr double kBetterShapeMargin = 0.05; // a frame another shape explains this much better is that shape's
 
-// The noise level of a per-frame series, from its frame-to-frame changes: 1.4826 * median |x_{f+1} - x_f| / sqrt 2
-// (the median ignores the ramps, which are a minority of the frames).
+// The lower quartile of `values` (reordered), or 0 when empty. Noise is estimated from the quieter frame-to-frame
+// changes: the ramps and the jumps between poses are louder, and may be most of a take's changes.
+double lowerQuartile(std::vector<double>& values) {
+  if (values.empty()) return 0.0;
+  const auto k = static_cast<std::ptrdiff_t>(values.size() / 4);
+  std::nth_element(values.begin(), values.begin() + k, values.end());
+  return values[static_cast<size_t>(k)];
+}
+
+// The noise level of a per-frame series from its frame-to-frame changes: for Gaussian noise of deviation s,
+// |x_{f+1} - x_f| is half-normal with deviation s sqrt 2, whose lower quartile is 0.3186 s sqrt 2.
 template <typename Series>
 double frameNoise(int frames, const std::vector<char>& usable, const Series& x) {
   std::vector<double> steps;
   for (int f = 0; f + 1 < frames; ++f)
     if (usable[f] && usable[f + 1]) steps.push_back(std::abs(x(f + 1) - x(f)));
-  if (steps.empty()) return 0.0;
-  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
-  return 1.4826 * steps[steps.size() / 2] / std::sqrt(2.0);
+  return lowerQuartile(steps) / (0.3186 * std::sqrt(2.0));
 }
 
 // The plateau around `peak`: the frames whose amplitude along the shape stays within `amplitude_reach` of the level
-// `a` around the peak and whose direction stays close to the peak's, cut to max_frames centred on the peak. The amplitude is the frame's projection on the shape, so marker noise averages out over all markers.
+// `a` around the peak and whose direction stays close to the peak's, cut to max_frames centred on the peak. The
+// amplitude is the frame's projection on the shape, so marker noise averages out over all markers.
 template <typename Amplitude, typename Cosine>
 void holdAround(int frames, const std::vector<char>& usable, int peak, double a, double amplitude_reach,
                 double cosine_reach, int max_frames, const Amplitude& amplitude, const Cosine& cosine, int& first,
@@ -40,11 +48,13 @@ void holdAround(int frames, const std::vector<char>& usable, int peak, double a,
   };
   const int half = max_frames / 2;
   first = last = peak;
-  while (first > 0 && peak - (first - 1) <= half && held(first - 1)) --first;
-  while (last + 1 < frames && (last + 1) - peak <= half && held(last + 1)) ++last;
+  while (first > 0 && peak - (first - 1) <= half && held(first - 1))
+    --first;
+  while (last + 1 < frames && (last + 1) - peak <= half && held(last + 1))
+    ++last;
 }
 
-}  // namespace
+} // namespace
 
 std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, const Eigen::MatrixXd& predicted,
                                           const std::vector<int>& shapes, const BasisSuggestionOptions& options,
@@ -67,60 +77,59 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
     if (!usable[f]) continue;
     norm[f] = d.norm();
     double largest = 0.0;
-    for (Eigen::Index q = 0; q < markers; ++q) largest = std::max(largest, d.segment<3>(3 * q).squaredNorm());
+    for (Eigen::Index q = 0; q < markers; ++q)
+      largest = std::max(largest, d.segment<3>(3 * q).squaredNorm());
     moving[f] = std::sqrt(largest) > options.noise_mm;
   }
   // the marker noise: per-coordinate variance from consecutive frames (the median ignores the ramps). It inflates
   // |d_f|, so a small shape's cosine is computed against the frame's motion with the noise taken out.
+  // |d_{f+1} - d_f|^2 / (2 s^2) is chi-square with k = 3 #markers degrees of freedom, whose lower quartile is about
+  // k - 0.674 sqrt(2k). The correction takes at most 30% off |d_f|^2, so an overestimate cannot inflate a cosine much.
   std::vector<double> steps;
   for (int f = 0; f + 1 < frames; ++f)
     if (usable[f] && usable[f + 1]) steps.push_back((displacement.col(f + 1) - displacement.col(f)).squaredNorm());
-  double noise_variance = 0.0;
-  if (!steps.empty()) {
-    std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
-    noise_variance = steps[steps.size() / 2] / (2.0 * static_cast<double>(displacement.rows()));
-  }
+  const double k = static_cast<double>(displacement.rows());
+  const double noise_variance = lowerQuartile(steps) / (2.0 * std::max(1.0, k - 0.674 * std::sqrt(2.0 * k)));
   for (int f = 0; f < frames; ++f)
-    if (usable[f])
-      norm[f] = std::sqrt(std::max(norm[f] * norm[f] - static_cast<double>(displacement.rows()) * noise_variance,
-                                   0.25 * norm[f] * norm[f]));
-  // all dot products at once: #shapes by #frames (non-finite columns are never read)
+    if (usable[f]) norm[f] = std::sqrt(std::max(norm[f] * norm[f] - k * noise_variance, 0.7 * norm[f] * norm[f]));
+  // non-finite columns zeroed: they are never read, but must not poison the product below
   Eigen::MatrixXd clean = displacement;
   for (int f = 0; f < frames; ++f)
     if (!usable[f]) clean.col(f).setZero();
-  Eigen::MatrixXd P(predicted.rows(), static_cast<Eigen::Index>(shapes.size()));
-  for (size_t s = 0; s < shapes.size(); ++s) P.col(static_cast<Eigen::Index>(s)) = predicted.col(shapes[s]);
-  const Eigen::MatrixXd dots = P.transpose() * clean;
-  // per frame, the best cosine of any predicted shape (all of them, not only the ones asked for)
+  // every shape's dot products with every frame, at once: #shapes by #frames (the best cosine below needs all of
+  // them, not only the ones asked for)
   const Eigen::VectorXd all_norms = predicted.colwise().norm().transpose();
   const Eigen::MatrixXd all_dots = predicted.transpose() * clean;
   Eigen::VectorXd best_cosine = Eigen::VectorXd::Zero(frames);
   for (int f = 0; f < frames; ++f)
     if (usable[f] && moving[f])
       for (Eigen::Index i = 0; i < predicted.cols(); ++i)
-        if (all_norms[i] > 0.0) best_cosine[f] = std::max(best_cosine[f], all_dots(i, f) / (all_norms[i] * norm[f]));
+        if (all_norms[i] > 0.0)
+          best_cosine[f] = std::max(best_cosine[f], std::min(1.0, all_dots(i, f) / (all_norms[i] * norm[f])));
 
   std::vector<ShapeSuggestion> out(shapes.size());
   std::vector<double> value(frames), raw(frames);
   for (size_t s = 0; s < shapes.size(); ++s) {
     ShapeSuggestion& suggestion = out[s];
     suggestion.shape = shapes[s];
-    const double p2 = P.col(static_cast<Eigen::Index>(s)).squaredNorm();
-    if (!(p2 > 0.0)) continue;  // the shape does not move any marker: nothing to match
+    const Eigen::Index row = shapes[s];
+    const double p2 = all_norms[row] * all_norms[row];
+    if (!(p2 > 0.0)) continue; // the shape does not move any marker: nothing to match
     const double p = std::sqrt(p2);
-    auto cosine = [&](int f) { return moving[f] ? std::clamp(dots(s, f) / (norm[f] * p), 0.0, 1.0) : 0.0; };
-    auto amplitude = [&](int f) { return dots(s, f) / p2; };
+    auto cosine = [&](int f) { return moving[f] ? std::clamp(all_dots(row, f) / (norm[f] * p), 0.0, 1.0) : 0.0; };
+    auto amplitude = [&](int f) { return all_dots(row, f) / p2; };
     // a frame counts for this shape when its motion points along it and no other shape explains it clearly better;
     // the value is averaged over a hold's minimum length, so a plateau beats a noise spike
     for (int f = 0; f < frames; ++f)
-      raw[f] = (usable[f] && moving[f] && dots(s, f) > 0.0 && cosine(f) >= best_cosine[f] - kBetterShapeMargin)
+      raw[f] = (usable[f] && moving[f] && all_dots(row, f) > 0.0 && cosine(f) >= best_cosine[f] - kBetterShapeMargin)
                    ? std::pow(cosine(f), 4) * amplitude(f)
                    : 0.0;
     const int half_window = min_hold / 2;
     for (int f = 0; f < frames; ++f) {
       double sum = 0.0;
       int count = 0;
-      for (int g = std::max(0, f - half_window); g <= std::min(frames - 1, f + half_window); ++g, ++count) sum += raw[g];
+      for (int g = std::max(0, f - half_window); g <= std::min(frames - 1, f + half_window); ++g, ++count)
+        sum += raw[g];
       value[f] = raw[f] > 0.0 ? sum / count : 0.0;
     }
     // the amplitude around a frame, averaged the same way: the level a hold is measured against
@@ -139,7 +148,8 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
     std::vector<int> order;
     for (int f = 0; f < frames; ++f)
       if (value[f] > 0.0) order.push_back(f);
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return value[a] > value[b] || (value[a] == value[b] && a < b); });
+    std::sort(order.begin(), order.end(),
+              [&](int a, int b) { return value[a] > value[b] || (value[a] == value[b] && a < b); });
     struct Candidate {
       BasisHold hold;
       double rank = 0.0;
@@ -148,12 +158,15 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
     for (int f : order) {
       if (static_cast<int>(candidates.size()) == kCandidates) break;
       bool near = false;
-      for (const auto& c : candidates) near = near || (f >= c.hold.first - separation && f <= c.hold.last + separation);
+      for (const auto& c : candidates)
+        near = near || (f >= c.hold.first - separation && f <= c.hold.last + separation);
       if (near) continue;
       Candidate c;
       c.hold.take = take;
       const double reference = level(f);
-      const double amplitude_reach = std::max(options.hold_tolerance * reference, 2.0 * level_noise);
+      // within the tolerance, or within the noise, but never a quarter of the amplitude away
+      const double amplitude_reach =
+          std::min(std::max(options.hold_tolerance * reference, 2.0 * level_noise), 0.25 * reference);
       holdAround(frames, usable, f, reference, amplitude_reach, cosine_reach, max_hold, level, cosine, c.hold.first,
                  c.hold.last);
       double score = 0.0, amp = 0.0, rank = 0.0;
@@ -185,7 +198,8 @@ std::vector<ShapeSuggestion> suggestBasis(const Eigen::MatrixXd& displacement, c
 
 void markOverlaps(std::vector<ShapeSuggestion>& suggestions) {
   // two shapes that land on overlapping frames: the take cannot tell them apart there
-  for (auto& s : suggestions) s.overlaps.clear();
+  for (auto& s : suggestions)
+    s.overlaps.clear();
   for (size_t a = 0; a < suggestions.size(); ++a)
     for (size_t b = a + 1; b < suggestions.size(); ++b) {
       const BasisHold &x = suggestions[a].best, &y = suggestions[b].best;
@@ -196,4 +210,4 @@ void markOverlaps(std::vector<ShapeSuggestion>& suggestions) {
     }
 }
 
-}  // namespace engine
+} // namespace engine

@@ -16,95 +16,14 @@
 #include "engine/synthetic_take.h"
 #include "engine/take_basis_suggestion.h"
 #include "engine/trc_writer.h"
+#include "sample_rom.h"
 #include "temp_dir.h"
 
 namespace {
 
+using test_support::Hold;
+using test_support::SampleRom;
 using test_support::TempDir;
-
-struct Hold {
-  int first = 0, last = 0;
-};
-
-// The sample project written to a temporary folder, with its rig loaded and its markers' vertices.
-struct SampleRom {
-  TempDir dir;
-  engine::Project project;
-  engine::Rig rig;
-  std::vector<engine::SyntheticMarker> markers;
-
-  SampleRom() {
-    EXPECT_TRUE(engine::writeSampleProject(dir.path()).ok());
-    EXPECT_TRUE(engine::readProject(dir / "project.json", project).ok());
-    EXPECT_TRUE(engine::loadRig(project.rig, rig).ok());
-    // the sample project's head resolution (sample_project.cpp)
-    engine::SampleHeadOptions options;
-    options.columns = 96;
-    options.rings = 72;
-    const engine::SampleHead head = engine::makeSampleHead(options);
-    EXPECT_EQ(head.neutral.vertexCount(), rig.vertexCount());
-    // The sample's closed lips are two sheets of vertices with the same positions and UVs along the seam: a UV there
-    // names either lip. A marker on the seam gets the UV of a point just inside one of its own vertex's triangles
-    // (0.1% of the way to the centre), as a real marker on that lip would.
-    const engine::Mesh& mesh = head.neutral;
-    for (const auto& m : engine::sampleMarkerVertices(head)) {
-      markers.push_back({m.name, m.vertex});
-      bool on_seam = false;
-      for (int v = 0; v < mesh.vertexCount() && !on_seam; ++v)
-        on_seam = v != m.vertex && (mesh.V.row(v) - mesh.V.row(m.vertex)).norm() < 1e-5f;
-      if (m.rigid || !on_seam) continue;
-      for (int f = 0; f < mesh.faceCount(); ++f)
-        if (mesh.face_material[f] == 0 && (mesh.F.row(f).array() == m.vertex).any()) {
-          Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-          for (int c = 0; c < 3; ++c) centre += mesh.UV.row(mesh.FUV(f, c)).cast<double>().transpose() / 3.0;
-          project.marker_uv[m.name] = 0.999 * m.uv.cast<double>() + 0.001 * centre;
-          break;
-        }
-    }
-  }
-
-  // A range-of-motion take: 30 rest frames, then per shape (shuffled) a ramp up, a hold at amplitude 0.7-1.3, a ramp
-  // down and rest. Writes it as `name` and returns each shape's hold (inclusive frames within 10% of the amplitude),
-  // in rig order.
-  std::vector<Hold> writeRom(const std::string& name, double millimetres_per_unit, double noise_mm, unsigned seed) {
-    constexpr int kRest = 30, kRamp = 18, kHold = 30, kGap = 12;
-    const int shapes = rig.shapeCount();
-    std::vector<int> order(shapes);
-    for (int i = 0; i < shapes; ++i) order[i] = i;
-    std::mt19937 random(seed);
-    std::shuffle(order.begin(), order.end(), random);
-    std::uniform_real_distribution<double> amplitude(0.7, 1.3);
-    const int frames = kRest + shapes * (2 * kRamp + kHold + kGap);
-    Eigen::MatrixXd weights = Eigen::MatrixXd::Zero(shapes, frames);
-    std::vector<Hold> holds(shapes);
-    int f = kRest;
-    for (int i : order) {
-      const double a = amplitude(random);
-      for (int k = 0; k < kRamp; ++k) {
-        const double s = (k + 1.0) / (kRamp + 1.0), eased = s * s * (3 - 2 * s);
-        weights(i, f + k) = a * eased;
-        weights(i, f + kRamp + kHold + (kRamp - 1 - k)) = a * eased;
-      }
-      for (int k = 0; k < kHold; ++k) weights(i, f + kRamp + k) = a;
-      // the hold: the frames within 10% of the amplitude (the top of each eased ramp is held too)
-      holds[i] = {f, f};
-      while (weights(i, holds[i].first) < 0.9 * a) ++holds[i].first;
-      holds[i].last = holds[i].first;
-      while (weights(i, holds[i].last + 1) >= 0.9 * a) ++holds[i].last;
-      f += 2 * kRamp + kHold + kGap;
-    }
-    std::vector<engine::Mesh::RowsX3f> deltas;
-    for (const auto& s : rig.shapes) deltas.push_back(s.delta);
-    engine::SyntheticTakeSpec spec;
-    spec.millimetres_per_unit = millimetres_per_unit;
-    spec.noise_mm = noise_mm;
-    spec.seed = seed;
-    spec.head_motion = engine::wobblingHeadMotion(frames, spec.rate, Eigen::Vector3d(0, -80, -20), 6.0, 15.0);
-    const engine::Take take = engine::synthesizeTake(rig.neutral.V, deltas, weights, markers, spec);
-    EXPECT_TRUE(engine::writeTrc(dir / name, take).ok());
-    return holds;
-  }
-};
 
 TEST(SuggestBasis, PutsEveryShapeInsideItsHold) {
   SampleRom rom;
@@ -168,7 +87,7 @@ TEST(SuggestBasis, OnlyTheListedShapesAndAnUnknownOneIsAnError) {
   const engine::Status status =
       engine::suggestBasisFromTakes(rom.project, rom.rig, {rom.dir / "rom.trc"}, {a, b}, cache, suggestion);
   ASSERT_TRUE(status.ok()) << status.text();
-  EXPECT_EQ(suggestion.shape_names, (std::vector<std::string>{b, a}));  // rig order
+  EXPECT_EQ(suggestion.shape_names, (std::vector<std::string>{b, a})); // rig order
   const engine::Status unknown =
       engine::suggestBasisFromTakes(rom.project, rom.rig, {rom.dir / "rom.trc"}, {"wink"}, cache, suggestion);
   EXPECT_EQ(unknown.message, "\"wink\" is not a rig shape");
@@ -178,9 +97,12 @@ TEST(SuggestBasis, RestAndRampsAreNotHolds) {
   // one marker, one shape moving it along +x: a ramp to 2 mm, a short spike to 3 mm, then a hold at 2.5 mm
   const int frames = 200;
   Eigen::MatrixXd displacement = Eigen::MatrixXd::Zero(3, frames);
-  for (int f = 20; f < 60; ++f) displacement(0, f) = 2.0 * (f - 20) / 40.0;
-  for (int f = 60; f < 63; ++f) displacement(0, f) = 3.0;
-  for (int f = 100; f < 140; ++f) displacement(0, f) = 2.5;
+  for (int f = 20; f < 60; ++f)
+    displacement(0, f) = 2.0 * (f - 20) / 40.0;
+  for (int f = 60; f < 63; ++f)
+    displacement(0, f) = 3.0;
+  for (int f = 100; f < 140; ++f)
+    displacement(0, f) = 2.5;
   Eigen::MatrixXd predicted(3, 1);
   predicted << 1.0, 0.0, 0.0;
   engine::BasisSuggestionOptions options;
@@ -192,7 +114,8 @@ TEST(SuggestBasis, RestAndRampsAreNotHolds) {
   EXPECT_NEAR(found[0].best.score, 1.0, 1e-12);
   ASSERT_FALSE(found[0].runner_ups.empty());
   // the ramp's top and the spike are runner-ups at best
-  for (const auto& r : found[0].runner_ups) EXPECT_LT(r.last, 100);
+  for (const auto& r : found[0].runner_ups)
+    EXPECT_LT(r.last, 100);
 
   // a shape the take never performs (it moves along y): no confident match
   predicted << 0.0, 1.0, 0.0;
@@ -208,7 +131,8 @@ TEST(RigBasis, SameIdentityRetargetsLikeTheCapturedPoses) {
   global.mode = engine::SolveMode::global;
   ASSERT_TRUE(engine::prepareRetarget(rom.project, global, cache, captured).ok());
   engine::Project rig_project = rom.project;
-  for (auto& [name, frames] : rig_project.basis_shapes) frames = engine::BasisFrames::rig();
+  for (auto& [name, frames] : rig_project.basis_shapes)
+    frames = engine::BasisFrames::rig();
   ASSERT_TRUE(engine::prepareRetarget(rig_project, global, cache, from_rig).ok());
   // the rig poses reproduce the captured training poses to within the training take's noise
   EXPECT_LT((captured.S - from_rig.S).cwiseAbs().maxCoeff(), 0.5);
@@ -218,19 +142,25 @@ TEST(RigBasis, SameIdentityRetargetsLikeTheCapturedPoses) {
   Eigen::MatrixXd truth = Eigen::MatrixXd::Zero(shapes, frames);
   std::mt19937 random(4);
   std::uniform_real_distribution<double> weight(0.1, 0.4);
-  for (int f = 0; f < frames; ++f) truth(f % shapes, f) = weight(random), truth((f * 7 + 3) % shapes, f) += weight(random);
+  for (int f = 0; f < frames; ++f)
+    truth(f % shapes, f) = weight(random), truth((f * 7 + 3) % shapes, f) += weight(random);
   std::vector<engine::Mesh::RowsX3f> deltas;
-  for (const auto& shape : rom.rig.shapes) deltas.push_back(shape.delta);
+  for (const auto& shape : rom.rig.shapes)
+    deltas.push_back(shape.delta);
   engine::SyntheticTakeSpec spec;
   spec.noise_mm = 0.05;
   spec.head_motion = engine::wobblingHeadMotion(frames, spec.rate, Eigen::Vector3d(0, -80, -20), 6.0, 15.0);
   const engine::Take take = engine::synthesizeTake(rom.rig.neutral.V, deltas, truth, rom.markers, spec);
   auto solve = [&](const engine::RetargetSetup& setup, engine::RetargetSummary& summary) {
     Eigen::MatrixXd all(setup.shapeCount(), frames);
-    EXPECT_TRUE(engine::retargetTake(setup, take, "performance", [&](int first, const Eigen::MatrixXd& W) {
-                  all.middleCols(first, W.cols()) = W;
-                  return std::string();
-                }, &summary).ok());
+    EXPECT_TRUE(engine::retargetTake(
+                    setup, take, "performance",
+                    [&](int first, const Eigen::MatrixXd& W) {
+                      all.middleCols(first, W.cols()) = W;
+                      return std::string();
+                    },
+                    &summary)
+                    .ok());
     return all;
   };
   engine::RetargetSummary a, b;
@@ -260,7 +190,8 @@ TEST(RigBasis, ProjectsMayMixCapturedAndRigPosesAndTheFileSaysRig) {
   EXPECT_TRUE(engine::prepareRetarget(mixed, {}, cache, setup).ok());
 
   // every shape from the rig is written as "shapes": "rig"
-  for (auto& [name, frames] : mixed.basis_shapes) frames = engine::BasisFrames::rig();
+  for (auto& [name, frames] : mixed.basis_shapes)
+    frames = engine::BasisFrames::rig();
   ASSERT_TRUE(engine::writeProject(rom.dir / "rig.json", mixed).ok());
   EXPECT_NE(mixed.document.find("\"shapes\": \"rig\""), std::string::npos);
 
@@ -270,4 +201,4 @@ TEST(RigBasis, ProjectsMayMixCapturedAndRigPosesAndTheFileSaysRig) {
   EXPECT_NE(no_uv.message.find("has none (run `mocapblend place-markers` first)"), std::string::npos) << no_uv.message;
 }
 
-}  // namespace
+} // namespace
