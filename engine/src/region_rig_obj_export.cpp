@@ -1,7 +1,7 @@
 #include "engine/region_rig_obj_export.h"
 
+#include "engine/file_transaction.h"
 #include "engine/obj_mesh_writer.h"
-#include "engine/staged_directory.h"
 
 namespace engine {
 
@@ -10,12 +10,12 @@ Status exportRegionRigObj(const RegionRig& rig, bool global, const std::filesyst
   std::vector<RegionShapeTarget> targets = nonZeroRegionShapeTargets(rig, global);
   // a shape its region does not solve (region influence) has weight 0 there: no target for it
   std::erase_if(targets, [&](const RegionShapeTarget& t) { return !rig.solves(t.region, t.shape); });
-  StagedDirectory staged;
+  FileTransaction staged;
   if (Status s = staged.begin(dir); !s) return s;
   const Mesh& neutral = rig.rig.neutral;
   // messages name the final file, not the staging folder
   const auto write = [&](const std::string& name, const Mesh::RowsX3f* positions) {
-    Status s = writeObjMesh(staged.stage(name), neutral, positions);
+    Status s = writeObjMesh(staged.stage(dir / name), neutral, positions);
     if (!s) s.file = (dir / name).string();
     return s;
   };
