@@ -19,7 +19,7 @@ add_library(mocapblend_fuzz_readers STATIC
   ${ENGINE_SRC}/take_text_numbers.cpp ${ENGINE_SRC}/take_text_rows.cpp ${ENGINE_SRC}/take_units.cpp
   ${ENGINE_SRC}/obj_mesh_reader.cpp ${ENGINE_SRC}/mask_png_reader.cpp ${ENGINE_SRC}/project.cpp
   ${ENGINE_SRC}/atomic_file.cpp ${ENGINE_SRC}/file_transaction.cpp ${ENGINE_SRC}/input_file.cpp
-  ${ENGINE_SRC}/printable.cpp)
+  ${ENGINE_SRC}/printable.cpp ${ENGINE_SRC}/region_influence.cpp)  # project.cpp checks the masks' shape lists
 target_include_directories(mocapblend_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR}/engine/include
                            PRIVATE ${ENGINE_SRC} ${STB_INCLUDE_DIR})
 target_link_libraries(mocapblend_fuzz_readers PUBLIC mocapblend_solver Eigen3::Eigen Threads::Threads
