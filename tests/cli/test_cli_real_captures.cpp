@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "animface_markers.h"
+#include "animface_rig.h"
 #include "cli_run.h"
 #include "shared_data.h"
 #include "temp_dir.h"
@@ -55,32 +55,14 @@ TEST(CliRealCaptures, AnimFaceOnTheIctRigFromScratch) {
   MOCAPBLEND_REQUIRE_SHARED_DATA(sharedData("ict-facekit/generic_neutral_mesh.obj"));
   TempDir dir;
   const auto ict = sharedData("ict-facekit"), trc = sharedData("animface-facial-mocap/trc");
-  // the ICT rig with its L/R pairs merged into symmetric shapes (the actor's range of motion is symmetric)
-  nlohmann::json shapes = nlohmann::json::array();
-  for (const char* pair : {"browDown", "browInnerUp", "browOuterUp", "cheekPuff", "cheekSquint", "eyeBlink",
-                           "eyeSquint", "mouthFrown", "mouthSmile", "noseSneer"})
-    shapes.push_back(
-        {{"name", pair},
-         {"mesh", {(ict / (std::string(pair) + "_L.obj")).string(), (ict / (std::string(pair) + "_R.obj")).string()}}});
-  for (const char* single : {"jawOpen", "jawLeft", "jawRight", "mouthFunnel", "mouthPucker"})
-    shapes.push_back({{"name", single}, {"mesh", (ict / (std::string(single) + ".obj")).string()}});
-  // head markers on the nose bridge and the eye corners, as the data's README suggests
-  const std::vector<std::string> head = {"NoseTop", "Leye_Inside", "Reye_Inside", "Leye_Outside", "Reye_Outside"};
-  std::vector<std::string> face;
-  for (const std::string& m : test_support::animFaceMarkers())
-    if (std::find(head.begin(), head.end(), m) == head.end()) face.push_back(m);
-  nlohmann::json takes = nlohmann::json::array();
-  for (const char* t : {"EyebrowsMoCap.trc", "JawMoCap.trc", "CheeksMoCap.trc", "NoseMoCap.trc"})
-    takes.push_back((trc / t).string());
   const nlohmann::json project = {
       {"format", "mocapblend-project"},
       {"version", 1},
-      {"rig",
-       {{"neutral", (ict / "generic_neutral_mesh.obj").string()}, {"shapes", shapes}, {"mask_materials", {"M_Face"}}}},
-      {"markers", {{"face", face}, {"head", head}}},
+      {"rig", test_support::animFaceRig(ict)},
+      {"markers", {{"face", test_support::animFaceFaceMarkers()}, {"head", test_support::animFaceHeadMarkers()}}},
       {"basis", {{"neutral", {{"take", (trc / "EyebrowsMoCap.trc").string()}, {"frame", 0}}}}},
       {"solver", {{"mode", "global"}}},
-      {"takes", takes}};
+      {"takes", test_support::animFaceTakePaths(trc)}};
   const auto file = dir.write("project.json", project.dump(2));
 
   // a project without basis shapes loads and lists the missing poses

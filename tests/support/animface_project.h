@@ -14,25 +14,13 @@
 #include <string>
 #include <vector>
 
-#include "animface_markers.h"
+#include "animface_rig.h"
 
 #define STB_IMAGE_WRITE_STATIC
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb/stb_image_write.h>
 
 namespace test_support {
-
-inline const std::vector<std::string>& animFaceTakes() {
-  static const std::vector<std::string> takes = {"EyebrowsMoCap.trc", "JawMoCap.trc", "CheeksMoCap.trc",
-                                                 "NoseMoCap.trc"};
-  return takes;
-}
-
-inline const std::vector<std::string>& animFaceHeadMarkers() {
-  static const std::vector<std::string> head = {"NoseTop", "Leye_Inside", "Reye_Inside", "Leye_Outside",
-                                                "Reye_Outside"};
-  return head;
-}
 
 // The quadrant masks as 8-bit PNGs of size x size in `dir`: left/right split at u = 0.5 (the ICT layout's mirror
 // line: the image's left half is the face's right side), upper/lower at v = 0.55, each feathered by a linear ramp
@@ -66,32 +54,16 @@ inline nlohmann::json writeQuadrantMasks(const std::filesystem::path& dir, int s
 inline std::string writeAnimFaceProject(const std::filesystem::path& dir, const std::filesystem::path& data,
                                         const std::function<int(const std::string&)>& cli) {
   const auto ict = data / "ict-facekit", trc = data / "animface-facial-mocap/trc";
-  nlohmann::json shapes = nlohmann::json::array();
-  for (const char* pair : {"browDown", "browInnerUp", "browOuterUp", "cheekPuff", "cheekSquint", "eyeBlink",
-                           "eyeSquint", "mouthFrown", "mouthSmile", "noseSneer"})
-    shapes.push_back(
-        {{"name", pair},
-         {"mesh", {(ict / (std::string(pair) + "_L.obj")).string(), (ict / (std::string(pair) + "_R.obj")).string()}}});
-  for (const char* single : {"jawOpen", "jawLeft", "jawRight", "mouthFunnel", "mouthPucker"})
-    shapes.push_back({{"name", single}, {"mesh", (ict / (std::string(single) + ".obj")).string()}});
-  const auto& head = animFaceHeadMarkers();
-  std::vector<std::string> face;
-  for (const std::string& m : animFaceMarkers())
-    if (std::find(head.begin(), head.end(), m) == head.end()) face.push_back(m);
-  nlohmann::json takes = nlohmann::json::array();
-  for (const auto& t : animFaceTakes())
-    takes.push_back((trc / t).string());
   std::filesystem::create_directories(dir);
   const nlohmann::json project = {
       {"format", "mocapblend-project"},
       {"version", 1},
-      {"rig",
-       {{"neutral", (ict / "generic_neutral_mesh.obj").string()}, {"shapes", shapes}, {"mask_materials", {"M_Face"}}}},
-      {"markers", {{"face", face}, {"head", head}}},
+      {"rig", animFaceRig(ict)},
+      {"markers", {{"face", animFaceFaceMarkers()}, {"head", animFaceHeadMarkers()}}},
       {"basis", {{"neutral", {{"take", (trc / "EyebrowsMoCap.trc").string()}, {"frame", 0}}}}},
       {"masks", writeQuadrantMasks(dir / "masks")},
       {"solver", {{"mode", "localized"}, {"regularization", "relative"}}},
-      {"takes", takes}};
+      {"takes", animFaceTakePaths(trc)}};
   const auto file = dir / "project.json";
   {
     std::FILE* out = std::fopen(file.string().c_str(), "w");

@@ -29,24 +29,27 @@ void settle(studio::Studio& app) {
   frames(app, 2);
 }
 
+// The bundled sample, open in a headless studio with its take solved.
+class StudioInfluence : public ::testing::Test {
+protected:
+  void SetUp() override {
+    ASSERT_TRUE(app.openProject(test_support::writeSample(config.dir))) << app.error();
+    settle(app);
+  }
+  ScopedConfig config;
+  HeadlessImGui imgui;
+  render::MockRenderer renderer;
+  studio::Studio app{renderer, test_support::quietStudioOptions()};
+};
+
 int index(const std::vector<std::string>& names, const std::string& name) {
   const auto it = std::find(names.begin(), names.end(), name);
   return it == names.end() ? -1 : static_cast<int>(it - names.begin());
 }
 
-TEST(StudioInfluence, TheLiveSolveLeavesOutTheShapesARegionBarelyCovers) {
-  ScopedConfig config;
-  const auto project = test_support::writeSample(config.dir);
-  HeadlessImGui imgui;
-  render::MockRenderer renderer;
-  studio::Studio app(renderer, test_support::quietStudioOptions());
-  ASSERT_TRUE(app.openProject(project)) << app.error();
-  settle(app);
+TEST_F(StudioInfluence, TheLiveSolveLeavesOutTheShapesARegionBarelyCovers) {
   const studio::Document& doc = *app.document();
-  std::vector<std::string> shapes;
-  for (const auto& s : doc.rig.shapes)
-    shapes.push_back(s.name);
-  const int frown = index(shapes, "mouthFrown"), brow = index(shapes, "browRaise");
+  const int frown = doc.rig.shapeIndex("mouthFrown"), brow = doc.rig.shapeIndex("browRaise");
   const int upper = index(doc.masks.region_names, "left_upper");
   ASSERT_GE(frown, 0);
   ASSERT_GE(upper, 0);
@@ -63,14 +66,7 @@ TEST(StudioInfluence, TheLiveSolveLeavesOutTheShapesARegionBarelyCovers) {
 
 // Adding a region changes the mask set: its influence is recomputed and the solve runs with five regions (before
 // region influence followed the masks, the stale four-region table made the solve fail).
-TEST(StudioInfluence, AnAddedRegionGetsItsOwnInfluenceAndTheSolveRuns) {
-  ScopedConfig config;
-  const auto project = test_support::writeSample(config.dir);
-  HeadlessImGui imgui;
-  render::MockRenderer renderer;
-  studio::Studio app(renderer, test_support::quietStudioOptions());
-  ASSERT_TRUE(app.openProject(project)) << app.error();
-  settle(app);
+TEST_F(StudioInfluence, AnAddedRegionGetsItsOwnInfluenceAndTheSolveRuns) {
   ASSERT_TRUE(app.addRegion("extra"));
   settle(app);
   const studio::Document& doc = *app.document();
@@ -83,14 +79,7 @@ TEST(StudioInfluence, AnAddedRegionGetsItsOwnInfluenceAndTheSolveRuns) {
   EXPECT_EQ(app.solve()->region_count, 5);
 }
 
-TEST(StudioInfluence, TheRegionsPanelRowsGreyTheShapesARegionDoesNotSolve) {
-  ScopedConfig config;
-  const auto project = test_support::writeSample(config.dir);
-  HeadlessImGui imgui;
-  render::MockRenderer renderer;
-  studio::Studio app(renderer, test_support::quietStudioOptions());
-  ASSERT_TRUE(app.openProject(project)) << app.error();
-  settle(app);
+TEST_F(StudioInfluence, TheRegionsPanelRowsGreyTheShapesARegionDoesNotSolve) {
   const studio::Document& doc = *app.document();
   const int upper = index(doc.masks.region_names, "left_upper");
   const auto rows = studio::regionShapeRows(doc, upper);
