@@ -11,6 +11,7 @@
 #include <string>
 
 #include "engine/input_file.h"
+#include "engine/printable.h"
 
 namespace engine {
 
@@ -58,6 +59,50 @@ Status headerSize(const std::filesystem::path& path, const std::string& bytes, i
   return Status::success();
 }
 
+uint32_t bigEndian32(const std::string& bytes, size_t at) {
+  const auto b = [&](size_t i) { return static_cast<uint32_t>(static_cast<unsigned char>(bytes[at + i])); };
+  return (b(0) << 24) | (b(1) << 16) | (b(2) << 8) | b(3);
+}
+
+// Walks the chunks before stb_image does, so that no header can make it allocate more than the file backs:
+// stb_image grows its IDAT buffer to a chunk's claimed length before reading it (a 4 KB file claiming a 1 GiB
+// IDAT made it ask for 2 GiB), and sizes its inflate buffer from IHDR alone. Each chunk must fit in the file, and
+// the pixel rows IHDR implies must fit in what the IDAT chunks can inflate to (deflate expands at most 1032:1).
+Status checkChunks(const std::filesystem::path& path, const std::string& bytes, int width, int height) {
+  const std::string name = path.string();
+  constexpr size_t kSignatureBytes = 8, kChunkOverhead = 12; // length, type, CRC
+  uint64_t compressed = 0;
+  uint32_t depth = 0, samples = 0;
+  size_t at = kSignatureBytes;
+  for (int index = 1; at + kChunkOverhead <= bytes.size(); ++index) {
+    const uint64_t length = bigEndian32(bytes, at);
+    const std::string type = printable(bytes.substr(at + 4, 4));
+    if (length > bytes.size() - at - kChunkOverhead)
+      return Status::failure(name, "chunk " + std::to_string(index) + " (" + type + ") claims " +
+                                       std::to_string(length) + " bytes, but the file has only " +
+                                       std::to_string(bytes.size() - at - kChunkOverhead) + " left after it");
+    if (type == "IHDR" && length >= 13) {
+      depth = static_cast<unsigned char>(bytes[at + 16]);
+      static constexpr std::array<uint32_t, 7> kSamplesPerColourType = {1, 0, 3, 1, 2, 0, 4};
+      const auto colour = static_cast<unsigned char>(bytes[at + 17]);
+      samples = colour < kSamplesPerColourType.size() ? kSamplesPerColourType[colour] : 0;
+    }
+    if (type == "IDAT") compressed += length;
+    if (type == "IEND") break;
+    at += kChunkOverhead + length;
+  }
+  if (depth == 0 || samples == 0) return Status::success(); // stb_image reports the bad header itself
+  // Each row is one filter byte plus its packed samples (interlaced images need slightly more: this is a floor).
+  const uint64_t row_bytes = 1 + (uint64_t(width) * samples * depth + 7) / 8;
+  const uint64_t pixel_bytes = row_bytes * uint64_t(height);
+  constexpr uint64_t kMaxDeflateRatio = 1032, kZlibOverhead = 64;
+  if (pixel_bytes > compressed * kMaxDeflateRatio + kZlibOverhead)
+    return Status::failure(name, "has " + std::to_string(compressed) + " bytes of compressed pixels, too few for " +
+                                     std::to_string(width) + "x" + std::to_string(height) +
+                                     " pixels (refused before decoding)");
+  return Status::success();
+}
+
 } // namespace
 
 Status readMaskPngSize(const std::filesystem::path& path, int& width, int& height) {
@@ -74,6 +119,7 @@ Status readMaskPng(const std::filesystem::path& path, MaskPng& out) {
   if (Status s = readPngBytes(path, bytes); !s) return s;
   int width = 0, height = 0, channels = 0;
   if (Status s = headerSize(path, bytes, width, height, channels); !s) return s;
+  if (Status s = checkChunks(path, bytes, width, height); !s) return s;
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
   const int length = static_cast<int>(std::min<size_t>(bytes.size(), INT32_MAX));
   const bool sixteen = stbi_is_16_bit_from_memory(data, length) != 0;

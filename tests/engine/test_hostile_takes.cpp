@@ -405,6 +405,60 @@ TEST(HostileMaskPng, SizeMismatchIsReportedBeforeDecoding) {
   expectError(s, second, "is 20000x10000, but");
 }
 
+// A chunk with a big-endian length, a type and a zero CRC (stb_image does not check CRCs).
+void appendChunk(std::vector<unsigned char>& png, const char* type, uint32_t length,
+                 const std::vector<unsigned char>& data) {
+  for (int shift = 24; shift >= 0; shift -= 8)
+    png.push_back(static_cast<unsigned char>(length >> shift));
+  png.insert(png.end(), type, type + 4);
+  png.insert(png.end(), data.begin(), data.end());
+  png.insert(png.end(), {0, 0, 0, 0});
+}
+
+// pngHeaderOnly's signature and IHDR, without its IEND.
+std::vector<unsigned char> pngSignatureAndHeader(uint32_t width, uint32_t height) {
+  std::vector<unsigned char> png = pngHeaderOnly(width, height);
+  png.resize(png.size() - 12);
+  return png;
+}
+
+// What the fuzzer found in CI: a small IDAT, then one that claims 1 GiB in a file of a few hundred bytes.
+// stb_image doubled its IDAT buffer up to the claim and asked for 2 GiB before reading a byte of it.
+TEST(HostileMaskPng, ChunkClaimingMoreBytesThanTheFileIsRefused) {
+  TempDir dir;
+  const fs::path file = dir / "claims.png";
+  std::vector<unsigned char> png = pngSignatureAndHeader(4, 4);
+  appendChunk(png, "IDAT", 8, {0x78, 0x9c, 0x63, 0x60, 0x00, 0x00, 0x00, 0x02});
+  appendChunk(png, "IDAT", uint32_t(1) << 30, std::vector<unsigned char>(200, 0));
+  take_test::writeBytes(file, png);
+  engine::MaskPng mask;
+  expectError(engine::readMaskPng(file, mask), file, "chunk 3 (IDAT) claims 1073741824 bytes, but the file has only");
+}
+
+// A 16384x16384 16-bit header over 16 bytes of IDAT: 512 MiB of rows cannot inflate from 16 bytes (deflate
+// expands at most 1032:1), so the file is refused before stb_image allocates for it.
+TEST(HostileMaskPng, PixelDataTooSmallForTheHeaderIsRefusedBeforeDecoding) {
+  TempDir dir;
+  const fs::path file = dir / "thin.png";
+  std::vector<unsigned char> png = pngSignatureAndHeader(16384, 16384);
+  appendChunk(png, "IDAT", 16, std::vector<unsigned char>(16, 0));
+  appendChunk(png, "IEND", 0, {});
+  take_test::writeBytes(file, png);
+  engine::MaskPng mask;
+  expectError(engine::readMaskPng(file, mask), file,
+              "has 16 bytes of compressed pixels, too few for 16384x16384 pixels (refused before decoding)");
+}
+
+// The check does not refuse well-compressed real masks: a constant 2048^2 mask (the best case for deflate).
+TEST(HostileMaskPng, ConstantMaskStillReads) {
+  TempDir dir;
+  const fs::path file = dir / "flat.png";
+  ASSERT_TRUE(engine::writeMaskPng16(file, engine::MaskImage(2048, 2048, 1, 0.0f), 0).ok());
+  engine::MaskPng mask;
+  ASSERT_TRUE(engine::readMaskPng(file, mask).ok());
+  EXPECT_EQ(mask.width, 2048);
+}
+
 // [SECTION] OBJ
 
 TEST(HostileObj, NonFiniteVertexIsAnError) {
