@@ -21,6 +21,7 @@ int runExportMasks(const Words& args);
 int runImportMasks(const Words& args);
 int runBatch(const Words& args);
 int runSuggestBasis(const Words& args);
+int runSuggestMasks(const Words& args);
 
 // Prints `mocapblend: error: <text>` and returns 1.
 int fail(const std::string& text);

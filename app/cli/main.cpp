@@ -47,6 +47,7 @@ constexpr const char* kUsage =
     "  convert TAKE --out FILE.csv|.trc    marker trajectories of a C3D/TRC/CSV take\n"
     "  place-markers PROJECT               project marker positions onto the mesh and write their UVs\n"
     "  suggest-basis PROJECT --take TAKE   find each rig shape's pose in a range-of-motion take\n"
+    "  suggest-masks PROJECT --regions K  suggest region masks from the rig's deformation\n"
     "  info PROJECT|TAKE                   a readable summary and every validation problem\n"
     "  make-sample DIR                     write the bundled sample project\n"
     "\n"
@@ -100,6 +101,7 @@ int runCommand(int argc, char** argv) {
   if (command == "import-masks") return cli::runImportMasks(args);
   if (command == "batch") return cli::runBatch(args);
   if (command == "suggest-basis") return cli::runSuggestBasis(args);
+  if (command == "suggest-masks") return cli::runSuggestMasks(args);
 
   return cli::fail("unknown command \"" + command + "\" (see mocapblend --help)");
 }

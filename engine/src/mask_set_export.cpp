@@ -34,6 +34,39 @@ std::string imageName(const std::string& region, std::set<std::string>& taken) {
   }
 }
 
+// Stages `dir`/masks.json describing `result`.
+Status writeManifest(FileTransaction& staged, const std::filesystem::path& dir, const MaskSetManifest& result) {
+  using nlohmann::json;
+  json doc;
+  doc["format"] = "mocapblend-masks";
+  doc["version"] = 1;
+  doc["width"] = result.width;
+  doc["height"] = result.height;
+  doc["bit_depth"] = 16;
+  doc["uv_convention"] = {
+      {"origin", "bottom-left"},
+      {"v", "up"},
+      {"png_row_0", "top (v = 1)"},
+      {"texel_center", "texel (x, y), y counted from the top row, has UV ((x + 0.5) / width, 1 - (y + 0.5) / height)"}};
+  doc["normalization"] =
+      "the PNGs hold each region's raw mask (sample / 65535); a user normalizes per texel, m_k = raw_k / sum_j raw_j, "
+      "and a texel where every region is 0 gets 1 / #regions";
+  json regions = json::array();
+  for (const auto& r : result.regions)
+    regions.push_back({{"name", r.name}, {"image", r.image}, {"colour", r.colour}});
+  doc["regions"] = std::move(regions);
+  if (Status s = writeFileAtomically(staged.stage(dir / kManifest),
+                                     [&](std::ostream& stream) -> std::string {
+                                       stream << doc.dump(2, ' ', false, json::error_handler_t::replace) << '\n';
+                                       return stream ? "" : writeFailure();
+                                     });
+      !s) {
+    s.file = (dir / kManifest).string();
+    return s;
+  }
+  return Status::success();
+}
+
 } // namespace
 
 Status exportMaskSet(const std::vector<MaskSource>& masks, const std::filesystem::path& dir,
@@ -81,34 +114,7 @@ Status exportMaskSet(const std::vector<MaskSource>& masks, const std::filesystem
     result.regions.push_back(std::move(region));
   }
 
-  using nlohmann::json;
-  json doc;
-  doc["format"] = "mocapblend-masks";
-  doc["version"] = 1;
-  doc["width"] = result.width;
-  doc["height"] = result.height;
-  doc["bit_depth"] = 16;
-  doc["uv_convention"] = {
-      {"origin", "bottom-left"},
-      {"v", "up"},
-      {"png_row_0", "top (v = 1)"},
-      {"texel_center", "texel (x, y), y counted from the top row, has UV ((x + 0.5) / width, 1 - (y + 0.5) / height)"}};
-  doc["normalization"] =
-      "the PNGs hold each region's raw mask (sample / 65535); a user normalizes per texel, m_k = raw_k / sum_j raw_j, "
-      "and a texel where every region is 0 gets 1 / #regions";
-  json regions = json::array();
-  for (const auto& r : result.regions)
-    regions.push_back({{"name", r.name}, {"image", r.image}, {"colour", r.colour}});
-  doc["regions"] = std::move(regions);
-  if (Status s = writeFileAtomically(staged.stage(dir / kManifest),
-                                     [&](std::ostream& stream) -> std::string {
-                                       stream << doc.dump(2, ' ', false, json::error_handler_t::replace) << '\n';
-                                       return stream ? "" : writeFailure();
-                                     });
-      !s) {
-    s.file = (dir / kManifest).string();
-    return s;
-  }
+  if (Status s = writeManifest(staged, dir, result); !s) return s;
   if (Status s = staged.commit(); !s) return s;
   if (manifest) *manifest = std::move(result);
   return Status::success();
@@ -173,6 +179,31 @@ Status readMaskSetManifest(const std::filesystem::path& dir, MaskSetManifest& ou
     result.regions.push_back(std::move(region));
   }
   out = std::move(result);
+  return Status::success();
+}
+
+Status exportMaskImage(const MaskImage& masks, const std::vector<std::string>& names, const std::filesystem::path& dir,
+                       MaskSetManifest* manifest) {
+  if (masks.regions < 1 || names.size() != static_cast<size_t>(masks.regions))
+    return Status::failure(dir.string(), "a mask set needs one name per region");
+  FileTransaction staged;
+  if (Status s = staged.begin(dir); !s) return s;
+  MaskSetManifest result;
+  result.width = masks.width;
+  result.height = masks.height;
+  std::set<std::string> taken;
+  for (int k = 0; k < masks.regions; ++k) {
+    MaskSetRegion region{names[static_cast<size_t>(k)], imageName(names[static_cast<size_t>(k)], taken),
+                         regionPaletteColour(k)};
+    if (Status s = writeMaskPng16(staged.stage(dir / region.image), masks, k); !s) {
+      s.file = (dir / region.image).string();
+      return s;
+    }
+    result.regions.push_back(std::move(region));
+  }
+  if (Status s = writeManifest(staged, dir, result); !s) return s;
+  if (Status s = staged.commit(); !s) return s;
+  if (manifest) *manifest = std::move(result);
   return Status::success();
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/mask_image.h"
 #include "engine/mask_set.h"
 #include "engine/status.h"
 
@@ -34,6 +35,12 @@ struct MaskSetManifest {
 // @return ok, or the first problem naming the file (a mask that cannot be read, a size mismatch, a write error)
 Status exportMaskSet(const std::vector<MaskSource>& masks, const std::filesystem::path& dir,
                      MaskSetManifest* manifest = nullptr);
+
+// The same folder layout from masks held in memory (suggested masks): plane k of `masks` becomes region
+// `names[k]`'s 16-bit PNG (values clamped to [0, 1], round(v * 65535)), all staged and moved in together.
+// @return ok, or a failure naming the file that could not be written
+Status exportMaskImage(const MaskImage& masks, const std::vector<std::string>& names, const std::filesystem::path& dir,
+                       MaskSetManifest* manifest = nullptr);
 
 // Reads and checks `dir`/masks.json: format "mocapblend-masks", version 1, width and height >= 1, at least one
 // region, each with a unique non-empty name, an image that is a plain file name, and an optional colour of three

@@ -1,0 +1,145 @@
+#include "engine/region_label_masks.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "engine/uv_coverage.h"
+#include "parallel_for.h"
+
+namespace engine {
+namespace {
+
+// Each texel inside a selected triangle gets the triangle's barycentric blend of its corners' labels.
+void rasterize(const Mesh& mesh, const std::vector<bool>& faces, const std::vector<int>& vertex_label, MaskImage& masks,
+               std::vector<uint8_t>& covered) {
+  const int width = masks.width, height = masks.height;
+  std::vector<int> selected;
+  for (int t = 0; t < mesh.faceCount(); ++t)
+    if (faces.empty() || faces[static_cast<size_t>(t)]) selected.push_back(t);
+  // Each thread owns a band of rows, so no two threads write the same texel.
+  detail::parallelFor(height, [&](int row_begin, int row_end, int) {
+    for (const int t : selected) {
+      const Eigen::Vector2f a = mesh.UV.row(mesh.FUV(t, 0)).transpose();
+      const Eigen::Vector2f b = mesh.UV.row(mesh.FUV(t, 1)).transpose();
+      const Eigen::Vector2f c = mesh.UV.row(mesh.FUV(t, 2)).transpose();
+      const double area = double(b.x() - a.x()) * (c.y() - a.y()) - double(b.y() - a.y()) * (c.x() - a.x());
+      if (area == 0.0) continue;
+      const double u_min = std::min({a.x(), b.x(), c.x()}), u_max = std::max({a.x(), b.x(), c.x()});
+      const double v_min = std::min({a.y(), b.y(), c.y()}), v_max = std::max({a.y(), b.y(), c.y()});
+      const int x0 = std::max(0, static_cast<int>(std::floor(u_min * width - 0.5)) - 1);
+      const int x1 = std::min(width - 1, static_cast<int>(std::ceil(u_max * width - 0.5)) + 1);
+      const int y0 = std::max(row_begin, static_cast<int>(std::floor((1.0 - v_max) * height - 0.5)) - 1);
+      const int y1 = std::min(row_end - 1, static_cast<int>(std::ceil((1.0 - v_min) * height - 0.5)) + 1);
+      const int labels[3] = {vertex_label[static_cast<size_t>(mesh.F(t, 0))],
+                             vertex_label[static_cast<size_t>(mesh.F(t, 1))],
+                             vertex_label[static_cast<size_t>(mesh.F(t, 2))]};
+      for (int y = y0; y <= y1; ++y) {
+        const double v = texelCenterV(y, height);
+        for (int x = x0; x <= x1; ++x) {
+          const double u = texelCenterU(x, width);
+          if (!uvTriangleContains(a, b, c, u, v)) continue;
+          const double wb = ((u - a.x()) * (c.y() - a.y()) - (v - a.y()) * (c.x() - a.x())) / area;
+          const double wc = ((b.x() - a.x()) * (v - a.y()) - (b.y() - a.y()) * (u - a.x())) / area;
+          const double weights[3] = {1.0 - wb - wc, wb, wc};
+          for (int k = 0; k < masks.regions; ++k)
+            masks.at(k, x, y) = 0.0f;
+          for (int corner = 0; corner < 3; ++corner)
+            masks.at(labels[corner], x, y) += static_cast<float>(std::clamp(weights[corner], 0.0, 1.0));
+          covered[static_cast<size_t>(y) * width + x] = 1;
+        }
+      }
+    }
+  });
+}
+
+// Every uncovered texel copies the values of the nearest covered texel in 4-neighbour steps (breadth first).
+void extendOutward(MaskImage& masks, const std::vector<uint8_t>& covered) {
+  const int width = masks.width, height = masks.height;
+  const size_t n = masks.texelCount();
+  std::vector<int> source(n, -1), queue;
+  queue.reserve(n);
+  for (size_t t = 0; t < n; ++t)
+    if (covered[t]) {
+      source[t] = static_cast<int>(t);
+      queue.push_back(static_cast<int>(t));
+    }
+  if (queue.empty()) return;
+  for (size_t head = 0; head < queue.size(); ++head) {
+    const int t = queue[head], x = t % width, y = t / width;
+    const int neighbours[4] = {x > 0 ? t - 1 : -1, x + 1 < width ? t + 1 : -1, y > 0 ? t - width : -1,
+                               y + 1 < height ? t + width : -1};
+    for (const int next : neighbours)
+      if (next >= 0 && source[static_cast<size_t>(next)] < 0) {
+        source[static_cast<size_t>(next)] = source[static_cast<size_t>(t)];
+        queue.push_back(next);
+      }
+  }
+  for (int k = 0; k < masks.regions; ++k) {
+    float* plane = masks.plane(k);
+    for (size_t t = 0; t < n; ++t)
+      if (!covered[t]) plane[t] = plane[static_cast<size_t>(source[t])];
+  }
+}
+
+// One box pass of radius r along a line of `count` values `stride` apart, the ends clamped (so a constant line, and
+// the per-texel sum over the planes, stay unchanged).
+void boxLine(float* line, int count, int stride, int r, std::vector<float>& scratch) {
+  scratch.resize(static_cast<size_t>(count));
+  for (int i = 0; i < count; ++i)
+    scratch[static_cast<size_t>(i)] = line[static_cast<size_t>(i) * stride];
+  const auto at = [&](int i) { return scratch[static_cast<size_t>(std::clamp(i, 0, count - 1))]; };
+  double sum = 0.0;
+  for (int i = -r; i <= r; ++i)
+    sum += at(i);
+  const double inv = 1.0 / (2 * r + 1);
+  for (int i = 0; i < count; ++i) {
+    line[static_cast<size_t>(i) * stride] = static_cast<float>(sum * inv);
+    sum += at(i + r + 1) - at(i - r);
+  }
+}
+
+// Three box passes of radius r approximate a Gaussian with variance r (r + 1); its 10%-90% edge is 2.563 sigma.
+int boxRadius(double edge_texels) {
+  const double sigma = edge_texels / 2.563;
+  return std::max(0, static_cast<int>(std::lround((std::sqrt(1.0 + 4.0 * sigma * sigma) - 1.0) / 2.0)));
+}
+
+void blur(MaskImage& masks, double feather_texels) {
+  const int rx = boxRadius(feather_texels);
+  const int ry = boxRadius(feather_texels * masks.height / std::max(1, masks.width));
+  const int width = masks.width, height = masks.height;
+  for (int k = 0; k < masks.regions; ++k) {
+    float* plane = masks.plane(k);
+    if (rx > 0)
+      detail::parallelFor(height, [&](int begin, int end, int) {
+        std::vector<float> scratch;
+        for (int y = begin; y < end; ++y)
+          for (int pass = 0; pass < 3; ++pass)
+            boxLine(plane + static_cast<size_t>(y) * width, width, 1, rx, scratch);
+      });
+    if (ry > 0)
+      detail::parallelFor(width, [&](int begin, int end, int) {
+        std::vector<float> scratch;
+        for (int x = begin; x < end; ++x)
+          for (int pass = 0; pass < 3; ++pass)
+            boxLine(plane + x, height, width, ry, scratch);
+      });
+  }
+}
+
+} // namespace
+
+MaskImage regionLabelMasks(const Mesh& mesh, const std::vector<bool>& faces, const std::vector<int>& vertex_label,
+                           int regions, int width, int height, double feather_texels) {
+  assert(regions >= 1 && width >= 1 && height >= 1 && "a non-empty mask image");
+  MaskImage masks(width, height, regions, 0.0f);
+  std::vector<uint8_t> covered(masks.texelCount(), 0);
+  rasterize(mesh, faces, vertex_label, masks, covered);
+  extendOutward(masks, covered);
+  if (feather_texels > 0.0) blur(masks, feather_texels);
+  masks.normalize();
+  return masks;
+}
+
+} // namespace engine
