@@ -198,7 +198,7 @@ TEST(MaskSuggestion, EveryRegionIsOnePieceAndEveryVertexHasOne) {
         stack.pop_back();
         ++reached;
         const int i = v % n, j = v / n;
-        for (const auto [di, dj] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, -1}}) {
+        for (const auto& [di, dj] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, -1}}) {
           const int a = i + di, b = j + dj;
           if (a < 0 || b < 0 || a >= n || b >= n) continue;
           const int w = b * n + a;
