@@ -33,7 +33,7 @@ constexpr const char* kHelp =
     "  --regions K      how many regions, 1 to 32\n"
     "  --sides S        auto (default): left/right pairs when K is even; split: always (an odd K keeps one\n"
     "                   region across the middle); none: cluster the whole face\n"
-    "  --feather X      blend width across region boundaries, a share of the UV layout's size (default 0.03)\n"
+    "  --feather X      blend width across region boundaries, a share of the UV layout's size (default 0.08)\n"
     "  --size N|WxH     mask resolution (default: the project's masks', else 1024)\n"
     "  --out DIR        write the masks as a mask set (16-bit PNGs + masks.json, as export-masks writes)\n"
     "  --preview FILE   write a colour picture of the regions in UV (8-bit PNG)\n"

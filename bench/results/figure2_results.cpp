@@ -14,11 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/localized_blend.h"
+#include "engine/mask_set_export.h"
+#include "engine/mask_suggestion.h"
 #include "engine/project.h"
-#include "engine/region_rig.h"
-#include "engine/retarget.h"
-#include "engine/take_weights.h"
+#include "ict_one_sided_errors.h"
 #include "ict_one_sided_project.h"
 #include "plot_png.h"
 
@@ -26,9 +25,30 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Errors {
-  std::vector<double> mean_mm, max_mm; // per frame, over the paintable vertices
-};
+// The project with its masks replaced by suggested ones for K regions, written as a mask set under dir.
+bool withSuggestedMasks(const engine::Project& project, const engine::Rig& rig, int regions, const fs::path& dir,
+                        engine::Project& out) {
+  engine::MaskSuggestionOptions options;
+  options.regions = regions;
+  options.width = options.height = 256; // the hand split's resolution
+  engine::MaskSuggestion suggestion;
+  engine::MaskSetManifest manifest;
+  std::vector<std::string> names;
+  engine::Status s =
+      engine::suggestMasks(rig, engine::vertexMaskSampling(rig.neutral, rig.paintable_faces), options, suggestion);
+  for (const auto& r : suggestion.regions)
+    names.push_back(r.name);
+  if (s) s = engine::exportMaskImage(suggestion.masks, names, dir, &manifest);
+  if (!s) {
+    std::fprintf(stderr, "%s\n", s.text().c_str());
+    return false;
+  }
+  out = project;
+  out.masks.clear();
+  for (const auto& r : manifest.regions)
+    out.masks.emplace_back(r.name, dir / r.image);
+  return true;
+}
 
 } // namespace
 
@@ -51,75 +71,38 @@ int main(int argc, char** argv) {
     return 1;
   }
   const engine::Rig& rig = fixture.rig;
-  const int V = rig.vertexCount(), frames = static_cast<int>(fixture.performance_weights.cols());
-  std::vector<bool> paintable(static_cast<size_t>(V), false);
-  for (int f = 0; f < rig.neutral.faceCount(); ++f)
-    if (rig.paintable_faces[static_cast<size_t>(f)])
-      for (int c = 0; c < 3; ++c)
-        paintable[static_cast<size_t>(rig.neutral.F(f, c))] = true;
 
-  // the ground-truth face of every frame
-  std::vector<engine::Mesh::RowsX3f> truth(static_cast<size_t>(frames), rig.neutral.V);
-  for (int f = 0; f < frames; ++f)
-    for (int j = 0; j < fixture.halves.shapeCount(); ++j)
-      truth[static_cast<size_t>(f)] +=
-          static_cast<float>(fixture.performance_weights(j, f)) * fixture.halves.shapes[static_cast<size_t>(j)].delta;
-
-  const auto solve = [&](engine::SolveMode mode, Errors& errors, engine::TakeWeights& weights) -> bool {
-    engine::TakeCache cache;
-    engine::RetargetSetup setup;
-    engine::RetargetOverrides overrides;
-    overrides.mode = mode;
-    engine::Status status = engine::prepareRetarget(project, overrides, cache, setup);
-    const engine::Take* take = status ? cache.get(project.takes[0], status) : nullptr;
-    if (take) status = engine::solveTakeWeights(setup, project, *take, project.takes[0].string(), weights);
-    engine::RegionRig region_rig;
-    if (status) status = engine::loadRegionRig(project, mode, region_rig);
-    if (!status) {
-      std::fprintf(stderr, "%s\n", status.text().c_str());
-      return false;
+  struct Row {
+    std::string name;
+    test_support::FaceErrors errors;
+  };
+  std::vector<Row> rows(2);
+  rows[0].name = "global";
+  rows[1].name = "localized";
+  for (const auto& [row, mode] :
+       {std::pair{&rows[0], engine::SolveMode::global}, std::pair{&rows[1], engine::SolveMode::localized}})
+    if (const std::string problem = test_support::faceErrors(project, mode, fixture, row->errors); !problem.empty()) {
+      std::fprintf(stderr, "%s\n", problem.c_str());
+      return 1;
     }
-    engine::LocalizedBlend blend(region_rig.rig, region_rig.region_weights, 1);
-    engine::Mesh::RowsX3f face(V, 3);
-    for (int f = 0; f < frames; ++f) {
-      Eigen::MatrixXf w(weights.regionCount(), weights.shapeCount());
-      for (int k = 0; k < weights.regionCount(); ++k)
-        for (int i = 0; i < weights.shapeCount(); ++i)
-          w(k, i) = static_cast<float>(weights.weight(k, i, f));
-      blend.evaluate(w, face);
-      double sum = 0.0, largest = 0.0;
-      int count = 0;
-      for (int v = 0; v < V; ++v) {
-        if (!paintable[static_cast<size_t>(v)]) continue;
-        const double e = 10.0 * (face.row(v) - truth[static_cast<size_t>(f)].row(v)).norm(); // cm -> mm
-        sum += e, ++count;
-        largest = std::max(largest, e);
-      }
-      errors.mean_mm.push_back(sum / count);
-      errors.max_mm.push_back(largest);
+  // the same localized solve with suggested masks instead of the hand-made left/right split
+  for (const int K : {4, 6}) {
+    engine::Project suggested;
+    if (!withSuggestedMasks(project, rig, K, out / ("suggested-" + std::to_string(K)), suggested)) return 1;
+    rows.push_back({"suggested K=" + std::to_string(K), {}});
+    if (const std::string problem =
+            test_support::faceErrors(suggested, engine::SolveMode::localized, fixture, rows.back().errors);
+        !problem.empty()) {
+      std::fprintf(stderr, "%s\n", problem.c_str());
+      return 1;
     }
-    return true;
-  };
-  Errors global, localized;
-  engine::TakeWeights global_weights, localized_weights;
-  if (!solve(engine::SolveMode::global, global, global_weights) ||
-      !solve(engine::SolveMode::localized, localized, localized_weights))
-    return 1;
+  }
 
-  const auto segment_mean = [](const std::vector<double>& v, int first, int last) {
-    double sum = 0.0;
-    for (int f = first; f <= last; ++f)
-      sum += v[static_cast<size_t>(f)];
-    return sum / (last - first + 1);
-  };
-  const auto segment_max = [](const std::vector<double>& v, int first, int last) {
-    return *std::max_element(v.begin() + first, v.begin() + last + 1);
-  };
   std::printf("ICT rig, %d shapes merged from L/R pairs, %zu face markers; performance posed by the split shapes\n",
               rig.shapeCount(), fixture.face.size());
   // each pose is a step: the smoothed solve (smoothing 1) takes a few frames to reach it, so the held frames are
   // the segment's after its first three; the first frames after a step are reported apart
-  std::printf("%-34s  %-10s  %14s  %14s  %22s\n", "frames (held)", "solve", "mean error mm", "max error mm",
+  std::printf("%-34s  %-14s  %14s  %14s  %22s\n", "frames (held)", "solve", "mean error mm", "max error mm",
               "max in the step frames");
   const struct {
     const char* name;
@@ -128,20 +111,25 @@ int main(int argc, char** argv) {
                   {"20-39: right half smile (0.7)", 20, 39},
                   {"40-59: wink + smile + right brow", 40, 59}};
   for (const auto& s : segments)
-    for (const auto& [name, e] : {std::pair<const char*, const Errors*>{"global", &global}, {"localized", &localized}})
-      std::printf("%-34s  %-10s  %14.3f  %14.3f  %22.3f\n", s.name, name, segment_mean(e->mean_mm, s.first + 3, s.last),
-                  segment_max(e->max_mm, s.first + 3, s.last), segment_max(e->max_mm, s.first, s.first + 2));
-  std::printf("localized fit %.3f mm, global fit %.3f mm (marker residual)\n", localized_weights.summary.mean_fit_rms,
-              global_weights.summary.mean_fit_rms);
+    for (const Row& row : rows)
+      std::printf("%-34s  %-14s  %14.3f  %14.3f  %22.3f\n", s.name, row.name.c_str(),
+                  row.errors.mean(s.first + 3, s.last), row.errors.largest(s.first + 3, s.last),
+                  row.errors.largest(s.first, s.first + 2));
+  const int frames = static_cast<int>(fixture.performance_weights.cols());
+  for (const Row& row : rows)
+    std::printf("%-14s whole take: mean error %.4f mm, marker fit %.3f mm\n", row.name.c_str(),
+                row.errors.mean(0, frames - 1), row.errors.weights.summary.mean_fit_rms);
 
   plot::Canvas canvas(1000, 340);
   plot::Chart chart;
   chart.title = "Figure 2 on the ICT rig: vertex error against the ground truth";
   chart.x_label = "frame";
   chart.y_label = "mean vertex error (mm)";
-  chart.y_max = std::ceil(*std::max_element(global.mean_mm.begin(), global.mean_mm.end()) * 12.0) / 10.0;
-  chart.series.push_back({"global (symmetric shapes, one weight each)", global.mean_mm, plot::kPalette[1]});
-  chart.series.push_back({"localized (left/right masks)", localized.mean_mm, plot::kPalette[0]});
+  const auto& global = rows[0].errors.mean_mm;
+  chart.y_max = std::ceil(*std::max_element(global.begin(), global.end()) * 12.0) / 10.0;
+  chart.series.push_back({"global (symmetric shapes, one weight each)", global, plot::kPalette[1]});
+  chart.series.push_back({"localized (left/right masks)", rows[1].errors.mean_mm, plot::kPalette[0]});
+  chart.series.push_back({"localized (suggested masks, K = 4)", rows[2].errors.mean_mm, plot::kPalette[2]});
   chart.draw(canvas, 0, 0, 1000, 340);
   canvas.writePng((out / "figure2_vertex_error.png").string());
   return 0;

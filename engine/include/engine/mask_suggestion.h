@@ -27,7 +27,9 @@ struct MaskSuggestionOptions {
   SideSplit sides = SideSplit::automatic;
   // Width of the blend across region boundaries (10% to 90%), as a fraction of the larger side of the paintable UV
   // layout's bounding box; 0 gives hard edges (still soft along triangles whose corners are in different regions).
-  double feather = 0.03;
+  // 0.08 was the most accurate on the ICT rig's Figure 2 (docs/SUGGESTED_MASKS.md): shapes that straddle a
+  // boundary (a smile lifts the cheek) are then shared by both regions.
+  double feather = 0.08;
   int width = 1024; // mask resolution in texels
   int height = 1024;
   // A vertex counts as moved when some shape moves it by at least this share of that shape's largest motion;
