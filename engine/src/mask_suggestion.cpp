@@ -279,14 +279,23 @@ void nameRegions(const Eigen::MatrixXf& raw, const std::vector<int>& ids, const 
     part_of.push_back(facePart(shape.name));
     if (std::find(parts.begin(), parts.end(), part_of.back()) == parts.end()) parts.push_back(part_of.back());
   }
+  // A part scores (sum of its shapes' shares in the group)^2 / its shape count: how much of the part's motion the
+  // group holds times how much of the group's motion is the part's (the group's total is the same for every part),
+  // so that a part with many shapes each reaching a little into the group (the mouth into the eyes) does not win.
   const int G = static_cast<int>(groups.size());
   Eigen::MatrixXd score = Eigen::MatrixXd::Zero(G, static_cast<Eigen::Index>(parts.size()));
-  for (int g = 0; g < G; ++g)
-    for (const int k : groups[static_cast<size_t>(g)])
-      for (int i = 0; i < rig.shapeCount(); ++i) {
-        const auto p = std::find(parts.begin(), parts.end(), part_of[static_cast<size_t>(i)]) - parts.begin();
+  Eigen::VectorXd part_shapes = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(parts.size()));
+  for (int i = 0; i < rig.shapeCount(); ++i) {
+    if (share.col(i).sum() <= 0) continue; // moves no paintable vertex
+    const auto p = std::find(parts.begin(), parts.end(), part_of[static_cast<size_t>(i)]) - parts.begin();
+    part_shapes[p] += 1.0;
+    for (int g = 0; g < G; ++g)
+      for (const int k : groups[static_cast<size_t>(g)])
         score(g, p) += share(k, i);
-      }
+  }
+  for (Eigen::Index p = 0; p < score.cols(); ++p)
+    score.col(p) = part_shapes[p] > 0 ? (score.col(p).array().square() / part_shapes[p]).matrix().eval()
+                                      : Eigen::VectorXd::Zero(G).eval();
   // the most clear-cut groups choose first
   std::vector<int> order(static_cast<size_t>(G));
   std::iota(order.begin(), order.end(), 0);
