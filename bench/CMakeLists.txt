@@ -23,15 +23,18 @@ if(TARGET solver_bench)
   target_include_directories(solver_bench PRIVATE ${ALGLIB_INCLUDE_DIR})
 endif()
 # the engine's benchmarks
-foreach(name engine_bench paint_bench retarget_bench export_bench formats_bench studio_feedback_bench basis_bench)
+foreach(name engine_bench paint_bench retarget_bench export_bench formats_bench studio_feedback_bench basis_bench
+             mask_suggestion_bench)
   mocapblend_add_bench(${name})
   if(TARGET ${name})
     target_link_libraries(${name} PRIVATE mocapblend_engine)
   endif()
 endforeach()
-if(TARGET export_bench)
-  target_include_directories(export_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # ict_fixture.h
-endif()
+foreach(name export_bench mask_suggestion_bench)
+  if(TARGET ${name})
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # ict_fixture.h
+  endif()
+endforeach()
 
 # The figures of docs/RESULTS.md (a program, not a benchmark): needs ../shared/data and the CLI.
 add_executable(animface_results results/animface_results.cpp results/plot_png.cpp)

@@ -10,6 +10,7 @@ namespace engine {
 namespace {
 
 constexpr int kRefineIterations = 12;
+constexpr size_t kRefinePoints = 2000;
 
 // Orients the normal so that its largest component is positive (a plane and its flip are the same plane).
 MirrorPlane oriented(Eigen::Vector3d normal, double offset) {
@@ -85,16 +86,28 @@ MirrorPlane findMirrorPlane(const Mesh::RowsX3f& V, const std::vector<int>& ids)
   for (int a = 0; a < 3; ++a)
     starts.push_back(principal.eigenvectors().col(a));
 
+  // The refinement pairs an evenly spread subset (every n-th vertex, at most kRefinePoints) with all vertices;
+  // the chosen plane is then measured on all of them.
   const detail::NearestPointGrid grid(V, ids);
+  std::vector<int> subset;
+  const size_t stride = std::max<size_t>(1, ids.size() / kRefinePoints);
+  for (size_t i = 0; i < ids.size(); i += stride)
+    subset.push_back(ids[i]);
   MirrorPlane best = oriented(Eigen::Vector3d::UnitX(), centroid.x());
   best.rms_error = -1.0;
   std::vector<int> partner;
+  std::vector<Eigen::Vector3d> tried;
   for (const Eigen::Vector3d& start : starts) {
+    // a principal axis within a few degrees of a coordinate axis tried already gives the same plane
+    if (std::any_of(tried.begin(), tried.end(),
+                    [&](const Eigen::Vector3d& t) { return std::abs(t.dot(start)) > 0.995; }))
+      continue;
+    tried.push_back(start);
     MirrorPlane plane = oriented(start, start.dot(centroid));
-    pairUp(V, ids, grid, size, plane, partner);
+    pairUp(V, subset, grid, size, plane, partner);
     for (int iteration = 0; iteration < kRefineIterations; ++iteration) {
-      MirrorPlane next = bisect(V, ids, partner, plane);
-      pairUp(V, ids, grid, size, next, partner);
+      MirrorPlane next = bisect(V, subset, partner, plane);
+      pairUp(V, subset, grid, size, next, partner);
       if (next.rms_error >= plane.rms_error) break;
       plane = next;
     }
@@ -105,7 +118,7 @@ MirrorPlane findMirrorPlane(const Mesh::RowsX3f& V, const std::vector<int>& ids)
     if (on_plane * 2 > static_cast<int>(ids.size())) continue;
     if (best.rms_error < 0 || plane.rms_error < best.rms_error) best = plane;
   }
-  if (best.rms_error < 0) pairUp(V, ids, grid, size, best, partner); // every candidate was trivial
+  pairUp(V, ids, grid, size, best, partner); // the error measures over every vertex
   return best;
 }
 

@@ -105,10 +105,31 @@ int boxRadius(double edge_texels) {
   return std::max(0, static_cast<int>(std::lround((std::sqrt(1.0 + 4.0 * sigma * sigma) - 1.0) / 2.0)));
 }
 
+// One vertical box pass of radius r over columns [x0, x1) of a plane: a running sum per column, row by row, so the
+// plane is read in memory order (a column at a time would stride through it). `copy` holds the input.
+void boxColumns(float* plane, const std::vector<float>& copy, int width, int height, int r, int x0, int x1) {
+  std::vector<double> sum(static_cast<size_t>(x1 - x0), 0.0);
+  const auto row = [&](int y) { return copy.data() + static_cast<size_t>(std::clamp(y, 0, height - 1)) * width; };
+  for (int y = -r; y <= r; ++y)
+    for (int x = x0; x < x1; ++x)
+      sum[static_cast<size_t>(x - x0)] += row(y)[x];
+  const double inv = 1.0 / (2 * r + 1);
+  for (int y = 0; y < height; ++y) {
+    float* out = plane + static_cast<size_t>(y) * width;
+    const float *add = row(y + r + 1), *drop = row(y - r);
+    for (int x = x0; x < x1; ++x) {
+      double& s = sum[static_cast<size_t>(x - x0)];
+      out[x] = static_cast<float>(s * inv);
+      s += add[x] - drop[x];
+    }
+  }
+}
+
 void blur(MaskImage& masks, double feather_texels) {
   const int rx = boxRadius(feather_texels);
   const int ry = boxRadius(feather_texels * masks.height / std::max(1, masks.width));
   const int width = masks.width, height = masks.height;
+  std::vector<float> copy;
   for (int k = 0; k < masks.regions; ++k) {
     float* plane = masks.plane(k);
     if (rx > 0)
@@ -118,13 +139,11 @@ void blur(MaskImage& masks, double feather_texels) {
           for (int pass = 0; pass < 3; ++pass)
             boxLine(plane + static_cast<size_t>(y) * width, width, 1, rx, scratch);
       });
-    if (ry > 0)
-      detail::parallelFor(width, [&](int begin, int end, int) {
-        std::vector<float> scratch;
-        for (int x = begin; x < end; ++x)
-          for (int pass = 0; pass < 3; ++pass)
-            boxLine(plane + x, height, width, ry, scratch);
-      });
+    for (int pass = 0; ry > 0 && pass < 3; ++pass) {
+      copy.assign(plane, plane + masks.texelCount());
+      detail::parallelFor(width,
+                          [&](int begin, int end, int) { boxColumns(plane, copy, width, height, ry, begin, end); });
+    }
   }
 }
 
