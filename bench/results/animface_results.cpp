@@ -20,6 +20,7 @@
 #include "engine/retarget.h"
 #include "engine/take_weights.h"
 #include "plot_png.h"
+#include "suggested_masks_project.h"
 
 namespace {
 
@@ -152,6 +153,58 @@ void plotCurves(const fs::path& file, const std::string& title, const Solved& be
   canvas.writePng(file.string());
 }
 
+// The largest weight a mouth or jaw shape reaches in a region of the upper face (a quadrant "*_upper", a suggested
+// "brow_*" or "eye_*"): curves that move nothing there, the spurious weight a mask set should avoid.
+double upperFaceMouthPeak(const engine::TakeWeights& w) {
+  double peak = 0.0;
+  for (int k = 0; k < w.regionCount(); ++k) {
+    const std::string& region = w.region_names[static_cast<size_t>(k)];
+    if (region.find("upper") == std::string::npos && region.rfind("brow", 0) != 0 && region.rfind("eye", 0) != 0)
+      continue;
+    for (int i = 0; i < w.shapeCount(); ++i) {
+      const std::string& shape = w.shape_names[static_cast<size_t>(i)];
+      if (shape.rfind("mouth", 0) != 0 && shape.rfind("jaw", 0) != 0) continue;
+      for (int f = 0; f < w.frameCount(); ++f)
+        peak = std::max(peak, w.weight(k, i, f));
+    }
+  }
+  return peak;
+}
+
+// The takes solved with the defaults under the quadrant masks and under suggested masks (K = 4, 6).
+bool compareMaskSets(const engine::Project& project, const fs::path& out, const fs::path& data,
+                     const engine::RetargetOverrides& defaults) {
+  engine::Rig rig;
+  if (auto s = engine::loadRig(project.rig, rig); !s) {
+    std::fprintf(stderr, "%s\n", s.text().c_str());
+    return false;
+  }
+  std::vector<std::pair<std::string, engine::Project>> sets = {{"quadrants (hand)", project}};
+  for (const int K : {4, 6}) {
+    engine::Project suggested;
+    if (const std::string problem =
+            test_support::withSuggestedMasks(project, rig, K, 512, out / ("suggested-" + std::to_string(K)), suggested);
+        !problem.empty()) {
+      std::fprintf(stderr, "%s\n", problem.c_str());
+      return false;
+    }
+    sets.push_back({"suggested K=" + std::to_string(K), suggested});
+  }
+  std::printf("\nmask sets, defaults: take, masks, fit (mm), jitter, solved region/shape pairs, largest mouth or jaw "
+              "weight in an upper-face region\n");
+  for (const auto& take : test_support::animFaceTakes()) {
+    const fs::path take_file = data / "animface-facial-mocap/trc" / take;
+    for (const auto& [name, p] : sets) {
+      Solved s;
+      if (!solve(p, {name, defaults}, take_file, s)) return false;
+      const Metrics m = measure(s.weights, s.setup.solved);
+      std::printf("%-19s %-18s %8.3f  %6.4f  %4d  %5.2f\n", take.c_str(), name.c_str(), m.fit_mm, m.jitter,
+                  static_cast<int>(s.setup.solved.cast<int>().sum()), upperFaceMouthPeak(s.weights));
+    }
+  }
+  return true;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -251,6 +304,7 @@ int main(int argc, char** argv) {
       curves.push_back({k, ranked[r].second});
     plotCurves(out / ("curves_" + stem + ".png"), stem, before, after, curves);
   }
+  if (!compareMaskSets(project, out, data, kAfter.overrides)) return 1;
   std::printf("(fit: weighted marker residual, mean over region-frames whose region weights a marker; below-threshold "
               "weight: share of a region-frame's weight on shapes whose region influence is under %g; jitter: median "
               "over frames of the largest frame-to-frame change of any curve; held-peak loss: the worst drop of a "

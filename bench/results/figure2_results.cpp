@@ -14,41 +14,15 @@
 #include <string>
 #include <vector>
 
-#include "engine/mask_set_export.h"
-#include "engine/mask_suggestion.h"
 #include "engine/project.h"
 #include "ict_one_sided_errors.h"
 #include "ict_one_sided_project.h"
 #include "plot_png.h"
+#include "suggested_masks_project.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-// The project with its masks replaced by suggested ones for K regions, written as a mask set under dir.
-bool withSuggestedMasks(const engine::Project& project, const engine::Rig& rig, int regions, const fs::path& dir,
-                        engine::Project& out) {
-  engine::MaskSuggestionOptions options;
-  options.regions = regions;
-  options.width = options.height = 256; // the hand split's resolution
-  engine::MaskSuggestion suggestion;
-  engine::MaskSetManifest manifest;
-  std::vector<std::string> names;
-  engine::Status s =
-      engine::suggestMasks(rig, engine::vertexMaskSampling(rig.neutral, rig.paintable_faces), options, suggestion);
-  for (const auto& r : suggestion.regions)
-    names.push_back(r.name);
-  if (s) s = engine::exportMaskImage(suggestion.masks, names, dir, &manifest);
-  if (!s) {
-    std::fprintf(stderr, "%s\n", s.text().c_str());
-    return false;
-  }
-  out = project;
-  out.masks.clear();
-  for (const auto& r : manifest.regions)
-    out.masks.emplace_back(r.name, dir / r.image);
-  return true;
-}
 
 } // namespace
 
@@ -87,8 +61,13 @@ int main(int argc, char** argv) {
     }
   // the same localized solve with suggested masks instead of the hand-made left/right split
   for (const int K : {4, 6}) {
-    engine::Project suggested;
-    if (!withSuggestedMasks(project, rig, K, out / ("suggested-" + std::to_string(K)), suggested)) return 1;
+    engine::Project suggested; // at the hand split's resolution
+    if (const std::string problem =
+            test_support::withSuggestedMasks(project, rig, K, 256, out / ("suggested-" + std::to_string(K)), suggested);
+        !problem.empty()) {
+      std::fprintf(stderr, "%s\n", problem.c_str());
+      return 1;
+    }
     rows.push_back({"suggested K=" + std::to_string(K), {}});
     if (const std::string problem =
             test_support::faceErrors(suggested, engine::SolveMode::localized, fixture, rows.back().errors);

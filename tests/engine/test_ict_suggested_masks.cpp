@@ -3,39 +3,16 @@
 // least as accurate as with the hand-made left/right split, against the ground truth at every paintable vertex.
 #include <gtest/gtest.h>
 
-#include "engine/mask_set_export.h"
-#include "engine/mask_suggestion.h"
 #include "engine/project.h"
 #include "ict_one_sided_errors.h"
 #include "ict_one_sided_project.h"
 #include "shared_data.h"
+#include "suggested_masks_project.h"
 #include "temp_dir.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-// The project with its masks replaced by suggested ones (written as a mask set under dir).
-engine::Project withSuggestedMasks(const engine::Project& project, const engine::Rig& rig, int regions,
-                                   const fs::path& dir) {
-  engine::MaskSuggestionOptions options;
-  options.regions = regions;
-  options.width = options.height = 256; // the hand split's resolution
-  engine::MaskSuggestion suggestion;
-  const engine::Status s =
-      engine::suggestMasks(rig, engine::vertexMaskSampling(rig.neutral, rig.paintable_faces), options, suggestion);
-  EXPECT_TRUE(s.ok()) << s.text();
-  std::vector<std::string> names;
-  for (const auto& r : suggestion.regions)
-    names.push_back(r.name);
-  engine::MaskSetManifest manifest;
-  EXPECT_TRUE(engine::exportMaskImage(suggestion.masks, names, dir, &manifest).ok());
-  engine::Project changed = project;
-  changed.masks.clear();
-  for (const auto& r : manifest.regions)
-    changed.masks.emplace_back(r.name, dir / r.image);
-  return changed;
-}
 
 TEST(IctSuggestedMasks, Figure2IsAtLeastAsAccurateAsTheHandMadeSplit) {
   const fs::path ict = test_support::sharedData("ict-facekit");
@@ -51,8 +28,10 @@ TEST(IctSuggestedMasks, Figure2IsAtLeastAsAccurateAsTheHandMadeSplit) {
   ASSERT_EQ(test_support::faceErrors(project, engine::SolveMode::localized, fixture, hand), "");
   for (const int K : {4, 6}) {
     SCOPED_TRACE("K = " + std::to_string(K));
-    const engine::Project suggested =
-        withSuggestedMasks(project, fixture.rig, K, dir / ("suggested-" + std::to_string(K)));
+    engine::Project suggested; // at the hand split's resolution
+    ASSERT_EQ(test_support::withSuggestedMasks(project, fixture.rig, K, 256, dir / ("suggested-" + std::to_string(K)),
+                                               suggested),
+              "");
     test_support::FaceErrors errors;
     ASSERT_EQ(test_support::faceErrors(suggested, engine::SolveMode::localized, fixture, errors), "");
     // over the whole take; and over each pose's held frames (after the smoothed solve's first three) no worse
