@@ -147,16 +147,45 @@ void blur(MaskImage& masks, double feather_texels) {
   }
 }
 
+// Bilinear resampling of `work` to width x height, texel centres mapped through UV (clamped at the border).
+MaskImage upsample(const MaskImage& work, int width, int height) {
+  MaskImage out(width, height, work.regions, 0.0f);
+  detail::parallelFor(height, [&](int begin, int end, int) {
+    for (int y = begin; y < end; ++y) {
+      const double wy = std::clamp((1.0 - texelCenterV(y, height)) * work.height - 0.5, 0.0, work.height - 1.0);
+      const int y0 = static_cast<int>(wy), y1 = std::min(y0 + 1, work.height - 1);
+      const float ty = static_cast<float>(wy - y0);
+      for (int x = 0; x < width; ++x) {
+        const double wx = std::clamp(texelCenterU(x, width) * work.width - 0.5, 0.0, work.width - 1.0);
+        const int x0 = static_cast<int>(wx), x1 = std::min(x0 + 1, work.width - 1);
+        const float tx = static_cast<float>(wx - x0);
+        for (int k = 0; k < work.regions; ++k) {
+          const float top = work.at(k, x0, y0) * (1 - tx) + work.at(k, x1, y0) * tx;
+          const float bottom = work.at(k, x0, y1) * (1 - tx) + work.at(k, x1, y1) * tx;
+          out.at(k, x, y) = top * (1 - ty) + bottom * ty;
+        }
+      }
+    }
+  });
+  return out;
+}
+
 } // namespace
 
 MaskImage regionLabelMasks(const Mesh& mesh, const std::vector<bool>& faces, const std::vector<int>& vertex_label,
                            int regions, int width, int height, double feather_texels) {
   assert(regions >= 1 && width >= 1 && height >= 1 && "a non-empty mask image");
-  MaskImage masks(width, height, regions, 0.0f);
+  // A wide feather leaves nothing finer than its own scale, so the labels are rasterized and blurred at a resolution
+  // where the blur's sigma is about 8 texels, then resampled bilinearly (2048^2 with the default feather: 64x fewer
+  // texels to blur). Without a feather the work is done at full resolution.
+  const int step = std::max(1, static_cast<int>(feather_texels / 2.563 / 8.0));
+  const int work_width = (width + step - 1) / step, work_height = (height + step - 1) / step;
+  MaskImage masks(work_width, work_height, regions, 0.0f);
   std::vector<uint8_t> covered(masks.texelCount(), 0);
   rasterize(mesh, faces, vertex_label, masks, covered);
   extendOutward(masks, covered);
-  if (feather_texels > 0.0) blur(masks, feather_texels);
+  if (feather_texels > 0.0) blur(masks, feather_texels * work_width / width);
+  if (step > 1) masks = upsample(masks, width, height);
   masks.normalize();
   return masks;
 }
