@@ -34,6 +34,19 @@ std::string imageName(const std::string& region, std::set<std::string>& taken) {
   }
 }
 
+// Stages region number `index`'s PNG (plane `plane` of `image`, 16-bit) under a name of its own, and lists it in
+// `result`.
+Status stageRegion(FileTransaction& staged, const std::filesystem::path& dir, const std::string& region, int index,
+                   const MaskImage& image, int plane, std::set<std::string>& taken, MaskSetManifest& result) {
+  MaskSetRegion entry{region, imageName(region, taken), regionPaletteColour(index)};
+  if (Status s = writeMaskPng16(staged.stage(dir / entry.image), image, plane); !s) {
+    s.file = (dir / entry.image).string();
+    return s;
+  }
+  result.regions.push_back(std::move(entry));
+  return Status::success();
+}
+
 // Stages `dir`/masks.json describing `result`.
 Status writeManifest(FileTransaction& staged, const std::filesystem::path& dir, const MaskSetManifest& result) {
   using nlohmann::json;
@@ -106,12 +119,8 @@ Status exportMaskSet(const std::vector<MaskSource>& masks, const std::filesystem
       const float sample = std::round(png.values[t] * max_value) * scale;
       image.data[t] = sample / 65535.0f;
     }
-    MaskSetRegion region{masks[k].region, imageName(masks[k].region, taken), regionPaletteColour(static_cast<int>(k))};
-    if (Status s = writeMaskPng16(staged.stage(dir / region.image), image, 0); !s) {
-      s.file = (dir / region.image).string();
+    if (Status s = stageRegion(staged, dir, masks[k].region, static_cast<int>(k), image, 0, taken, result); !s)
       return s;
-    }
-    result.regions.push_back(std::move(region));
   }
 
   if (Status s = writeManifest(staged, dir, result); !s) return s;
@@ -193,13 +202,7 @@ Status exportMaskImage(const MaskImage& masks, const std::vector<std::string>& n
   result.height = masks.height;
   std::set<std::string> taken;
   for (int k = 0; k < masks.regions; ++k) {
-    MaskSetRegion region{names[static_cast<size_t>(k)], imageName(names[static_cast<size_t>(k)], taken),
-                         regionPaletteColour(k)};
-    if (Status s = writeMaskPng16(staged.stage(dir / region.image), masks, k); !s) {
-      s.file = (dir / region.image).string();
-      return s;
-    }
-    result.regions.push_back(std::move(region));
+    if (Status s = stageRegion(staged, dir, names[static_cast<size_t>(k)], k, masks, k, taken, result); !s) return s;
   }
   if (Status s = writeManifest(staged, dir, result); !s) return s;
   if (Status s = staged.commit(); !s) return s;

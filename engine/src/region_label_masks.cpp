@@ -4,8 +4,8 @@
 #include <cassert>
 #include <cmath>
 
-#include "engine/uv_coverage.h"
 #include "parallel_for.h"
+#include "uv_raster.h"
 
 namespace engine {
 namespace {
@@ -13,43 +13,20 @@ namespace {
 // Each texel inside a selected triangle gets the triangle's barycentric blend of its corners' labels.
 void rasterize(const Mesh& mesh, const std::vector<bool>& faces, const std::vector<int>& vertex_label, MaskImage& masks,
                std::vector<uint8_t>& covered) {
-  const int width = masks.width, height = masks.height;
-  std::vector<int> selected;
-  for (int t = 0; t < mesh.faceCount(); ++t)
-    if (faces.empty() || faces[static_cast<size_t>(t)]) selected.push_back(t);
-  // Each thread owns a band of rows, so no two threads write the same texel.
-  detail::parallelFor(height, [&](int row_begin, int row_end, int) {
-    for (const int t : selected) {
-      const Eigen::Vector2f a = mesh.UV.row(mesh.FUV(t, 0)).transpose();
-      const Eigen::Vector2f b = mesh.UV.row(mesh.FUV(t, 1)).transpose();
-      const Eigen::Vector2f c = mesh.UV.row(mesh.FUV(t, 2)).transpose();
-      const double area = double(b.x() - a.x()) * (c.y() - a.y()) - double(b.y() - a.y()) * (c.x() - a.x());
-      if (area == 0.0) continue;
-      const double u_min = std::min({a.x(), b.x(), c.x()}), u_max = std::max({a.x(), b.x(), c.x()});
-      const double v_min = std::min({a.y(), b.y(), c.y()}), v_max = std::max({a.y(), b.y(), c.y()});
-      const int x0 = std::max(0, static_cast<int>(std::floor(u_min * width - 0.5)) - 1);
-      const int x1 = std::min(width - 1, static_cast<int>(std::ceil(u_max * width - 0.5)) + 1);
-      const int y0 = std::max(row_begin, static_cast<int>(std::floor((1.0 - v_max) * height - 0.5)) - 1);
-      const int y1 = std::min(row_end - 1, static_cast<int>(std::ceil((1.0 - v_min) * height - 0.5)) + 1);
-      const int labels[3] = {vertex_label[static_cast<size_t>(mesh.F(t, 0))],
-                             vertex_label[static_cast<size_t>(mesh.F(t, 1))],
-                             vertex_label[static_cast<size_t>(mesh.F(t, 2))]};
-      for (int y = y0; y <= y1; ++y) {
-        const double v = texelCenterV(y, height);
-        for (int x = x0; x <= x1; ++x) {
-          const double u = texelCenterU(x, width);
-          if (!uvTriangleContains(a, b, c, u, v)) continue;
-          const double wb = ((u - a.x()) * (c.y() - a.y()) - (v - a.y()) * (c.x() - a.x())) / area;
-          const double wc = ((b.x() - a.x()) * (v - a.y()) - (b.y() - a.y()) * (u - a.x())) / area;
-          const double weights[3] = {1.0 - wb - wc, wb, wc};
-          for (int k = 0; k < masks.regions; ++k)
-            masks.at(k, x, y) = 0.0f;
-          for (int corner = 0; corner < 3; ++corner)
-            masks.at(labels[corner], x, y) += static_cast<float>(std::clamp(weights[corner], 0.0, 1.0));
-          covered[static_cast<size_t>(y) * width + x] = 1;
-        }
-      }
-    }
+  detail::forEachUvTexel(mesh, faces, masks.width, masks.height, [&](int t, int x, int y, double u, double v) {
+    const Eigen::Vector2d a = mesh.UV.row(mesh.FUV(t, 0)).cast<double>().transpose();
+    const Eigen::Vector2d b = mesh.UV.row(mesh.FUV(t, 1)).cast<double>().transpose();
+    const Eigen::Vector2d c = mesh.UV.row(mesh.FUV(t, 2)).cast<double>().transpose();
+    const double area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+    const double wb = ((u - a.x()) * (c.y() - a.y()) - (v - a.y()) * (c.x() - a.x())) / area;
+    const double wc = ((b.x() - a.x()) * (v - a.y()) - (b.y() - a.y()) * (u - a.x())) / area;
+    const double weights[3] = {1.0 - wb - wc, wb, wc};
+    for (int k = 0; k < masks.regions; ++k)
+      masks.at(k, x, y) = 0.0f;
+    for (int corner = 0; corner < 3; ++corner)
+      masks.at(vertex_label[static_cast<size_t>(mesh.F(t, corner))], x, y) +=
+          static_cast<float>(std::clamp(weights[corner], 0.0, 1.0));
+    covered[static_cast<size_t>(y) * masks.width + x] = 1;
   });
 }
 
