@@ -1,6 +1,5 @@
 #include "engine/retarget.h"
 
-#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -13,6 +12,7 @@
 #include "engine/rig_marker_poses.h"
 #include "engine/take_io.h"
 #include "engine/vertex_region_weights.h"
+#include "engine/weights_csv_writer.h"
 
 namespace engine {
 namespace {
@@ -310,29 +310,13 @@ Status retargetToCsv(const RetargetSetup& setup, const Take& take, const std::st
   Status solve_status;
   bool write_failed = false;
   Status write_status = writeFileAtomically(out, [&](std::ostream& stream) -> std::string {
-    std::string line = "frame,time";
-    for (const auto& region : setup.region_names)
-      for (const auto& shape : setup.shape_names) line += "," + region + "/" + shape;
-    stream << line << '\n';
-    char buffer[64];
-    auto append = [&](double value) {
-      const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-      line.push_back(',');
-      line.append(buffer, result.ptr);
-    };
+    WeightsCsvStream csv(stream, setup.region_names, setup.shape_names, take.rate);
     solve_status = retargetTake(
         setup, take, take_file,
         [&](int first, const Eigen::MatrixXd& W) {
-          for (Eigen::Index j = 0; j < W.cols(); ++j) {
-            const int frame = first + static_cast<int>(j);
-            line = std::to_string(frame);
-            append(frame / take.rate);
-            for (Eigen::Index r = 0; r < W.rows(); ++r) append(W(r, j));
-            line.push_back('\n');
-            stream << line;
-          }
-          if (!stream) write_failed = true;
-          return stream ? std::string() : writeFailure();
+          if (csv.write(first, W)) return std::string();
+          write_failed = true;
+          return writeFailure();
         },
         summary, progress);
     return solve_status ? std::string() : solve_status.message;
