@@ -168,8 +168,8 @@ Status buildBasis(const Project& project, TakeCache& cache, bool neutral_only, E
   return Status::success();
 }
 
-Status prepareRetarget(const Project& project, const RetargetOverrides& overrides, TakeCache& cache,
-                       RetargetSetup& out) {
+Status prepareBasisSetup(const Project& project, const RetargetOverrides& overrides, TakeCache& cache,
+                         RetargetSetup& out, const Rig* rig) {
   const std::string file = project.file.string();
   RetargetSetup setup;
   setup.mode = overrides.mode.value_or(project.mode);
@@ -186,39 +186,72 @@ Status prepareRetarget(const Project& project, const RetargetOverrides& override
   for (const auto& s : project.rig.shapes) setup.shape_names.push_back(s.name);
   setup.face_markers = project.face_markers;
   setup.head_markers = project.head_markers;
+  if (Status s = buildBasis(project, cache, false, setup.S, setup.stabilizer, rig); !s) return s;
+  out = std::move(setup);
+  return Status::success();
+}
 
+Status setRegions(RetargetSetup& setup, Eigen::MatrixXd A, std::vector<std::string> region_names,
+                  solver::ShapeMask solved, Eigen::MatrixXd influence, const std::string& file) {
+  const bool fits = solved.size() == 0 || (solved.rows() == setup.shapeCount() &&
+                                           solved.cols() == static_cast<Eigen::Index>(region_names.size()));
+  if (A.rows() != setup.markerCount() || A.cols() != static_cast<Eigen::Index>(region_names.size()) || !fits)
+    return Status::failure(file, "solver set-up: the region layout does not fit the markers, regions or shapes");
+  // fail here, with the project named, rather than per take
+  solver::BlendSolver check;
+  if (const std::string problem = check.setup(setup.S, A, setup.settings, solved); !problem.empty())
+    return Status::failure(file, "solver set-up: " + problem);
+  setup.A = std::move(A);
+  setup.region_names = std::move(region_names);
+  setup.solved = std::move(solved);
+  setup.influence = std::move(influence);
+  return Status::success();
+}
+
+Status setGlobalRegion(RetargetSetup& setup, const std::string& file) {
+  return setRegions(setup, Eigen::MatrixXd::Ones(setup.markerCount(), 1), {"global"}, {}, {}, file);
+}
+
+Status prepareRetarget(const Project& project, const RetargetOverrides& overrides, TakeCache& cache,
+                       RetargetSetup& out) {
+  const std::string file = project.file.string();
   // the whole rig when the regions' shapes are chosen by influence (and then for "rig" poses too)
-  const bool localized = setup.mode == SolveMode::localized;
-  const bool by_influence = localized && (setup.min_influence > 0.0 || anyRegionShapeList(project));
+  const bool localized = overrides.mode.value_or(project.mode) == SolveMode::localized;
+  const double min_influence = overrides.min_influence.value_or(project.min_influence);
+  const bool by_influence = localized && (min_influence > 0.0 || anyRegionShapeList(project));
   Rig rig;
   if (by_influence) {
     if (Status s = loadRig(project.rig, rig); !s) return s;
-    if (Status s = checkRegionShapeLists(project.masks, setup.shape_names, file); !s) return s;
+    std::vector<std::string> shape_names;
+    for (const auto& s : rig.shapes)
+      shape_names.push_back(s.name);
+    if (Status s = checkRegionShapeLists(project.masks, shape_names, file); !s) return s;
   }
-  if (Status s = buildBasis(project, cache, false, setup.S, setup.stabilizer, by_influence ? &rig : nullptr); !s)
+  RetargetSetup setup;
+  if (Status s = prepareBasisSetup(project, overrides, cache, setup, by_influence ? &rig : nullptr); !s) return s;
+  if (!localized) {
+    if (Status s = setGlobalRegion(setup, file); !s) return s;
+    out = std::move(setup);
+    return Status::success();
+  }
+  if (!by_influence)
+    if (Status s = loadNeutralOnly(project, rig); !s) return s;
+  MaskSet masks;
+  Eigen::MatrixXd A;
+  if (Status s = markerWeightsOf(project, rig, masks, A); !s) return s;
+  std::vector<std::string> region_names;
+  for (const auto& m : project.masks)
+    region_names.push_back(m.region);
+  RegionInfluence influence;
+  if (by_influence) {
+    const VertexMaskSampling sampling = vertexMaskSampling(rig.neutral, rig.paintable_faces);
+    influence =
+        regionInfluence(rig, sampling, vertexRegionWeights(sampling, masks.image), setup.min_influence, project.masks);
+  }
+  if (Status s = setRegions(setup, std::move(A), std::move(region_names), std::move(influence.solved),
+                            std::move(influence.influence), file);
+      !s)
     return s;
-
-  if (localized) {
-    if (!by_influence)
-      if (Status s = loadNeutralOnly(project, rig); !s) return s;
-    MaskSet masks;
-    if (Status s = markerWeightsOf(project, rig, masks, setup.A); !s) return s;
-    for (const auto& m : project.masks) setup.region_names.push_back(m.region);
-    if (by_influence) {
-      const VertexMaskSampling sampling = vertexMaskSampling(rig.neutral, rig.paintable_faces);
-      RegionInfluence influence = regionInfluence(rig, sampling, vertexRegionWeights(sampling, masks.image),
-                                                  setup.min_influence, project.masks);
-      setup.influence = std::move(influence.influence);
-      setup.solved = std::move(influence.solved);
-    }
-  } else {
-    setup.A = Eigen::MatrixXd::Ones(setup.markerCount(), 1);
-    setup.region_names = {"global"};
-  }
-  // fail here, with the project named, rather than per take
-  solver::BlendSolver check;
-  if (const std::string problem = check.setup(setup.S, setup.A, setup.settings, setup.solved); !problem.empty())
-    return Status::failure(file, "solver set-up: " + problem);
   out = std::move(setup);
   return Status::success();
 }

@@ -64,7 +64,24 @@ struct RetargetSetup {
   bool solves(int region, int shape) const { return solved.size() == 0 || solved(shape, region) != 0; }
 };
 
-// Builds the basis (averaging frame ranges, stabilizing every basis frame), the per-marker region weights from the
+// The part of the set-up that depends on the project's basis, not on its masks: the solver settings (project values,
+// then overrides), the names, the basis S and the stabilizer (buildBasis()). The region layout (A, region names,
+// solved shapes) is left empty, for setRegions(); the studio keeps this while the masks are painted.
+// @param[in] rig  the loaded rig for "rig" poses; nullptr loads it when a pose needs it
+Status prepareBasisSetup(const Project& project, const RetargetOverrides& overrides, TakeCache& cache,
+                         RetargetSetup& out, const Rig* rig = nullptr);
+
+// Completes a set-up with its regions: the per-marker region weights A (#markers by #regions), the region names, the
+// shapes each region solves (#shapes by #regions, empty = every shape everywhere) and the influence they came from
+// (may be empty). Checks them with the solver.
+// @return ok, or an error naming `file` (sizes that do not fit, or what the solver set-up refuses)
+Status setRegions(RetargetSetup& setup, Eigen::MatrixXd A, std::vector<std::string> region_names,
+                  solver::ShapeMask solved, Eigen::MatrixXd influence, const std::string& file);
+// The global solve's one region: A all ones, named "global".
+Status setGlobalRegion(RetargetSetup& setup, const std::string& file);
+
+// prepareBasisSetup() and setRegions() for a project as saved: builds the basis (averaging frame ranges, stabilizing
+// every basis frame), the per-marker region weights from the
 // masks and the neutral mesh's paintable UVs, the shapes each region solves (region influence, loading the whole rig
 // when min_influence > 0 or a mask lists shapes), and the solver settings (project values, then overrides).
 // @return ok, or an error naming the file and the problem (a missing face marker in a basis frame names the pose and
