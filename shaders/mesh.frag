@@ -7,8 +7,8 @@ in float v_paintable;
 
 uniform sampler2DArray u_mask;         // layer k = region k, row 0 = the image's top row (v = 1)
 uniform int u_mask_regions;            // #K layers (0 = no overlay)
-uniform vec3 u_region_colour[16];
-uniform float u_region_visible[16];    // 0 or 1 (hide / solo)
+uniform vec3 u_region_colour[32];
+uniform float u_region_visible[32];    // 0 or 1 (hide / solo)
 uniform float u_mask_opacity;          // [0, 1]
 uniform vec3 u_eye;                    // camera position, model space
 uniform vec3 u_base_colour;
@@ -29,7 +29,7 @@ void main() {
   if (u_mask_regions > 0 && v_paintable > 0.5) {
     vec3 tint = vec3(0.0);
     float cover = 0.0;
-    for (int k = 0; k < u_mask_regions && k < 16; ++k) {
+    for (int k = 0; k < u_mask_regions && k < 32; ++k) {
       float m = texture(u_mask, vec3(v_uv.x, 1.0 - v_uv.y, float(k))).r * u_region_visible[k];
       tint += m * u_region_colour[k];
       cover += m;

@@ -4,8 +4,8 @@
 in vec2 v_uv;
 uniform sampler2DArray u_mask;
 uniform int u_mask_regions;
-uniform vec3 u_region_colour[16];
-uniform float u_region_visible[16];
+uniform vec3 u_region_colour[32];
+uniform float u_region_visible[32];
 uniform float u_mask_opacity;
 uniform int u_show_cells;            // 1: draw the cell overlay
 uniform isampler2D u_cells;          // marker index per texel (row 0 = top, v = 1), -1 outside the layout
@@ -23,7 +23,7 @@ void main() {
   vec3 colour = mix(vec3(0.16), vec3(0.20), mod(cell.x + cell.y, 2.0));
   vec3 tint = vec3(0.0);
   float cover = 0.0;
-  for (int k = 0; k < u_mask_regions && k < 16; ++k) {
+  for (int k = 0; k < u_mask_regions && k < 32; ++k) {
     float m = texture(u_mask, vec3(v_uv.x, 1.0 - v_uv.y, float(k))).r * u_region_visible[k];
     tint += m * u_region_colour[k];
     cover += m;

@@ -14,7 +14,7 @@ namespace {
 // Texture units, fixed for every program.
 constexpr int kMaskUnit = 0, kNeutralUnit = 1, kDeltasUnit = 2, kRegionsUnit = 3, kWeightsUnit = 4, kCellsUnit = 5,
               kCellValuesUnit = 6;
-constexpr int kMaxDrawnRegions = 16;
+constexpr int kMaxDrawnRegions = 32; // engine::kMaxSuggestedRegions; the shaders declare the same size
 
 // One GL vertex of the head: a (position, UV) corner pair.
 struct MeshVertex {

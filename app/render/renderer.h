@@ -90,7 +90,7 @@ public:
   // @param[in] mask  normalized masks
   // @param[in] rect  texels that changed (empty: nothing to do unless the size changed)
   virtual void updateMask(const engine::MaskImage& mask, const engine::TexelRect& rect) = 0;
-  // Region colours and visibility, #K entries (at most 16 are drawn).
+  // Region colours and visibility, #K entries (at most 32 are drawn).
   virtual void setRegionStyles(const std::vector<RegionStyle>& styles) = 0;
   // The markers to draw in both views.
   virtual void setMarkers(const std::vector<MarkerDot>& markers) = 0;
