@@ -1,5 +1,5 @@
 // mocapblend-studio: paint region masks and play localized blendshape solves.
-//   mocapblend-studio [PROJECT] [--take NAME] [--frame N] [--screenshot FILE.png] [--size WxH]
+//   mocapblend-studio [PROJECT] [--take NAME] [--frame N] [--screenshot FILE.png] [--size WxH] [--suggest-regions K]
 #include <GLFW/glfw3.h>
 #include <chrono>
 #include <cstdio>
@@ -23,7 +23,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: mocapblend-studio [PROJECT] [--take NAME] [--frame N] [--side-by-side] [--screenshot FILE.png]\n"
-    "                         [--size WxH]\n"
+    "                         [--size WxH] [--suggest-regions K]\n"
     "\n"
     "  PROJECT              a mocapblend project.json to open\n"
     "  --take NAME          the take to show: the file name or path of one of the project's takes (default: the\n"
@@ -32,7 +32,9 @@ constexpr const char* kUsage =
     "  --side-by-side       split the 3D view: the global solve (left) against the localized one (right)\n"
     "  --screenshot FILE    render the UI, write the window to FILE (PNG) and exit; exits 1 when the project does\n"
     "                       not open or its take cannot be solved\n"
-    "  --size WxH           window size in screen coordinates (default 1600x960)\n";
+    "  --size WxH           window size in screen coordinates (default 1600x960)\n"
+    "  --suggest-regions K  open the \"Suggest regions\" window and compute K regions (1 to 32), previewed in the\n"
+    "                       views (with --screenshot: wait for it before the picture)\n";
 
 struct Arguments {
   std::optional<std::filesystem::path> project;
@@ -40,6 +42,7 @@ struct Arguments {
   std::optional<int> frame;
   std::optional<std::filesystem::path> screenshot;
   bool side_by_side = false;
+  std::optional<int> suggest_regions;
   int width = 1600, height = 960;
 };
 
@@ -72,6 +75,13 @@ std::string parse(int argc, char** argv, Arguments& out) {
       const char* v = value("--screenshot");
       if (v == nullptr) return "--screenshot needs a file name";
       out.screenshot = v;
+    } else if (arg == "--suggest-regions") {
+      const char* v = value("--suggest-regions");
+      char* end = nullptr;
+      const long k = v == nullptr ? -1 : std::strtol(v, &end, 10);
+      if (v == nullptr || *v == '\0' || *end != '\0' || k < 1 || k > engine::kMaxSuggestedRegions)
+        return "--suggest-regions needs a region count from 1 to 32";
+      out.suggest_regions = static_cast<int>(k);
     } else if (arg == "--side-by-side") {
       out.side_by_side = true;
     } else if (arg == "--size") {
@@ -86,6 +96,7 @@ std::string parse(int argc, char** argv, Arguments& out) {
       return "more than one project given (\"" + out.project->string() + "\" and \"" + arg + "\")";
     }
   }
+  if (out.suggest_regions && !out.project) return "--suggest-regions needs a PROJECT";
   if ((out.take || out.frame) && !out.project) return std::string(out.take ? "--take" : "--frame") + " needs a PROJECT";
   return {};
 }
@@ -166,6 +177,8 @@ int main(int argc, char** argv) {
     return fail(app.document()->project.file.string() + ": --frame: the project lists no takes");
 
   app.display().side_by_side = args.side_by_side;
+  if (args.suggest_regions && app.document())
+    app.suggestRegions(*args.suggest_regions, engine::SideSplit::automatic, engine::MaskSuggestionOptions{}.feather);
   if (args.screenshot) {
     // Wait for the take's solve so the screenshot shows the solved frame, then let the layout settle.
     if (start_pending && !app.waitForSolve(120.0)) return fail("the take's solve did not finish within 120 s");
@@ -179,6 +192,9 @@ int main(int argc, char** argv) {
       }
       if (!app.waitForCompareSolve(120.0)) return fail("the global solve did not finish within 120 s");
     }
+    // the suggestion is picked up by the first of the frames below, which then preview it
+    if (args.suggest_regions && !app.waitForRegionSuggestion(120.0))
+      return fail("the region suggestion did not finish within 120 s");
     for (int i = 0; i < 6; ++i) {
       window.beginFrame();
       app.frameTick(1.0 / 60.0);
@@ -193,6 +209,7 @@ int main(int argc, char** argv) {
       window.renderUi();
       if (i < 5) window.swap();
     }
+    if (args.suggest_regions && !app.regionSuggestion()) return fail(app.regionSuggestionError());
     if (!window.writeScreenshot(*args.screenshot, &error)) return fail(error);
     return 0;
   }

@@ -81,6 +81,7 @@ void Studio::closeDocument() {
   endStroke(true);
   solve_job_.cancel();
   stopProjectJobs();
+  stopRegionSuggestion();
   resetViewState();
   solve_.reset();
   document_.reset();
@@ -348,13 +349,23 @@ void Studio::syncRenderer() {
     if (step_done) resolve_pending_ = true;
   }
   if (resolve_pending_ && !stroke_) startSolve(true);
+  // A suggested-regions preview shows its masks in place of the document's, until it is accepted or cancelled.
+  const MaskSuggestionResult* preview = regionSuggestion();
+  const std::uint64_t shown = preview ? preview->generation : 0;
+  if (shown != uploaded_preview_) {
+    mask_realloc_ = styles_dirty_ = markers_dirty_ = true;
+    uploaded_preview_ = shown;
+  }
+  const engine::MaskImage& masks = preview ? preview->suggestion.masks : doc.masks.image;
   // A region edit (or its undo) changes the number of planes: reallocate the texture.
-  mask_realloc_ = mask_realloc_ || doc.regionCount() != uploaded_mask_regions_;
-  uploaded_mask_regions_ = doc.regionCount();
+  mask_realloc_ = mask_realloc_ || masks.regions != uploaded_mask_regions_;
+  uploaded_mask_regions_ = masks.regions;
   if (mask_realloc_) {
-    renderer_.updateMask(doc.masks.image, {0, 0, doc.masks.width(), doc.masks.height()});
+    renderer_.updateMask(masks, {0, 0, masks.width, masks.height});
     mask_realloc_ = false;
     mask_dirty_ = {};
+  } else if (preview) {
+    // (the document's painted texels are uploaded with the whole image when the preview ends)
   } else if (!mask_dirty_.empty()) {
     renderer_.updateMask(doc.masks.image, mask_dirty_);
     mask_dirty_ = {};
@@ -417,6 +428,12 @@ void Studio::syncRenderer() {
 
 std::vector<render::RegionStyle> Studio::regionStyles() const {
   std::vector<render::RegionStyle> styles;
+  if (const MaskSuggestionResult* preview = regionSuggestion()) {
+    // The suggested regions in the palette's colours, all visible: what Accept gives.
+    for (int k = 0; k < preview->suggestion.masks.regions; ++k)
+      styles.push_back({regionPaletteColour(k), true});
+    return styles;
+  }
   for (size_t k = 0; k < region_colours_.size(); ++k) {
     render::RegionStyle style;
     style.colour = region_colours_[k];
@@ -431,6 +448,9 @@ std::vector<render::MarkerDot> Studio::markerDots() const {
   if (!document_) return dots;
   const Document& doc = *document_;
   const std::vector<render::RegionStyle> styles = regionStyles();
+  // Previewing suggested regions, the dots mix the suggested regions' colours by their m_k(q).
+  const MaskSuggestionResult* preview = regionSuggestion();
+  const Eigen::MatrixXf& marker_weights = preview ? preview->marker_weights : doc.marker_weights;
   for (size_t q = 0; q < doc.marker_points.size(); ++q) {
     const MarkerSurfacePoint& point = doc.marker_points[q];
     if (point.face < 0) continue;
@@ -442,8 +462,10 @@ std::vector<render::MarkerDot> Studio::markerDots() const {
     // The marker's colour mixes the region colours by its m_k(q): what the localized solve will see.
     glm::vec3 colour(0.0f);
     float total = 0.0f;
-    for (int k = 0; k < doc.marker_weights.cols() && k < static_cast<int>(styles.size()); ++k) {
-      const float m = doc.marker_weights(static_cast<Eigen::Index>(q), k) * (styles[k].visible ? 1.0f : 0.0f);
+    for (int k = 0; k < marker_weights.cols() && k < static_cast<int>(styles.size()) &&
+                    static_cast<Eigen::Index>(q) < marker_weights.rows();
+         ++k) {
+      const float m = marker_weights(static_cast<Eigen::Index>(q), k) * (styles[k].visible ? 1.0f : 0.0f);
       colour += m * styles[k].colour;
       total += m;
     }
@@ -526,7 +548,7 @@ int Studio::keyPresses(int key) const {
 bool Studio::busy() const {
   return clock_.playing() || stroke_.has_value() || views_.drag_marker >= 0 || views_.orbiting ||
          pending_open_.has_value() || solving() || exporting() || views_.compare_job.running() || placingMarkers() ||
-         suggestingBasis() || readingBasisTake() || project_ui_.autosave.running();
+         suggestingBasis() || readingBasisTake() || project_ui_.autosave.running() || suggestingRegions();
 }
 
 double Studio::idleSeconds() const {
@@ -558,6 +580,7 @@ void Studio::frameTick(double seconds) {
   handlePendingOpen(); // opens a requested project, or asks first when there are unsaved changes
   pollSolve();
   pollExport();
+  pollRegionSuggestion();
   pollCompareSolve();
   tickProjectHandling(seconds);
   clock_.advance(seconds);

@@ -29,6 +29,7 @@
 #include "render/renderer.h"
 #include "solve_job.h"
 #include "studio_settings.h"
+#include "suggest_regions_panel.h"
 #include "view_state.h"
 
 namespace studio {
@@ -274,6 +275,28 @@ public:
   // What the Regions panel's rename field holds (the selected region's name unless the user is typing).
   std::string renameFieldText() const { return rename_buffer_; }
 
+  // [SECTION] Suggested regions (studio_suggest.cpp; the window is suggest_regions_panel.cpp)
+  // Opens the "Suggest regions" window (the Regions panel's "Suggest regions..." button).
+  void showSuggestRegions();
+  bool suggestRegionsWindowOpen() const { return suggest_regions_.window; }
+  // Starts engine::suggestMasks (K regions, sides, feather) at the document's mask resolution in the background,
+  // with the per-region report on the document's markers; when it lands, the views preview it (regionSuggestion).
+  // Opens the window. @return false (regionSuggestionError says why) without a project or while one runs; a bad K
+  //         or feather fails in the job and is reported the same way
+  bool suggestRegions(int regions, engine::SideSplit sides, double feather);
+  bool suggestingRegions() const { return suggest_regions_.job.running(); }
+  // Waits for the suggestion (the next frameTick shows it). @return true if it finished in time
+  bool waitForRegionSuggestion(double seconds) { return suggest_regions_.job.wait(seconds); }
+  // The suggestion the views show in place of the document's masks; null when none is previewed. The document
+  // itself is unchanged until acceptRegionSuggestion().
+  const MaskSuggestionResult* regionSuggestion() const;
+  // Replaces the masks and region names with the previewed suggestion as one undo step ("Suggest K regions"), closes
+  // the window and re-solves as after any region edit. @return false without a preview or while a stroke is open
+  bool acceptRegionSuggestion();
+  // Closes the window and ends the preview (a suggestion still running is dropped when it lands); nothing changes.
+  void cancelRegionSuggestion();
+  const std::string& regionSuggestionError() const { return suggest_regions_.error; }
+
 private:
   // [SECTION] Frame steps (studio.cpp)
   void pollSolve();
@@ -323,6 +346,10 @@ private:
   void drawWeightCurves(const glm::vec2& size);
   void drawHelp();
   void drawDialogs();
+  // [SECTION] Suggested regions (studio_suggest.cpp)
+  void pollRegionSuggestion();
+  void stopRegionSuggestion(); // waits for a running suggestion and drops it (closing the document)
+  void drawSuggestRegions();
 
   // [SECTION] Views and their input (studio_views.cpp)
   void drawViewport(const ScreenRect& rect);
@@ -390,6 +417,7 @@ private:
   int rename_region_ = -1;
   char rename_buffer_[128] = {};
   bool rename_typing_ = false; // the rename field had the keyboard in the last frame
+  SuggestRegionsUi suggest_regions_; // "Suggest regions...": its window, job and previewed suggestion
   int selected_marker_ = -1;
 
   // [SECTION] Views
@@ -407,6 +435,7 @@ private:
   engine::TexelRect mask_dirty_;
   bool mask_realloc_ = true;
   int uploaded_mask_regions_ = -1;
+  std::uint64_t uploaded_preview_ = 0; // generation of the suggestion whose masks the renderer has (0: the document's)
   int uploaded_frame_ = -1;
 };
 

@@ -180,6 +180,10 @@ void Studio::drawRegions() {
   ImGui::BeginDisabled(regions < 2);
   if (ImGui::Button("- Remove")) removeRegion(brush_.region);
   ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Suggest regions...")) showSuggestRegions();
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Suggest K region masks from the rig's deformation, previewed before they replace these");
   // Rename the selected region; one undo step when the field is left after an edit.
   // The field shows the selected region's name unless it is being typed in (a region edit or an undo may have
   // changed the name or the selection).
@@ -449,6 +453,7 @@ void Studio::drawHelp() {
 void Studio::drawDialogs() {
   drawProjectDialogs();
   drawSuggestionWindow();
+  drawSuggestRegions();
 }
 
 } // namespace studio

@@ -467,6 +467,7 @@ void Studio::paintInput(bool down, const std::optional<glm::vec2>& uv) {
   }
   if (!stroke_) {
     if (stroke_cancelled_) return; // Esc cancelled the stroke this button press belongs to
+    if (regionSuggestion()) return; // the views preview suggested masks: paint after Accept or Cancel
     doc.painter->setMirror(mirror_, 0.5f);
     stroke_.emplace(*doc.painter, &doc.undo, brush_);
     if (!stroke_->status()) {
