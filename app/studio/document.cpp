@@ -150,6 +150,12 @@ engine::Status saveDocument(Document& doc, const std::filesystem::path& path_in)
   for (int k = 0; k < doc.regionCount(); ++k) {
     engine::MaskSource source;
     source.region = doc.masks.region_names[k];
+    // a region keeps its include/exclude lists (matched by name: they name the region's shapes, not its slot)
+    for (const engine::MaskSource& old : doc.project.masks)
+      if (old.region == source.region) {
+        source.include_shapes = old.include_shapes;
+        source.exclude_shapes = old.exclude_shapes;
+      }
     if (!moved && k < static_cast<int>(doc.project.masks.size()) && !doc.project.masks[k].path.empty())
       source.path = doc.project.masks[k].path;
     else

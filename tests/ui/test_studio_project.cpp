@@ -264,6 +264,27 @@ TEST(StudioProject, SaveAsWritesMasksAndProjectElsewhereAndReloadsTheSame) {
   frames(app, 2);
 }
 
+// The studio cannot edit a region's include/exclude lists (region_influence.h), but saving must not drop them.
+TEST(StudioProject, SavingKeepsTheRegionsIncludeAndExcludeLists) {
+  ScopedConfig config;
+  const fs::path project = test_support::writeSample(config.dir);
+  nlohmann::json json = nlohmann::json::parse(test_support::readText(project));
+  json["masks"][0]["exclude"] = {"blink"};
+  json["masks"][1]["include"] = {"jawOpen"};
+  config.dir.write(fs::relative(project, config.dir.path()).string(), json.dump(2));
+  HeadlessImGui imgui;
+  render::MockRenderer renderer;
+  studio::Studio app(renderer, testOptions());
+  ASSERT_TRUE(app.openProject(project)) << app.error();
+  frames(app, 2);
+  paintDrag(app);
+  ASSERT_TRUE(app.save()) << app.error();
+  const nlohmann::json saved = nlohmann::json::parse(test_support::readText(project));
+  EXPECT_EQ(saved["masks"][0]["exclude"], nlohmann::json({"blink"})) << saved["masks"].dump();
+  EXPECT_EQ(saved["masks"][1]["include"], nlohmann::json({"jawOpen"})) << saved["masks"].dump();
+  EXPECT_FALSE(saved["masks"][2].contains("include") || saved["masks"][2].contains("exclude"));
+}
+
 TEST(StudioProject, UnsavedChangesGuardOnQuitAndOnOpen) {
   ScopedConfig config;
   const fs::path a = test_support::writeSample(config.dir);
