@@ -95,27 +95,32 @@ void SolveJob::run(engine::Project project, int take_index, Eigen::MatrixXf mark
   }
   // The basis and stabilizer depend only on the project; reuse them when only the masks changed.
   if (!reuse_setup || !setup_) {
-    auto setup = std::make_unique<engine::RetargetSetup>();
-    result.status = engine::prepareRetarget(project, overrides_, cache_, *setup);
+    auto basis = std::make_unique<engine::RetargetSetup>();
+    result.status = engine::prepareBasisSetup(project, overrides_, cache_, *basis);
     targets_.reset();
     if (!result.status) {
       setup_.reset();
       return finish();
     }
-    setup_ = std::move(setup);
+    setup_ = std::move(basis);
   }
-  engine::RetargetSetup& setup = *setup_;
-  // Live masks: the painted m_k(q) (and regions added or removed since the save) replace what prepareRetarget read
-  // from the PNG files.
-  if (setup.mode == engine::SolveMode::localized && marker_weights.rows() == setup.markerCount() &&
-      marker_weights.cols() == static_cast<Eigen::Index>(region_names.size())) {
-    setup.A = marker_weights.cast<double>();
-    setup.region_names = region_names;
-    // and the shapes each region solves, from the live masks' influence (with min_influence 0: every shape)
-    const bool fits =
-        solved.rows() == setup.shapeCount() && solved.cols() == static_cast<Eigen::Index>(region_names.size());
-    setup.solved = fits ? solved : solver::ShapeMask();
-  }
+  // The regions: the live masks' m_k(q), with the regions added or removed since the save and the shapes each region
+  // solves by the influence of the masks as painted; or the global solve's one region. Without live weights (markers
+  // without UVs) the project's own set-up gives its error.
+  engine::RetargetSetup setup = *setup_;
+  const std::string file = project.file.string();
+  const bool live = marker_weights.rows() == setup.markerCount() &&
+                    marker_weights.cols() == static_cast<Eigen::Index>(region_names.size());
+  const bool solved_fits =
+      solved.rows() == setup.shapeCount() && solved.cols() == static_cast<Eigen::Index>(region_names.size());
+  if (setup.mode == engine::SolveMode::global)
+    result.status = engine::setGlobalRegion(setup, file);
+  else if (live)
+    result.status = engine::setRegions(setup, marker_weights.cast<double>(), region_names,
+                                       solved_fits ? solved : solver::ShapeMask(), {}, file);
+  else
+    result.status = engine::prepareRetarget(project, overrides_, cache_, setup);
+  if (!result.status) return finish();
 
   const engine::Take* take = cache_.get(result.take_file, result.status);
   if (take == nullptr) return finish();

@@ -1,6 +1,7 @@
 #pragma once
-// SolveJob: retargets a whole take on a worker thread (engine::prepareRetarget + engine::retargetTake) so the UI
-// never waits for it; the UI polls progress() and takes the finished weights with takeResult().
+// SolveJob: retargets a whole take on a worker thread (engine::prepareBasisSetup + setRegions with the live marker
+// weights, then engine::retargetTake) so the UI never waits for it; the UI polls progress() and takes the finished
+// weights with takeResult().
 #include <Eigen/Core>
 #include <atomic>
 #include <filesystem>
@@ -20,7 +21,7 @@ namespace studio {
 
 // A solved take.
 struct SolveResult {
-  engine::Status status;           // could the solve run at all
+  engine::Status status; // could the solve run at all
   // Rig shapes without a basis pose (Project::shapesWithoutPose): the take is read (rate, frame_count, head_rms) but
   // not solved until each has one; status then says so.
   std::vector<std::string> shapes_without_pose;
@@ -55,11 +56,12 @@ public:
   // @param[in] project         copied; the worker never touches the caller's
   // @param[in] take_index      index into project.takes
   // @param[in] marker_weights  #face markers by #regions live m_k(q) (the masks as painted, not as saved); used in
-  //                            localized mode instead of the weights prepareRetarget derives from the mask files
+  //                            localized mode (engine::setRegions), so the mask files are not read
   // @param[in] mask_revision   stored in the result
-  // @param[in] reuse_setup     keep the previous prepareRetarget() result (same project, only the masks changed)
+  // @param[in] reuse_setup     keep the previous engine::prepareBasisSetup() result (same project, only the masks
+  //                            changed)
   // @param[in] solved          #shapes by #regions: the shapes each region solves, from the live masks' influence
-  //                            (Document::solved_shapes); replaces the setup's with the marker weights
+  //                            (Document::solved_shapes)
   void start(const engine::Project& project, int take_index, const Eigen::MatrixXf& marker_weights,
              const std::vector<std::string>& region_names, const solver::ShapeMask& solved, std::uint64_t mask_revision,
              bool reuse_setup);
