@@ -41,7 +41,7 @@ TEST(StudioBasisScreenshot, TimelineShowsTheHeadFitCurveAndItsThreshold) {
     render::MockRenderer mock;
     studio::Studio layout(mock, testOptions());
     ASSERT_TRUE(layout.openProject(project)) << layout.error();
-    ASSERT_TRUE(layout.waitForSolve(120.0));
+    ASSERT_TRUE(layout.waitForSolve(test_support::kJobWaitSeconds));
     for (int i = 0; i < 3; ++i)
       layout.frameTick(1.0 / 60.0);
     ASSERT_FALSE(layout.headFit().empty());

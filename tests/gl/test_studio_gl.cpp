@@ -310,7 +310,7 @@ TEST(StudioGl, PlaybackAdvancesAtTheTakeRate) {
   std::string error;
   ASSERT_TRUE(s.init(error)) << error;
   ASSERT_TRUE(s.app->openProject(project)) << s.app->error();
-  ASSERT_TRUE(s.app->waitForSolve(120.0));
+  ASSERT_TRUE(s.app->waitForSolve(test_support::kJobWaitSeconds));
   s.frames(2, 0.0);
   ASSERT_TRUE(s.app->hasSolve());
   const double rate = s.app->clock().rate();

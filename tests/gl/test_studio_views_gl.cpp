@@ -116,8 +116,8 @@ TEST(StudioViewsGl, SideBySideHalvesDifferWhereTheExpressionIsOneSided) {
   s.app->display().mask_opacity = 0.0f; // shading only: the halves differ by shape, not by colour
   s.app->display().side_by_side = true;
   s.frames(2);
-  ASSERT_TRUE(s.app->waitForSolve(120.0));
-  ASSERT_TRUE(s.app->waitForCompareSolve(120.0));
+  ASSERT_TRUE(s.app->waitForSolve(test_support::kJobWaitSeconds));
+  ASSERT_TRUE(s.app->waitForCompareSolve(test_support::kJobWaitSeconds));
   s.frames(2);
   ASSERT_TRUE(s.app->hasSolve());
   ASSERT_TRUE(s.app->hasCompareSolve());

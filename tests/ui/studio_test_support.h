@@ -15,6 +15,11 @@
 
 namespace test_support {
 
+// How long a test waits for a background job (solve, placement, suggestion, export, autosave) before it fails. A
+// guard against a job that never ends, not a speed requirement: under ASan on a loaded 2-core machine a placement
+// took over 120 s (the bound was 60-120 s then). The ctest timeout (900 s, 1800 s under ASan) is the outer guard.
+inline constexpr double kJobWaitSeconds = 600.0;
+
 // A Dear ImGui context without platform or renderer backend (Debian's imgui 1.86 has no null backend): display
 // size set, font atlas built, no .ini file. The test drives io.MousePos / MouseDown / KeysDown itself.
 class HeadlessImGui {

@@ -44,7 +44,7 @@ void frames(studio::Studio& app, int n, double seconds = 1.0 / 60.0) {
 // Lets the running solve land (and draws the frames after it).
 void settle(studio::Studio& app) {
   frames(app, 1);
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   frames(app, 2);
 }
 
@@ -218,7 +218,7 @@ TEST(StudioBasis, SuggestFromTakeListsTheEnginesHoldsJumpsToThemAndAcceptsUndoab
   ASSERT_TRUE(app.suggestBasis(false)) << app.error();
   EXPECT_FALSE(app.suggestBasis(false)) << "one search at a time";
   frames(app, 2); // the progress bar while it runs (the UI thread does not wait)
-  ASSERT_TRUE(app.waitForSuggestion(120.0));
+  ASSERT_TRUE(app.waitForSuggestion(test_support::kJobWaitSeconds));
   frames(app, 3); // the "Suggested basis" window
   ASSERT_TRUE(app.basisSuggestion().has_value()) << app.suggestionError();
   const engine::TakeBasisSuggestion& suggestion = *app.basisSuggestion();
@@ -307,7 +307,7 @@ TEST(StudioBasis, SuggestFromTakeWithoutMarkerUvsShowsTheEnginesError) {
   settle(app);
   openSidebarHeader("Basis");
   ASSERT_TRUE(app.suggestBasis(true));
-  ASSERT_TRUE(app.waitForSuggestion(120.0));
+  ASSERT_TRUE(app.waitForSuggestion(test_support::kJobWaitSeconds));
   frames(app, 2);
   EXPECT_FALSE(app.basisSuggestion().has_value());
   EXPECT_NE(app.suggestionError().find("UV"), std::string::npos) << app.suggestionError();

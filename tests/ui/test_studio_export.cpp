@@ -26,13 +26,13 @@ studio::StudioOptions exportTestOptions() {
 // Opens the sample and waits for its first take to be solved.
 void openSolvedSample(studio::Studio& app, const TempDir& dir) {
   ASSERT_TRUE(app.openProject(test_support::writeSample(dir))) << app.error();
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   app.frameTick(1.0 / 60.0);
   ASSERT_TRUE(app.hasSolve());
 }
 
 void finishExport(studio::Studio& app) {
-  ASSERT_TRUE(app.waitForExport(120.0));
+  ASSERT_TRUE(app.waitForExport(test_support::kJobWaitSeconds));
   app.frameTick(1.0 / 60.0);
 }
 

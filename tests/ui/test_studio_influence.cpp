@@ -25,7 +25,7 @@ void frames(studio::Studio& app, int n) {
 
 void settle(studio::Studio& app) {
   frames(app, 1);
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   frames(app, 2);
 }
 

@@ -119,7 +119,7 @@ TEST(StudioInput, EveryTapIsSeenAtALowFrameRate) {
   SampleStudio s;
   studio::Studio& app = s.app;
   ASSERT_TRUE(s.open()) << app.error();
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   app.frameTick(0.3);
   auto tap = [&](std::initializer_list<int> keys) {
     for (int key : keys)
@@ -184,7 +184,7 @@ TEST(StudioIdle, WaitsWhenNothingHappensAndDrawsWhileSomethingDoes) {
   ASSERT_TRUE(s.open()) << app.error();
   EXPECT_GT(app.idleSeconds(), 0.0);
   EXPECT_LE(app.idleSeconds(), 0.25) << "a solve runs: its progress bar moves";
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   for (int i = 0; i < 6; ++i)
     app.frameTick(1.0 / 60.0);
   EXPECT_EQ(app.idleSeconds(), studio::Studio::kIdleForever);
@@ -205,7 +205,7 @@ TEST(StudioIdle, WaitsWhenNothingHappensAndDrawsWhileSomethingDoes) {
   // Unsaved masks: wake when the autosave is due.
   ASSERT_TRUE(app.addRegion("x"));
   app.frameTick(1.0 / 60.0); // the edit re-solves
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   for (int i = 0; i < 5; ++i)
     app.frameTick(1.0 / 60.0);
   const double wait = app.idleSeconds();
@@ -215,9 +215,10 @@ TEST(StudioIdle, WaitsWhenNothingHappensAndDrawsWhileSomethingDoes) {
 
 std::atomic<int> g_wakes{0};
 
-// The job sets "not running" just before it calls the handler: give it a moment.
+// The job sets "not running" just before it calls the handler: give it a moment (a bound against a handler that is
+// never called, not a speed requirement).
 bool wokenMoreThan(int count) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(test_support::kJobWaitSeconds);
   while (g_wakes.load() <= count && std::chrono::steady_clock::now() < end)
     std::this_thread::yield();
   return g_wakes.load() > count;
@@ -229,12 +230,12 @@ TEST(StudioIdle, AFinishedBackgroundJobWakesTheLoop) {
   g_wakes = 0;
   studio::setUiWakeHandler([] { ++g_wakes; });
   ASSERT_TRUE(s.open()) << app.error();
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   EXPECT_TRUE(wokenMoreThan(0)) << "the solve's end woke the loop";
   const int after_solve = g_wakes.load();
   app.frameTick(1.0 / 60.0);
   ASSERT_TRUE(app.placeMarkers());
-  ASSERT_TRUE(app.waitForPlacement(60.0));
+  ASSERT_TRUE(app.waitForPlacement(test_support::kJobWaitSeconds));
   EXPECT_TRUE(wokenMoreThan(after_solve)) << "so did the placement's";
   studio::setUiWakeHandler(nullptr);
 }

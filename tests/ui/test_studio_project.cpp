@@ -90,7 +90,7 @@ TEST(StudioProject, BasisEditUseCurrentFrameUndoAndErrors) {
   render::MockRenderer renderer;
   studio::Studio app(renderer, testOptions());
   ASSERT_TRUE(app.openProject(project)) << app.error();
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   frames(app, 2);
   ASSERT_TRUE(app.hasSolve()) << app.solve()->status.text();
   studio::Document& doc = *app.document();
@@ -110,7 +110,7 @@ TEST(StudioProject, BasisEditUseCurrentFrameUndoAndErrors) {
   frames(app, 1);
   // (counted, not caught running: the sample's solve can finish within the frame)
   EXPECT_GT(app.solvesStarted(), solves_before) << "the basis edit re-runs the solve";
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   frames(app, 1);
   ASSERT_TRUE(app.hasSolve()) << app.solve()->status.text();
   EXPECT_GT((app.solve()->weights - weights_before).cwiseAbs().maxCoeff(), 0.05f)
@@ -121,7 +121,7 @@ TEST(StudioProject, BasisEditUseCurrentFrameUndoAndErrors) {
   EXPECT_EQ(doc.project.basis_shapes.at("blink").first, 10);
   EXPECT_FALSE(doc.undo.isModified());
   frames(app, 1);
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   frames(app, 1);
   ASSERT_TRUE(app.hasSolve());
   EXPECT_LT((app.solve()->weights - weights_before).cwiseAbs().maxCoeff(), 1e-5f);
@@ -174,13 +174,13 @@ TEST(StudioProject, BasisOutOfRangeOnAnUnreadTakeIsReportedByTheSolve) {
   render::MockRenderer renderer;
   studio::Studio app(renderer, testOptions());
   ASSERT_TRUE(app.openProject(project)) << app.error();
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   frames(app, 1);
   // The training take was never read by the panel: the edit is accepted and prepareRetarget names the problem.
   const engine::BasisFrames blink = app.basisPose(0);
   ASSERT_TRUE(app.setBasisPose(0, {blink.take, 100000, 100000}));
   frames(app, 1);
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   frames(app, 1);
   ASSERT_TRUE(app.solve().has_value());
   EXPECT_FALSE(app.solve()->status.ok());
@@ -442,10 +442,10 @@ TEST(StudioProject, AutosaveAfterNSecondsOfUnsavedMasksAndRecoverOnReopen) {
     painted_names = doc.masks.region_names;
     // 4 s of unsaved state: not yet; the 5th second: written (in the background).
     frames(app, 4, 1.0);
-    ASSERT_TRUE(app.waitForAutosave(10.0));
+    ASSERT_TRUE(app.waitForAutosave(test_support::kJobWaitSeconds));
     EXPECT_FALSE(fs::exists(recovery)) << "autosaved before N seconds";
     frames(app, 1, 1.0);
-    ASSERT_TRUE(app.waitForAutosave(10.0));
+    ASSERT_TRUE(app.waitForAutosave(test_support::kJobWaitSeconds));
     frames(app, 1, 0.0);
     ASSERT_TRUE(fs::exists(recovery)) << app.error();
     fs::path owner;
@@ -505,7 +505,7 @@ TEST(StudioProject, DiscardedOrOutdatedRecoveryIsNotRestored) {
     saved_masks = app.document()->masks.image.data;
     paintDrag(app);
     frames(app, 2, 1.0);
-    ASSERT_TRUE(app.waitForAutosave(10.0));
+    ASSERT_TRUE(app.waitForAutosave(test_support::kJobWaitSeconds));
     recovery = app.recoveryFile();
     ASSERT_TRUE(fs::exists(recovery));
   }
@@ -523,7 +523,7 @@ TEST(StudioProject, DiscardedOrOutdatedRecoveryIsNotRestored) {
     frames(app, 2); // lays out the UV view
     paintDrag(app);
     frames(app, 2, 1.0);
-    ASSERT_TRUE(app.waitForAutosave(10.0));
+    ASSERT_TRUE(app.waitForAutosave(test_support::kJobWaitSeconds));
     ASSERT_TRUE(fs::exists(recovery));
     ASSERT_TRUE(app.document()->undo.undo());
     frames(app, 1);
@@ -531,7 +531,7 @@ TEST(StudioProject, DiscardedOrOutdatedRecoveryIsNotRestored) {
     // A recovery file older than the project (saved since, e.g. by the CLI) is not offered.
     paintDrag(app);
     frames(app, 2, 1.0);
-    ASSERT_TRUE(app.waitForAutosave(10.0));
+    ASSERT_TRUE(app.waitForAutosave(test_support::kJobWaitSeconds));
     ASSERT_TRUE(fs::exists(recovery));
   }
   fs::last_write_time(project, fs::last_write_time(recovery) + std::chrono::seconds(5));
@@ -646,7 +646,7 @@ TEST(StudioProject, PlaceMarkersButtonSetsUvsUndoablyAndResolves) {
   ASSERT_TRUE(app.placeMarkers());
   EXPECT_FALSE(app.placeMarkers()) << "one placement at a time";
   frames(app, 2); // the progress bar draws while it runs
-  ASSERT_TRUE(app.waitForPlacement(120.0));
+  ASSERT_TRUE(app.waitForPlacement(test_support::kJobWaitSeconds));
   frames(app, 1);
   ASSERT_EQ(doc.project.marker_uv.size(), doc.project.face_markers.size()) << app.error();
   EXPECT_TRUE(doc.markers_complete);
@@ -678,7 +678,7 @@ TEST(StudioProject, PlaceMarkersButtonSetsUvsUndoablyAndResolves) {
   EXPECT_LT(worst, 0.02) << "placed UVs are off the generator's";
   // The solve restarts with the new marker weights.
   frames(app, 1);
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   frames(app, 1);
   ASSERT_TRUE(app.hasSolve()) << app.solve()->status.text();
 

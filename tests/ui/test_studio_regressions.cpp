@@ -32,7 +32,7 @@ struct App {
     project = test_support::writeSample(config.dir);
     ASSERT_TRUE(app.openProject(project)) << app.error();
     if (wait) {
-      ASSERT_TRUE(app.waitForSolve(120.0));
+      ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
     }
     frames(3);
   }
@@ -99,7 +99,7 @@ TEST(StudioRegressions, SideBySideHeatColoursTheGlobalPaneByTheGlobalSolvesFit) 
   a.app.display().side_by_side = true;
   a.app.display().residual_heat = true;
   a.frames(1);
-  ASSERT_TRUE(a.app.waitForCompareSolve(120.0));
+  ASSERT_TRUE(a.app.waitForCompareSolve(test_support::kJobWaitSeconds));
   a.app.clock().seek(200);
   a.frames(3);
   ASSERT_TRUE(a.app.hasCompareSolve());
@@ -313,7 +313,7 @@ TEST(StudioRegressions, MissingOrCorruptMaskOpensTheRegionEmptyWithAWarningAndSa
   EXPECT_LT(doc.masks.image.at(0, x, y), 1e-6f);
   EXPECT_LT(doc.masks.image.at(3, x, y), 1e-6f);
   // The take still solves (with the masks as they are).
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   for (int i = 0; i < 3; ++i)
     app.frameTick(1.0 / 60.0);
   EXPECT_TRUE(app.hasSolve()) << (app.solve() ? app.solve()->status.text() : "no solve");
@@ -401,7 +401,7 @@ TEST(StudioRegressions, TimelineListsTheTrainingTakeSoAPoseCanBePickedFromIt) {
     EXPECT_EQ(takes[t], a.doc().project.takes[t]);
   EXPECT_EQ(takes.back().filename(), "training.c3d");
   a.app.selectTake(static_cast<int>(performances));
-  ASSERT_TRUE(a.app.waitForSolve(120.0));
+  ASSERT_TRUE(a.app.waitForSolve(test_support::kJobWaitSeconds));
   a.frames(2);
   EXPECT_EQ(a.app.timelineTake(), takes.back());
   ASSERT_TRUE(a.app.hasSolve()) << a.app.solve()->status.text();

@@ -73,7 +73,7 @@ TEST(StudioUi, SampleFramePathUploadsOnlyWhatChanged) {
   EXPECT_EQ(renderer.marker_count, doc.project.face_markers.size());
 
   // The solve lands on a later frame; the renderer then gets that frame's #K by #S weights.
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   app.frameTick(1.0 / 60.0);
   ASSERT_TRUE(app.hasSolve()) << (app.solve() ? app.solve()->status.text() : "no result");
   const studio::SolveResult& solve = *app.solve();
@@ -96,7 +96,7 @@ TEST(StudioUi, ShortcutsToggleHelpAndStepFrames) {
   render::MockRenderer renderer;
   studio::Studio app(renderer, testOptions());
   ASSERT_TRUE(app.openProject(project)) << app.error();
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   app.frameTick(1.0 / 60.0);
   auto press = [&](int key) {
     HeadlessImGui::key(key, true);
@@ -193,7 +193,7 @@ TEST(StudioUi, RegionEditsAreUndoableAndReachTheRenderer) {
   EXPECT_TRUE(doc.masks.image.data == before);
   EXPECT_EQ(renderer.mask_regions, 4);
   // The re-solve after the edits used the live regions.
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   app.frameTick(1.0 / 60.0);
   ASSERT_TRUE(app.hasSolve()) << app.solve()->status.text();
   EXPECT_EQ(app.solve()->region_count, 4);

@@ -33,7 +33,7 @@ struct App {
   void open(bool wait = true) {
     ASSERT_TRUE(app.openProject(test_support::writeSample(dir))) << app.error();
     if (wait) {
-      ASSERT_TRUE(app.waitForSolve(120.0));
+      ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
     }
     frames(3);
     if (wait) {
@@ -244,7 +244,7 @@ TEST(StudioViews, SideBySideShowsTwoViewsWithTheGlobalSolve) {
   a.open();
   a.app.display().side_by_side = true;
   a.frames(1);
-  ASSERT_TRUE(a.app.waitForCompareSolve(120.0));
+  ASSERT_TRUE(a.app.waitForCompareSolve(test_support::kJobWaitSeconds));
   a.app.clock().seek(200);
   a.frames(2);
   ASSERT_TRUE(a.app.hasCompareSolve());

@@ -100,7 +100,7 @@ TEST(StudioInputGl, OneFramePressReleasePairsAtALowFrameRateAreAllSeen) {
   MOCAPBLEND_INPUT_WINDOW(w);
   studio::Studio& app = *w.app;
   ASSERT_TRUE(app.openProject(test_support::writeSample(w.config.dir))) << app.error();
-  ASSERT_TRUE(app.waitForSolve(120.0));
+  ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   w.frames(2);
   ASSERT_GT(app.clock().frameCount(), 10);
   // The six taps the issue found ignored: X, Esc, F1, W, Right, Ctrl+Z.
