@@ -2,15 +2,11 @@
 // BasisSuggestionJob: the Basis panel's "Suggest from take". On a worker thread it runs
 // engine::suggestBasisFromTakes (where the actor holds each rig shape in range-of-motion takes), like
 // `mocapblend suggest-basis`, so the UI never waits for it.
-#include <atomic>
-#include <condition_variable>
 #include <cstdint>
 #include <filesystem>
-#include <mutex>
-#include <optional>
-#include <thread>
 #include <vector>
 
+#include "background_job.h"
 #include "engine/project.h"
 #include "engine/rig.h"
 #include "engine/status.h"
@@ -26,11 +22,6 @@ struct BasisSuggestionResult {
 
 class BasisSuggestionJob {
 public:
-  BasisSuggestionJob() = default;
-  ~BasisSuggestionJob() { wait(); }
-  BasisSuggestionJob(const BasisSuggestionJob&) = delete;
-  BasisSuggestionJob& operator=(const BasisSuggestionJob&) = delete;
-
   // Starts searching `takes` for every rig shape's hold. All inputs are copied.
   // @param[in] project   needs basis.neutral and every face marker's UV
   // @param[in] rig       the project's loaded rig
@@ -39,21 +30,16 @@ public:
   // @return false (nothing started) while a search runs
   bool start(const engine::Project& project, const engine::Rig& rig, const std::vector<std::filesystem::path>& takes,
              std::uint64_t revision);
-  bool running() const { return running_.load(); }
+  bool running() const { return job_.running(); }
   // Fraction done in [0, 1]: 0.1 reading and matching (the engine reports no finer progress), 1 done.
-  double progress() const { return progress_.load(); }
+  double progress() const { return job_.progress(); }
   // Blocks (on a condition variable) until the search is done or `seconds` passed. @return true if none runs
-  bool wait(double seconds = 1e9);
+  bool wait(double seconds = 1e9) { return job_.wait(seconds); }
   // Moves the finished result out, once. @return false if none is ready
-  bool takeResult(BasisSuggestionResult& out);
+  bool takeResult(BasisSuggestionResult& out) { return job_.takeResult(out); }
 
 private:
-  std::thread worker_;
-  std::atomic<bool> running_{false};
-  std::atomic<double> progress_{0.0};
-  std::mutex mutex_;
-  std::condition_variable done_;
-  std::optional<BasisSuggestionResult> result_;
+  BackgroundJob<BasisSuggestionResult> job_;
 };
 
 } // namespace studio

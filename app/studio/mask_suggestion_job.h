@@ -4,15 +4,11 @@
 // region solves, the markers it weights), like `mocapblend suggest-masks`, so the UI never waits for it (about 1-2 s
 // on ICT-FaceKit at 2048^2).
 #include <Eigen/Core>
-#include <atomic>
-#include <condition_variable>
 #include <cstdint>
-#include <mutex>
-#include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "background_job.h"
 #include "engine/mask_suggestion.h"
 #include "engine/region_report.h"
 #include "engine/rig.h"
@@ -40,11 +36,6 @@ struct MaskSuggestionResult {
 
 class MaskSuggestionJob {
 public:
-  MaskSuggestionJob() = default;
-  ~MaskSuggestionJob() { wait(); }
-  MaskSuggestionJob(const MaskSuggestionJob&) = delete;
-  MaskSuggestionJob& operator=(const MaskSuggestionJob&) = delete;
-
   // Starts suggesting masks. All inputs are copied.
   // @param[in] rig       the project's loaded rig
   // @param[in] sampling  engine::vertexMaskSampling of the rig's neutral (Document::sampling)
@@ -53,22 +44,17 @@ public:
   // @return the generation stored in the result, or 0 (nothing started) while a suggestion runs
   std::uint64_t start(const engine::Rig& rig, const engine::VertexMaskSampling& sampling,
                       const engine::MaskSuggestionOptions& options, const MaskReportInputs& report);
-  bool running() const { return running_.load(); }
+  bool running() const { return job_.running(); }
   // Fraction done in [0, 1]: 0.1 while suggesting (the engine reports no finer progress), 1 done.
-  double progress() const { return progress_.load(); }
+  double progress() const { return job_.progress(); }
   // Blocks (on a condition variable) until the suggestion is done or `seconds` passed. @return true if none runs
-  bool wait(double seconds = 1e9);
+  bool wait(double seconds = 1e9) { return job_.wait(seconds); }
   // Moves the finished result out, once. @return false if none is ready
-  bool takeResult(MaskSuggestionResult& out);
+  bool takeResult(MaskSuggestionResult& out) { return job_.takeResult(out); }
 
 private:
-  std::thread worker_;
-  std::atomic<bool> running_{false};
-  std::atomic<double> progress_{0.0};
+  BackgroundJob<MaskSuggestionResult> job_;
   std::uint64_t generation_ = 0; // of the last start (UI thread only)
-  std::mutex mutex_;
-  std::condition_variable done_;
-  std::optional<MaskSuggestionResult> result_;
 };
 
 } // namespace studio
