@@ -22,7 +22,17 @@ endfunction()
 
 file(GLOB GL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 mocapblend_add_gl_test(test_gl ${GL_TEST_SOURCES})
-gtest_discover_tests(test_gl DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
+# Under ASan: Mesa's DRI driver is dlclosed when a GL program ends (glfwTerminate, as mocapblend-studio does), and the
+# memory it still held then shows as LSan leaks from an "<unknown module>" that tests/lsan.supp cannot name. Preloaded
+# into the GL tests (and the studio they start), the driver stays loaded to the end and its memory stays reachable.
+set(GL_TEST_ENV "")
+if(ASAN OR FUZZ)
+  find_file(MESA_SWRAST_DRI swrast_dri.so PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri NO_DEFAULT_PATH)
+  if(MESA_SWRAST_DRI)
+    set(GL_TEST_ENV ENVIRONMENT "LD_PRELOAD=${MESA_SWRAST_DRI}")
+  endif()
+endif()
+gtest_discover_tests(test_gl DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl ${GL_TEST_ENV})
 
 file(GLOB GL_INPUT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/input/*.cpp)
 mocapblend_add_gl_test(test_gl_input ${GL_INPUT_TEST_SOURCES})
@@ -30,4 +40,5 @@ mocapblend_add_gl_test(test_gl_input ${GL_INPUT_TEST_SOURCES})
 target_link_libraries(test_gl_input PRIVATE X11::X11 ${CMAKE_DL_LIBS})
 set_target_properties(test_gl_input PROPERTIES CROSSCOMPILING_EMULATOR "xvfb-run;-a;-s;-screen 0 1280x800x24")
 # (one at a time: concurrent `xvfb-run -a` can pick the same display number)
-gtest_discover_tests(test_gl_input DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl RESOURCE_LOCK own_xvfb_display)
+gtest_discover_tests(test_gl_input DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl RESOURCE_LOCK own_xvfb_display
+                     ${GL_TEST_ENV})
