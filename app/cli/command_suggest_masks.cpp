@@ -67,8 +67,7 @@ fs::path freshFolder(const fs::path& base) {
   return candidate;
 }
 
-void printSuggestion(const engine::MaskSuggestion& suggestion, const engine::MaskSuggestionOptions& options,
-                     double min_influence) {
+void printSuggestion(const engine::MaskSuggestion& suggestion, const engine::MaskSuggestionOptions& options) {
   const engine::MirrorPlane& m = suggestion.mirror;
   std::printf("mirror plane: normal (%.4f, %.4f, %.4f), offset %.4f (mesh units); reflected vertices land %.4f from\n"
               "  the mesh (RMS), %.0f%% within 1%% of its size\n",
@@ -83,7 +82,6 @@ void printSuggestion(const engine::MaskSuggestion& suggestion, const engine::Mas
   }
   for (const auto& note : suggestion.notes)
     std::printf("note: %s\n", note.c_str());
-  (void)min_influence;
 }
 
 } // namespace
@@ -135,7 +133,7 @@ int runSuggestMasks(const Words& words) {
     s.file = project.file.string();
     return fail(s);
   }
-  printSuggestion(suggestion, options, project.min_influence);
+  printSuggestion(suggestion, options);
 
   std::vector<engine::MaskSource> sources;
   std::vector<std::string> names;

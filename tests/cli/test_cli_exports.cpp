@@ -13,6 +13,7 @@
 
 #include "cli_run.h"
 #include "temp_dir.h"
+#include "write_leftovers.h"
 
 namespace {
 
@@ -312,16 +313,7 @@ TEST_F(CliExports, BatchSolvesEveryTakeReportsABadOneAndMatchesRetarget) {
 
 namespace {
 
-// Entries under `dir` that a write should never leave behind: staging folders and temporaries.
-std::vector<std::string> leftovers(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (name.find(".mocapblend-staging-") != std::string::npos || name.find(".tmp-") != std::string::npos)
-      names.push_back(e.path().string());
-  }
-  return names;
-}
+using test_support::writeLeftovers;
 
 TEST_F(CliExports, BatchOutputsAreReplacedAllOrNothing) {
   const auto out = scratch_ / "batch";
@@ -339,7 +331,7 @@ TEST_F(CliExports, BatchOutputsAreReplacedAllOrNothing) {
   for (const auto& [name, bytes] : before)
     EXPECT_EQ(readText(out / name), bytes) << name << ": the old outputs stay whole";
   EXPECT_FALSE(fs::exists(out / "performance_c3d.anim"));
-  EXPECT_TRUE(leftovers(out).empty());
+  EXPECT_TRUE(writeLeftovers(out).empty());
 }
 
 TEST_F(CliExports, FailedExportsLeaveNoEmptyFolder) {
@@ -360,7 +352,7 @@ TEST_F(CliExports, FailedExportsLeaveNoEmptyFolder) {
   EXPECT_NE(run.err.find("left_upper.png"), std::string::npos) << run.err;
   EXPECT_FALSE(fs::exists(scratch_ / "sample" / "rig")) << run.err;
   EXPECT_FALSE(fs::exists(scratch_ / "sample" / "project.json"));
-  EXPECT_TRUE(leftovers(scratch_.path()).empty());
+  EXPECT_TRUE(writeLeftovers(scratch_.path()).empty());
 }
 
 } // namespace

@@ -16,6 +16,7 @@
 #include "engine/project.h"
 #include "engine/sample_project.h"
 #include "temp_dir.h"
+#include "write_leftovers.h"
 
 namespace {
 
@@ -31,16 +32,7 @@ void writeText(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
 }
 
-// Hidden entries left in `dir`: staging folders and temporaries.
-std::vector<std::string> leftovers(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (name.find(".mocapblend-staging-") != std::string::npos || name.find(".tmp-") != std::string::npos)
-      names.push_back(e.path().string());
-  }
-  return names;
-}
+using test_support::writeLeftovers;
 
 // Runs `body` in a child process (with MOCAPBLEND_TEST_CRASH = crash, if given) and waits for it; returns its pid,
 // which is then the pid of a dead process.
@@ -72,7 +64,7 @@ TEST(FileTransaction, CommitReplacesTheSetAndLeavesNothingBehind) {
   writePair(dir.path(), "new a", "new b");
   EXPECT_EQ(read(dir / "a.txt"), "new a");
   EXPECT_EQ(read(dir / "b.txt"), "new b");
-  EXPECT_TRUE(leftovers(dir.path()).empty());
+  EXPECT_TRUE(writeLeftovers(dir.path()).empty());
 }
 
 TEST(FileTransaction, TargetThatIsAFolderFailsBeforeAnythingIsReplaced) {
@@ -90,18 +82,18 @@ TEST(FileTransaction, TargetThatIsAFolderFailsBeforeAnythingIsReplaced) {
   EXPECT_NE(s.text().find("is a folder"), std::string::npos) << s.text();
   EXPECT_EQ(read(dir / "a.txt"), "old a");
   EXPECT_EQ(read(dir / "b.txt"), "old b");
-  EXPECT_TRUE(leftovers(dir.path()).empty());
+  EXPECT_TRUE(writeLeftovers(dir.path()).empty());
 }
 
 TEST(FileTransaction, KilledBeforeTheCommitPointIsRolledBack) {
   TempDir dir;
   writePair(dir.path(), "old a", "old b");
   runChild([&] { writePair(dir.path(), "new a", "new b"); }, "before-journal");
-  EXPECT_EQ(leftovers(dir.path()).size(), 1u); // the dead run's staging folder
+  EXPECT_EQ(writeLeftovers(dir.path()).size(), 1u); // the dead run's staging folder
   engine::recoverFolder(dir.path());
   EXPECT_EQ(read(dir / "a.txt"), "old a");
   EXPECT_EQ(read(dir / "b.txt"), "old b");
-  EXPECT_TRUE(leftovers(dir.path()).empty());
+  EXPECT_TRUE(writeLeftovers(dir.path()).empty());
 }
 
 TEST(FileTransaction, KilledAfterTheCommitPointIsRolledForward) {
@@ -109,11 +101,11 @@ TEST(FileTransaction, KilledAfterTheCommitPointIsRolledForward) {
     TempDir dir;
     writePair(dir.path(), "old a", "old b");
     runChild([&] { writePair(dir.path(), "new a", "new b"); }, point);
-    EXPECT_FALSE(leftovers(dir.path()).empty()) << point;
+    EXPECT_FALSE(writeLeftovers(dir.path()).empty()) << point;
     engine::recoverFolder(dir.path());
     EXPECT_EQ(read(dir / "a.txt"), "new a") << point;
     EXPECT_EQ(read(dir / "b.txt"), "new b") << point;
-    EXPECT_TRUE(leftovers(dir.path()).empty()) << point;
+    EXPECT_TRUE(writeLeftovers(dir.path()).empty()) << point;
   }
 }
 
@@ -148,7 +140,7 @@ TEST(FileTransaction, StagingOfALiveProcessIsLeftAlone) {
   ASSERT_TRUE(tx.begin(dir.path()).ok());
   writeText(tx.stage(dir / "a.txt"), "new a");
   engine::recoverFolder(dir.path()); // this process's own, in use
-  EXPECT_EQ(leftovers(dir.path()).size(), 1u);
+  EXPECT_EQ(writeLeftovers(dir.path()).size(), 1u);
   EXPECT_TRUE(tx.commit().ok());
   EXPECT_EQ(read(dir / "a.txt"), "new a");
 }
@@ -174,7 +166,7 @@ TEST(MaskSetExportAtomic, TargetThatIsAFolderLeavesTheOldSetWhole) {
     EXPECT_EQ(read(dir / "set" / name), bytes) << name;
   for (int k = 0; k < 3; ++k)
     EXPECT_FALSE(fs::exists(dir / "set" / ("r" + std::to_string(k) + ".png"))) << k;
-  EXPECT_TRUE(leftovers(dir / "set").empty());
+  EXPECT_TRUE(writeLeftovers(dir / "set").empty());
 }
 
 TEST(MaskSetExportAtomic, FailedExportLeavesNoEmptyFolder) {
@@ -191,7 +183,7 @@ TEST(SampleProjectAtomic, FailedMakeSampleLeavesNothingHalfWritten) {
   EXPECT_FALSE(fs::exists(dir / "p" / "project.json"));
   EXPECT_FALSE(fs::exists(dir / "p" / "rig"));
   EXPECT_FALSE(fs::exists(dir / "p" / "takes"));
-  EXPECT_TRUE(leftovers(dir.path()).empty());
+  EXPECT_TRUE(writeLeftovers(dir.path()).empty());
 }
 
 } // namespace
