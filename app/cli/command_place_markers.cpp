@@ -8,11 +8,10 @@
 #include "arguments.h"
 #include "command.h"
 #include "engine/input_file.h"
-#include "engine/marker_placement.h"
 #include "engine/obj_mesh_reader.h"
 #include "engine/paintable_faces.h"
 #include "engine/project.h"
-#include "engine/retarget.h"
+#include "engine/project_marker_placement.h"
 
 namespace cli {
 namespace {
@@ -91,16 +90,8 @@ int runPlaceMarkers(const Words& words) {
   std::vector<bool> paintable;
   if (auto s = engine::paintableFaces(mesh, project.rig.mask_materials, project.rig.neutral.string(), paintable); !s)
     return fail(s);
-  engine::TakeCache cache;
-  Eigen::MatrixXd S;
-  engine::HeadStabilizer stabilizer;
-  if (auto s = engine::buildBasis(project, cache, true, S, stabilizer); !s) return fail(s);
-  const Eigen::Matrix3Xd markers = Eigen::Map<const Eigen::Matrix3Xd>(S.data(), 3, S.rows() / 3);
-
   engine::MarkerPlacement placement;
-  // the stabilization reference holds the neutral frame's head markers in the face markers' space
-  if (auto s = engine::placeMarkers(mesh, paintable, markers, landmarks, placement, stabilizer.reference()); !s)
-    return fail(project.file.string() + ": " + s.message);
+  if (auto s = engine::placeProjectMarkers(project, mesh, paintable, landmarks, placement); !s) return fail(s);
   if (!head_landmarks.empty()) {
     std::string names;
     for (const auto& name : head_landmarks)
@@ -109,8 +100,8 @@ int runPlaceMarkers(const Words& words) {
                 "markers\n",
                 names.c_str());
   }
-  for (size_t q = 0; q < project.face_markers.size(); ++q)
-    project.marker_uv[project.face_markers[q]] = placement.uv[q];
+  // the same edit as the studio's Place markers (ProjectSession::applyMarkerPlacement), on the project alone
+  if (auto s = engine::applyMarkerPlacement(project, project.face_markers, placement); !s) return fail(s);
   const std::string out = args.value("--out").value_or(project.file.string());
   if (auto s = engine::writeProject(out, project); !s) return fail(s);
   std::printf("placed %zu markers (%s start, %d ICP iterations): scale %.6g, RMS distance to the surface %.4g\n",

@@ -1,7 +1,7 @@
 #pragma once
 // MarkerPlacementJob: the studio's "Place markers" button. On a worker thread it builds the basis neutral frame's
-// stabilized face markers (engine::buildBasis, neutral only) and aligns them to the neutral mesh
-// (engine::placeMarkers, automatic start refined by ICP), like `mocapblend place-markers` without landmarks.
+// stabilized face markers and aligns them to the neutral mesh (engine::placeProjectMarkers, automatic start refined
+// by ICP), like `mocapblend place-markers` without landmarks.
 #include <string>
 #include <vector>
 
@@ -26,7 +26,7 @@ public:
   // @return false (nothing started) while a placement runs
   bool start(const engine::Project& project, const engine::Mesh& mesh, const std::vector<bool>& paintable);
   bool running() const { return job_.running(); }
-  // Fraction done in [0, 1]: 0.1 reading the basis take, 0.4 aligning, 1 done.
+  // Fraction done in [0, 1]: 0.1 reading the basis take and aligning, 1 done.
   double progress() const { return job_.progress(); }
   // Blocks (on a condition variable) until the placement is done or `seconds` passed. @return true if none runs
   bool wait(double seconds = 1e9) { return job_.wait(seconds); }

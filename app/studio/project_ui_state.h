@@ -10,7 +10,7 @@
 
 #include "basis_suggestion_job.h"
 #include "engine/head_fit.h"
-#include "engine/recent_projects.h"
+#include "recent_projects.h"
 #include "file_browser.h"
 #include "marker_placement_job.h"
 #include "mask_autosave.h"
@@ -24,8 +24,8 @@ enum class GuardChoice { kSave, kDiscard, kCancel };
 
 struct ProjectUiState {
   FileBrowser browser;
-  engine::RecentProjects recent;
-  std::filesystem::path config_dir; // engine::configDirectory(), read once; empty = no recent list, no recovery
+  RecentProjects recent;
+  std::filesystem::path config_dir; // configDirectory(), read once; empty = no recent list, no recovery
   bool config_loaded = false;
   // Reads the config folder and the recent list, once. @return a problem to show ("" if none)
   std::string loadConfig();

@@ -1,10 +1,7 @@
 #include "studio.h"
 
-#include "engine/add_mask_region.h"
-#include "engine/config_directory.h"
+#include "config_directory.h"
 #include "engine/region_palette.h"
-#include "engine/remove_mask_region.h"
-#include "region_edit_command.h"
 
 #include <GLFW/glfw3.h> // key codes only: the GLFW backend fills io.KeysDown[] with them
 #include <algorithm>
@@ -25,7 +22,7 @@ Studio::Studio(render::Renderer& renderer, StudioOptions options) : renderer_(re
   // The brush, mirror and playback settings of the last session (or the defaults).
   StudioSettings settings;
   if (options_.keep_user_state) {
-    if (const std::filesystem::path dir = engine::configDirectory(); !dir.empty()) settings_file_ = dir / "studio.json";
+    if (const std::filesystem::path dir = configDirectory(); !dir.empty()) settings_file_ = dir / "studio.json";
     if (const engine::Status status = loadStudioSettings(settings_file_, settings); !status)
       setError("the remembered studio settings are ignored: " + status.text());
   }
@@ -94,7 +91,7 @@ void Studio::closeDocument() {
 bool Studio::openProject(const std::filesystem::path& path) {
   // Read the new project before closing the open one: a project that does not open leaves the current one as it was.
   std::unique_ptr<Document> document;
-  const engine::Status status = loadDocument(path, document);
+  const engine::Status status = engine::openProjectSession(path, document);
   if (!status) {
     setError(status.text());
     return false;
@@ -118,8 +115,9 @@ bool Studio::openProject(const std::filesystem::path& path) {
   camera_.frame(glm::vec3(document_->bounds_min.x(), document_->bounds_min.y(), document_->bounds_min.z()),
                 glm::vec3(document_->bounds_max.x(), document_->bounds_max.y(), document_->bounds_max.z()));
   uv_zoom_ = 0.0f;
-  seen_paint_revision_ = document_->painter->revision();
-  seen_undo_revision_ = document_->undo.revision();
+  // What the open computed is taken as seen (the first frame uploads it all): the open solves once, below.
+  seen_mask_weights_revision_ = document_->revisions().mask_weights;
+  uploaded_masks_revision_ = document_->revisions().masks;
   styles_dirty_ = markers_dirty_ = frame_weights_dirty_ = true;
   mask_realloc_ = true;
   uploaded_mask_weights_revision_ = 0;
@@ -248,46 +246,25 @@ void Studio::syncRegionUi() {
   styles_dirty_ = true;
 }
 
-bool Studio::addRegion(const std::string& name_in) {
-  if (!document_ || stroke_ || document_->regionCount() >= 16) return false;
+bool Studio::addRegion(const std::string& name) {
+  if (!document_) return false;
   Document& doc = *document_;
-  std::string name = name_in;
-  for (int n = doc.regionCount() + 1; name.empty(); ++n) {
-    const std::string candidate = "region" + std::to_string(n);
-    if (std::find(doc.masks.region_names.begin(), doc.masks.region_names.end(), candidate) ==
-        doc.masks.region_names.end())
-      name = candidate;
-  }
-  if (std::find(doc.masks.region_names.begin(), doc.masks.region_names.end(), name) != doc.masks.region_names.end())
-    return false;
-  engine::MaskImage before = doc.masks.image;
-  std::vector<std::string> names_before = doc.masks.region_names;
-  if (const engine::Status s = engine::addMaskRegion(doc.masks.image, doc.regionCount()); !s) {
+  if (const engine::Status s = doc.addRegion(name); !s) {
     setError(s.text());
     return false;
   }
-  doc.masks.region_names.push_back(name);
-  doc.undo.pushCommand(std::make_unique<RegionEditCommand>(&doc.masks.image, std::move(before), &doc.masks.region_names,
-                                                           std::move(names_before), "Add region " + name));
   syncRegionUi();
   brush_.region = doc.regionCount() - 1;
   return true;
 }
 
 bool Studio::removeRegion(int region) {
-  if (!document_ || stroke_ || region < 0 || region >= document_->regionCount() || document_->regionCount() < 2)
-    return false;
+  if (!document_) return false;
   Document& doc = *document_;
-  engine::MaskImage before = doc.masks.image;
-  std::vector<std::string> names_before = doc.masks.region_names;
-  if (const engine::Status s = engine::removeMaskRegion(doc.masks.image, region); !s) {
+  if (const engine::Status s = doc.removeRegion(region); !s) {
     setError(s.text());
     return false;
   }
-  const std::string name = doc.masks.region_names[region];
-  doc.masks.region_names.erase(doc.masks.region_names.begin() + region);
-  doc.undo.pushCommand(std::make_unique<RegionEditCommand>(&doc.masks.image, std::move(before), &doc.masks.region_names,
-                                                           std::move(names_before), "Remove region " + name));
   region_colours_.erase(region_colours_.begin() + region);
   region_visible_.erase(region_visible_.begin() + region);
   // The colours already match the new count, so syncRegionUi would keep the indices: move them past the removed
@@ -305,21 +282,11 @@ bool Studio::removeRegion(int region) {
 }
 
 bool Studio::renameRegion(int region, const std::string& name) {
-  if (!document_ || region < 0 || region >= document_->regionCount()) return false;
-  Document& doc = *document_;
-  if (doc.masks.region_names[region] == name) return true;
-  const bool bad_char = name.find_first_of("/\\:*?\"<>|") != std::string::npos; // it becomes a file name
-  if (name.empty() || bad_char ||
-      std::find(doc.masks.region_names.begin(), doc.masks.region_names.end(), name) != doc.masks.region_names.end()) {
-    setError("region name \"" + name + "\" is empty, already used or not a valid file name");
+  if (!document_) return false;
+  if (const engine::Status s = document_->renameRegion(region, name); !s) {
+    setError(s.message);
     return false;
   }
-  std::vector<std::string> names_before = doc.masks.region_names;
-  // An unreadable region keeps its protection under its new name.
-  std::replace(doc.unreadable_masks.begin(), doc.unreadable_masks.end(), doc.masks.region_names[region], name);
-  doc.masks.region_names[region] = name;
-  doc.undo.pushCommand(std::make_unique<RegionEditCommand>(nullptr, engine::MaskImage{}, &doc.masks.region_names,
-                                                           std::move(names_before), "Rename region " + name));
   return true;
 }
 
@@ -336,19 +303,22 @@ void Studio::syncRenderer() {
     uploaded_mask_weights_revision_ = 0;
     frame_weights_dirty_ = styles_dirty_ = markers_dirty_ = true;
   }
-  // The masks changed (paint, undo, redo): derived weights first, then the partial texture upload.
-  mask_dirty_.unite(doc.painter->takeDirtyRect());
-  mask_dirty_.unite(doc.undo.takeDirtyRect());
-  if (doc.painter->revision() != seen_paint_revision_ || doc.undo.revision() != seen_undo_revision_) {
-    const bool step_done = doc.undo.revision() != seen_undo_revision_;
-    seen_paint_revision_ = doc.painter->revision();
-    seen_undo_revision_ = doc.undo.revision();
-    refreshMaskWeightsLive(); // incremental over the painted texels during a stroke, then the current frame re-solved
-    markers_dirty_ = true;
-    // Re-solve after a finished step (stroke end, undo, redo), not during a stroke.
-    if (step_done) resolve_pending_ = true;
+  // The masks changed (paint, undo, redo, a region edit): the session refreshed the weights; the texels it changed
+  // since the last upload go to the texture.
+  const engine::SessionRevisions& revisions = doc.revisions();
+  mask_dirty_.unite(doc.maskChangeSince(uploaded_masks_revision_));
+  uploaded_masks_revision_ = revisions.masks;
+  if (revisions.mask_weights != seen_mask_weights_revision_) {
+    seen_mask_weights_revision_ = revisions.mask_weights;
+    views_.residuals_dirty = markers_dirty_ = true;
+    // During a stroke the current frame is re-solved at once; after a finished step (stroke end, undo, redo, an edit)
+    // the whole take.
+    if (strokeOpen())
+      liveResolve();
+    else
+      resolve_pending_ = true;
   }
-  if (resolve_pending_ && !stroke_) startSolve(true);
+  if (resolve_pending_ && !strokeOpen()) startSolve(true);
   // A suggested-regions preview shows its masks in place of the document's, until it is accepted or cancelled.
   const MaskSuggestionResult* preview = regionSuggestion();
   const std::uint64_t shown = preview ? preview->generation : 0;
@@ -493,7 +463,7 @@ void Studio::handleShortcuts() {
   // another stroke and paint a dab at the next frame).
   if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) stroke_cancelled_ = false;
   if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
-    if (stroke_) {
+    if (strokeOpen()) {
       endStroke(true);
       stroke_cancelled_ = true;
     } else {
@@ -504,13 +474,13 @@ void Studio::handleShortcuts() {
   if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) requestQuit();
   if (!document_) return;
   Document& doc = *document_;
-  for (int n = stroke_ || !ctrl ? 0 : keyPresses(GLFW_KEY_Z); n > 0; --n) {
+  for (int n = strokeOpen() || !ctrl ? 0 : keyPresses(GLFW_KEY_Z); n > 0; --n) {
     if (shift)
       doc.undo.redo();
     else
       doc.undo.undo();
   }
-  for (int n = stroke_ || !ctrl ? 0 : keyPresses(GLFW_KEY_Y); n > 0; --n)
+  for (int n = strokeOpen() || !ctrl ? 0 : keyPresses(GLFW_KEY_Y); n > 0; --n)
     doc.undo.redo();
   syncRegionUi(); // undo/redo may have added or removed a region
   if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
@@ -546,13 +516,13 @@ int Studio::keyPresses(int key) const {
 }
 
 bool Studio::busy() const {
-  return clock_.playing() || stroke_.has_value() || views_.drag_marker >= 0 || views_.orbiting ||
+  return clock_.playing() || strokeOpen() || views_.drag_marker >= 0 || views_.orbiting ||
          pending_open_.has_value() || solving() || exporting() || views_.compare_job.running() || placingMarkers() ||
          suggestingBasis() || readingBasisTake() || project_ui_.autosave.running() || suggestingRegions();
 }
 
 double Studio::idleSeconds() const {
-  if (quit_ || settle_frames_ > 0 || !input_.empty() || clock_.playing() || stroke_ || views_.drag_marker >= 0 ||
+  if (quit_ || settle_frames_ > 0 || !input_.empty() || clock_.playing() || strokeOpen() || views_.drag_marker >= 0 ||
       views_.orbiting || pending_open_)
     return 0.0;
   if (busy()) return 0.25; // a job's progress bar; its end wakes the loop at once
@@ -600,7 +570,7 @@ bool Studio::save() {
 bool Studio::saveAs(const std::filesystem::path& path) {
   if (!document_) return false;
   const std::filesystem::path old_file = document_->project.file;
-  const engine::Status status = saveDocument(*document_, path);
+  const engine::Status status = engine::saveProjectSession(*document_, path);
   if (!status) {
     setError("could not save: " + status.text());
     return false;

@@ -20,7 +20,6 @@
 
 #include "document.h"
 #include "engine/brush.h"
-#include "engine/stroke_undo_scope.h"
 #include "export_job.h"
 #include "input_queue.h"
 #include "orbit_camera.h"
@@ -155,7 +154,7 @@ public:
   void showExportDialog();
   FileBrowser& fileBrowser() { return project_ui_.browser; }
   // File > Open Recent, most recent first (kept in <config>/recent.json).
-  const engine::RecentProjects& recentProjects() const { return project_ui_.recent; }
+  const RecentProjects& recentProjects() const { return project_ui_.recent; }
   // Mask recovery: at open, a recovery file newer than the project is offered.
   bool recoveryOffered() const { return project_ui_.recovery_offered; }
   const std::filesystem::path& recoveryFile() const { return project_ui_.recovery_file; }
@@ -166,7 +165,7 @@ public:
   // Waits for a running autosave write. @return true when none runs
   bool waitForAutosave(double seconds);
   // Basis poses: kNeutralPose, or the index of a rig shape.
-  static constexpr int kNeutralPose = -1;
+  static constexpr int kNeutralPose = engine::ProjectSession::kNeutralPose;
   // @return the pose's take and frames (an empty take if the project has none for it)
   engine::BasisFrames basisPose(int pose) const;
   // Maps a pose to a take frame range, or a shape to the rig (BasisFrames::rig()) (one undo step; re-solves).
@@ -265,7 +264,7 @@ public:
   int liveSolveCount() const { return views_.live_solves; }
   double liveSolveMs() const { return views_.live_ms; }
 
-  // [SECTION] Region edits, each one undo step (the masks and the names together)
+  // [SECTION] Region edits, each one undo step (the masks and the names together; engine::ProjectSession does them)
   // Appends an empty region named `name` (or "region N"). @return false if 16 regions exist or a stroke is open
   bool addRegion(const std::string& name = "");
   // Removes region `region`, giving its share to the others. @return false for the last region or a bad index
@@ -309,6 +308,7 @@ private:
   // repeat, which fires during a short hold when frames are long).
   int keyPresses(int key) const;
   bool busy() const; // something plays, paints, is dragged or runs in the background
+  bool strokeOpen() const { return document_ && document_->strokeOpen(); }
   void closeDocument();
   void setError(const std::string& text);
   void syncRegionUi();
@@ -366,7 +366,6 @@ private:
   // [SECTION] Live feedback and comparison (studio_live.cpp)
   void resetViewState();
   void pollCompareSolve();
-  void refreshMaskWeightsLive();
   void liveResolve();
   void updateResiduals();
   void syncViewCaches();
@@ -405,10 +404,10 @@ private:
   // [SECTION] Painting
   engine::Brush brush_;
   bool mirror_ = false;
-  std::optional<engine::StrokeUndoScope> stroke_;
   double stroke_time_ = 0.0;
   bool stroke_cancelled_ = false; // Esc cancelled the stroke; no new one until the button is released
-  std::uint64_t seen_paint_revision_ = 0, seen_undo_revision_ = 0;
+  // The session revisions the views last took: the mask weights (re-solve), the texels (texture upload).
+  std::uint64_t seen_mask_weights_revision_ = 0, uploaded_masks_revision_ = 0;
 
   // [SECTION] Regions UI state (colours are presentation only; the project stores the masks)
   std::vector<glm::vec3> region_colours_;

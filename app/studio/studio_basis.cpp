@@ -3,9 +3,9 @@
 // (engine::setupWarnings, engine::observationReport) and the head-marker fit (engine::takeHeadFit). The panels for
 // them are in studio_basis_panels.cpp.
 #include <algorithm>
+#include <map>
 
 #include "engine/retarget_warnings.h"
-#include "project_edit_command.h"
 #include "studio.h"
 
 namespace studio {
@@ -94,19 +94,20 @@ void Studio::rejectSuggestion(int row) {
 int Studio::acceptConfidentSuggestions() {
   ProjectUiState& ui = project_ui_;
   if (!document_ || !ui.suggestion) return 0;
-  Document& doc = *document_;
-  const ProjectPoses before = ProjectPoses::of(doc.project);
-  int accepted = 0;
+  std::map<std::string, engine::BasisFrames> poses;
   for (size_t row = 0; row < ui.suggestion->shapes.size(); ++row) {
     const engine::ShapeSuggestion& shape = ui.suggestion->shapes[row];
     if (!shape.confident || ui.suggestion_rejected[row] || suggestionAccepted(static_cast<int>(row))) continue;
-    doc.project.basis_shapes[ui.suggestion->shape_names[row]] = engine::suggestedPose(*ui.suggestion, shape.best);
-    ++accepted;
+    poses[ui.suggestion->shape_names[row]] = engine::suggestedPose(*ui.suggestion, shape.best);
   }
+  const int accepted = static_cast<int>(poses.size());
+  if (accepted == 0) return 0;
   // All of them one undo step.
-  if (accepted > 0)
-    doc.undo.pushCommand(std::make_unique<ProjectEditCommand>(
-        &doc, before, "Accept " + std::to_string(accepted) + " suggested pose" + (accepted == 1 ? "" : "s")));
+  const std::string label = "Accept " + std::to_string(accepted) + " suggested pose" + (accepted == 1 ? "" : "s");
+  if (const engine::Status status = document_->setBasisShapes(poses, label); !status) {
+    setError(status.text());
+    return 0;
+  }
   return accepted;
 }
 

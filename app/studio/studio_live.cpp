@@ -1,5 +1,5 @@
-// Studio live feedback and comparison: the per-marker weights and the current frame's solve while a stroke is open
-// (incremental r_k(v) / m_k(q) over the dirty texels, then a single-frame re-solve), the residual heat of the current
+// Studio live feedback and comparison: the current frame's solve while a stroke is open (a single-frame re-solve
+// with the m_k(q) the session keeps up to date over the painted texels), the residual heat of the current
 // frame, the global solve for the side-by-side view, and the renderer caches these views need (cells, cell values,
 // compare weights).
 #include <algorithm>
@@ -20,15 +20,12 @@ void Studio::resetViewState() {
   views_.cpu_blend.reset();
   views_.stroke_pane = -1;
   views_.orbiting = false;
-  views_.live_weights = engine::LiveMaskWeights{};
-  views_.live_weights_valid = false;
   views_.frame_resolve = engine::FrameResolve{};
   views_.frame_resolve_setup.reset();
   views_.live_frame = -1;
   views_.residuals.resize(0);
   views_.residuals_dirty = true;
   views_.drag_marker = -1;
-  views_.drag_before.reset();
   views_.cell_hover = CellHover{};
   views_.cells_uploaded = false;
   views_.compare_job.cancel();
@@ -71,31 +68,6 @@ void Studio::pollCompareSolve() {
 }
 
 // [SECTION] Live feedback while painting
-
-void Studio::refreshMaskWeightsLive() {
-  Document& doc = *document_;
-  const bool incremental = stroke_ && views_.live_weights_valid &&
-                           views_.live_weights.vertexWeights().cols() == doc.regionCount() &&
-                           views_.live_weights.markerWeights().rows() == doc.marker_uv.rows();
-  if (incremental) {
-    // Only the texels painted since the last frame: the vertices sampling them and the cell runs crossing them.
-    views_.live_weights.update(doc.masks.image, mask_dirty_);
-    doc.vertex_weights = views_.live_weights.vertexWeights();
-    doc.marker_weights = views_.live_weights.markerWeights();
-    refreshInfluence(doc);
-    ++doc.mask_weights_revision;
-  } else {
-    refreshMaskWeights(doc);
-    const bool cells_match = doc.markers_complete && doc.cells.width == doc.masks.width() &&
-                             doc.cells.height == doc.masks.height() && doc.cells.marker_count == doc.marker_uv.rows();
-    if (stroke_ && cells_match) {
-      views_.live_weights.reset(doc.sampling, doc.cells, doc.masks.image, doc.marker_uv);
-      views_.live_weights_valid = true;
-    }
-  }
-  views_.residuals_dirty = true;
-  if (stroke_) liveResolve();
-}
 
 void Studio::liveResolve() {
   Document& doc = *document_;

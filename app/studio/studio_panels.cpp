@@ -78,8 +78,8 @@ void Studio::drawMenuBar() {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
-    const bool can_undo = document_ && document_->undo.canUndo() && !stroke_;
-    const bool can_redo = document_ && document_->undo.canRedo() && !stroke_;
+    const bool can_undo = document_ && document_->undo.canUndo() && !strokeOpen();
+    const bool can_redo = document_ && document_->undo.canRedo() && !strokeOpen();
     // The step's name, e.g. "Undo Accept suggested jawOpen" (the ## suffix keeps the item's id stable).
     const std::string undo = "Undo " + (can_undo ? document_->undo.undoLabel() : std::string()) + "##undo";
     const std::string redo = "Redo " + (can_redo ? document_->undo.redoLabel() : std::string()) + "##redo";

@@ -6,10 +6,8 @@
 #include <system_error>
 #include <thread>
 
-#include "engine/config_directory.h"
+#include "config_directory.h"
 #include "engine/mask_recovery.h"
-#include "project_edit_command.h"
-#include "region_edit_command.h"
 #include "studio.h"
 
 namespace studio {
@@ -17,9 +15,9 @@ namespace studio {
 std::string ProjectUiState::loadConfig() {
   if (config_loaded) return {};
   config_loaded = true;
-  config_dir = engine::configDirectory();
+  config_dir = configDirectory();
   if (config_dir.empty()) return {}; // no HOME: nothing is remembered, nothing to complain about
-  recent = engine::RecentProjects(config_dir / "recent.json");
+  recent = RecentProjects(config_dir / "recent.json");
   const engine::Status status = recent.load();
   return status ? std::string() : "the recent projects list is ignored: " + status.text();
 }
@@ -199,7 +197,7 @@ void Studio::tickAutosave(double seconds) {
   }
   ui.dirty_seconds += seconds;
   // Only between strokes, a consistent state; the timer keeps running until the stroke ends.
-  if (ui.dirty_seconds < options_.autosave_seconds || stroke_ || ui.autosave.running()) return;
+  if (ui.dirty_seconds < options_.autosave_seconds || strokeOpen() || ui.autosave.running()) return;
   if (ui.autosave.start(ui.recovery_file, doc.project.file, doc.masks)) {
     ui.autosaved_revision = doc.undo.revision();
     ui.recovery_written = true;
@@ -216,7 +214,7 @@ bool Studio::waitForAutosave(double seconds) {
 
 bool Studio::recoverMasks() {
   ProjectUiState& ui = project_ui_;
-  if (!document_ || !ui.recovery_offered || stroke_) return false;
+  if (!document_ || !ui.recovery_offered || strokeOpen()) return false;
   Document& doc = *document_;
   std::filesystem::path project;
   engine::MaskSet masks;
@@ -240,13 +238,13 @@ bool Studio::recoverMasks() {
              std::to_string(doc.masks.height()));
     return false;
   }
-  // One undo step back to the masks as saved; the document stays unsaved and the file stays until a save.
-  engine::MaskImage before = doc.masks.image;
-  std::vector<std::string> names_before = doc.masks.region_names;
-  doc.masks.image = std::move(masks.image);
-  doc.masks.region_names = std::move(masks.region_names);
-  doc.undo.pushCommand(std::make_unique<RegionEditCommand>(&doc.masks.image, std::move(before), &doc.masks.region_names,
-                                                           std::move(names_before), "Recover masks"));
+  // One undo step to the autosaved masks; the document stays unsaved and the file stays until a save. The regions
+  // whose files could not be read keep them: the recovery holds what this project had, not new paint for them.
+  if (const engine::Status status = doc.replaceMasks(std::move(masks), "Recover masks", true); !status) {
+    ui.recovery_offered = false;
+    setError(ui.recovery_file.string() + ": " + status.message);
+    return false;
+  }
   mask_realloc_ = true;
   syncRegionUi();
   ui.recovery_offered = false;
@@ -273,14 +271,10 @@ void Studio::tickProjectHandling(double seconds) {
     if (!placed.status) {
       setError("place markers: " + placed.status.text());
       ui.placement_summary = "placement failed";
-    } else if (placed.face_markers != doc.project.face_markers ||
-               placed.placement.uv.size() != placed.face_markers.size()) {
-      setError(doc.project.file.string() + ": the face markers changed while placing them; place them again");
+    } else if (const engine::Status status = doc.applyMarkerPlacement(placed.face_markers, placed.placement);
+               !status) {
+      setError(status.text());
     } else {
-      const ProjectPoses before = ProjectPoses::of(doc.project);
-      for (size_t q = 0; q < placed.face_markers.size(); ++q)
-        doc.project.marker_uv[placed.face_markers[q]] = placed.placement.uv[q];
-      doc.undo.pushCommand(std::make_unique<ProjectEditCommand>(&doc, before, "Place markers"));
       // The distances are in the mesh's units (the rig OBJ's, not the take's millimetres): say so, and what that
       // is against the head.
       char text[200];
@@ -310,8 +304,7 @@ void Studio::tickProjectHandling(double seconds) {
       ui.edit_first = frames.first;
       ui.edit_last = frames.last;
     }
-    refreshMarkers(doc);
-    markers_dirty_ = true;
+    markers_dirty_ = true; // (the session rebuilt the marker cells and m_k(q))
     ui.setup_stale = true;
     resolve_pending_ = true;
   }
@@ -321,62 +314,26 @@ void Studio::tickProjectHandling(double seconds) {
 // [SECTION] Basis
 
 engine::BasisFrames Studio::basisPose(int pose) const {
-  if (!document_) return {};
-  const engine::Project& project = document_->project;
-  if (pose == kNeutralPose) return project.basis_neutral;
-  if (pose < 0 || pose >= static_cast<int>(project.rig.shapes.size())) return {};
-  const auto it = project.basis_shapes.find(project.rig.shapes[pose].name);
-  return it == project.basis_shapes.end() ? engine::BasisFrames{} : it->second;
+  return document_ ? document_->basisPose(pose) : engine::BasisFrames{};
 }
 
 bool Studio::setBasisPose(int pose, const engine::BasisFrames& frames, const std::string& label) {
   if (!document_) return false;
-  Document& doc = *document_;
   ProjectUiState& ui = project_ui_;
-  const int shapes = static_cast<int>(doc.project.rig.shapes.size());
-  auto fail = [&](const std::string& text) {
-    ui.basis_error = text;
-    setError(text);
-    return false;
-  };
-  if (pose != kNeutralPose && (pose < 0 || pose >= shapes))
-    return fail("basis pose " + std::to_string(pose) + " does not exist (the rig has " + std::to_string(shapes) +
-                " shapes)");
-  const std::string name = pose == kNeutralPose ? "neutral" : doc.project.rig.shapes[pose].name;
-  if (frames.from_rig && pose == kNeutralPose)
-    return fail("basis pose \"neutral\": the neutral must be a captured frame (rig poses are built on it)");
-  if (frames.from_rig) {
-    // A rig pose is the neutral frame's markers plus the shape's delta at each marker: no take, no frames.
-    ui.basis_error.clear();
-    if (basisPose(pose) == engine::BasisFrames::rig()) return true;
-    const ProjectPoses before = ProjectPoses::of(doc.project);
-    doc.project.basis_shapes[name] = engine::BasisFrames::rig();
-    doc.undo.pushCommand(
-        std::make_unique<ProjectEditCommand>(&doc, before, label.empty() ? name + " from rig" : label));
-    return true;
-  }
-  if (frames.take.empty()) return fail("basis pose \"" + name + "\": choose a take");
-  if (frames.first < 0 || frames.last < frames.first)
-    return fail("basis pose \"" + name + "\": frames " + std::to_string(frames.first) + ".." +
-                std::to_string(frames.last) + " are not a range (need 0 <= first <= last)");
   // The take's length, when known: the timeline's take (also after a solve of it failed), or a take the panel has read.
   int frame_count = -1;
-  if (solve_ && solve_->status.ok() && solve_->take_file == frames.take) frame_count = solve_->frame_count;
-  if (frame_count < 0 && !clock_take_.empty() && clock_take_ == frames.take) frame_count = clock_.frameCount();
-  if (const engine::Take* take = ui.takes.get(frames.take)) frame_count = take->frameCount();
-  if (frame_count >= 0 && frames.last >= frame_count)
-    return fail(frames.take.string() + ": basis pose \"" + name + "\" frame " + std::to_string(frames.last) +
-                " is out of range (the take has " + std::to_string(frame_count) + " frames)");
-  const engine::BasisFrames current = basisPose(pose);
+  if (!frames.from_rig) {
+    if (solve_ && solve_->status.ok() && solve_->take_file == frames.take) frame_count = solve_->frame_count;
+    if (frame_count < 0 && !clock_take_.empty() && clock_take_ == frames.take) frame_count = clock_.frameCount();
+    if (const engine::Take* take = ui.takes.get(frames.take)) frame_count = take->frameCount();
+  }
+  if (const engine::Status status = document_->setBasisPose(pose, frames, frame_count, label); !status) {
+    ui.basis_error = status.text();
+    setError(ui.basis_error);
+    return false;
+  }
   ui.basis_error.clear();
-  if (current == frames) return true;
-  const ProjectPoses before = ProjectPoses::of(doc.project);
-  if (pose == kNeutralPose)
-    doc.project.basis_neutral = frames;
-  else
-    doc.project.basis_shapes[name] = frames;
-  doc.undo.pushCommand(std::make_unique<ProjectEditCommand>(&doc, before, label.empty() ? "Basis " + name : label));
-  if (ui.selected_pose == pose) {
+  if (ui.selected_pose == pose && !frames.from_rig) {
     ui.edit_first = frames.first;
     ui.edit_last = frames.last;
   }

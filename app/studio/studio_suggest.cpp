@@ -6,7 +6,6 @@
 #include <memory>
 #include <utility>
 
-#include "region_edit_command.h"
 #include "studio.h"
 
 namespace studio {
@@ -64,26 +63,14 @@ const MaskSuggestionResult* Studio::regionSuggestion() const {
 
 bool Studio::acceptRegionSuggestion() {
   const MaskSuggestionResult* shown = regionSuggestion();
-  if (shown == nullptr || stroke_) return false;
-  Document& doc = *document_;
-  const engine::MaskSuggestion& s = shown->suggestion;
-  const int regions = static_cast<int>(s.regions.size());
-  if (s.masks.width != doc.masks.width() || s.masks.height != doc.masks.height() || s.masks.regions != regions) {
-    suggest_regions_.error = "the suggestion's masks do not match the project's resolution: compute it again";
+  if (shown == nullptr || strokeOpen()) return false;
+  engine::MaskSuggestion& suggestion = suggest_regions_.result->suggestion;
+  const int regions = static_cast<int>(suggestion.regions.size());
+  // One step for the masks and the names, so Undo gives back exactly what was painted.
+  if (const engine::Status s = document_->acceptMaskSuggestion(suggestion, suggestRegionsLabel(regions)); !s) {
+    suggest_regions_.error = s.message;
     return false;
   }
-  std::vector<std::string> names;
-  for (const engine::SuggestedRegion& region : s.regions)
-    names.push_back(region.name);
-  // One step for the masks and the names (as a region edit), so Undo gives back exactly what was painted.
-  engine::MaskImage before = std::move(doc.masks.image);
-  std::vector<std::string> names_before = std::move(doc.masks.region_names);
-  doc.masks.image = std::move(suggest_regions_.result->suggestion.masks);
-  doc.masks.region_names = std::move(names);
-  doc.undo.pushCommand(std::make_unique<RegionEditCommand>(&doc.masks.image, std::move(before), &doc.masks.region_names,
-                                                           std::move(names_before), suggestRegionsLabel(regions)));
-  // Every region now holds suggested content: a save writes them all (no file is kept as unreadable).
-  doc.unreadable_masks.clear();
   // The regions keep the colours the preview showed them in.
   region_colours_.clear();
   for (int k = 0; k < regions; ++k)

@@ -123,10 +123,10 @@ void Studio::prepareRayCast(int pane) {
 
 std::optional<glm::vec2> Studio::viewportSurfaceUv(const glm::vec2& screen) {
   if (!document_) return std::nullopt;
-  const int pane = stroke_ && views_.stroke_pane >= 0 ? views_.stroke_pane : viewportPaneAt(screen);
+  const int pane = strokeOpen() && views_.stroke_pane >= 0 ? views_.stroke_pane : viewportPaneAt(screen);
   if (pane < 0) return std::nullopt;
   // During a stroke the surface stays as it was at the stroke's start (the live re-solve moves the face under it).
-  if (!stroke_) prepareRayCast(pane);
+  if (!strokeOpen()) prepareRayCast(pane);
   glm::vec3 origin, direction;
   paneRay(camera_, viewportPane(pane), screen, origin, direction);
   const engine::RayHit hit = views_.ray_cast.cast(Eigen::Vector3f(origin.x, origin.y, origin.z),
@@ -142,7 +142,7 @@ void Studio::viewportInput() {
   const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
   const bool hovered = ImGui::IsItemHovered(), active = ImGui::IsItemActive();
   if (hovered && io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel);
-  const bool owns_stroke = stroke_ && views_.stroke_pane >= 0;
+  const bool owns_stroke = strokeOpen() && views_.stroke_pane >= 0;
   if (!active) {
     views_.orbiting = false;
     if (owns_stroke) paintInput(false, std::nullopt);
@@ -158,9 +158,9 @@ void Studio::viewportInput() {
     camera_.zoom((d.x + d.y) * 0.02f);
   } else if (ImGui::IsMouseDown(ImGuiMouseButton_Right) || (left && views_.orbiting)) {
     camera_.orbit(d.x, d.y);
-  } else if (left && (owns_stroke || !stroke_)) {
+  } else if (left && (owns_stroke || !strokeOpen())) {
     // LMB on the head paints: the ray through the cursor gives the surface point, its triangle a UV.
-    if (!stroke_) {
+    if (!strokeOpen()) {
       views_.stroke_pane = viewportPaneAt(mouse);
       if (views_.stroke_pane < 0) return;
       prepareRayCast(views_.stroke_pane);
@@ -267,40 +267,25 @@ void Studio::markerDragInput(bool hovered, bool active, const glm::vec2& mouse) 
   const ImGuiIO& io = ImGui::GetIO();
   if (views_.drag_marker < 0) {
     // A click on a marker dot (not Alt, no stroke) grabs it, with the marker tool on or Shift held.
-    if (!hovered || stroke_ || io.KeyAlt || !(display_.drag_markers || io.KeyShift) || !display_.show_markers ||
+    if (!hovered || strokeOpen() || io.KeyAlt || !(display_.drag_markers || io.KeyShift) || !display_.show_markers ||
         !ImGui::IsMouseClicked(ImGuiMouseButton_Left))
       return;
     const int q = markerAt(mouse);
-    if (q < 0) return;
+    if (q < 0 || !doc.beginMarkerMove(q)) return;
     views_.drag_marker = q;
-    views_.drag_before = ProjectPoses::of(doc.project);
     views_.drag_offset = glm::vec2(doc.marker_uv(q, 0), doc.marker_uv(q, 1)) - screenToUv(mouse);
     selected_marker_ = q;
     markers_dirty_ = true;
     return;
   }
-  const int q = views_.drag_marker;
-  const std::string& name = doc.project.face_markers[q];
   if (active && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-    // Follow the mouse, but only over the paintable layout: a marker off it would have no cell and no surface point.
+    // Follow the mouse (the session keeps the marker on the paintable layout).
     const glm::vec2 uv = screenToUv(mouse) + views_.drag_offset;
-    const engine::UvCoverage& coverage = doc.coverage;
-    if (uv.x < 0.0f || uv.x >= 1.0f || uv.y <= 0.0f || uv.y > 1.0f || coverage.covered.empty()) return;
-    const int x = std::min(static_cast<int>(uv.x * coverage.width), coverage.width - 1);
-    const int y = std::min(static_cast<int>((1.0f - uv.y) * coverage.height), coverage.height - 1);
-    if (!coverage.at(x, y)) return;
-    doc.project.marker_uv[name] = Eigen::Vector2d(uv.x, uv.y);
-    doc.marker_uv.row(q) << uv.x, uv.y;
-    markers_dirty_ = true;
+    if (doc.dragMarker(Eigen::Vector2d(uv.x, uv.y))) markers_dirty_ = true;
     return;
   }
-  // Released: one undo step (ProjectEditCommand bumps project_revision, so the cells, m_k(q) and the solve follow).
-  const Eigen::Vector2d before =
-      views_.drag_before->marker_uv.count(name) ? views_.drag_before->marker_uv.at(name) : Eigen::Vector2d(-1.0, -1.0);
-  const auto now = doc.project.marker_uv.find(name);
-  if (now != doc.project.marker_uv.end() && now->second != before)
-    doc.undo.pushCommand(std::make_unique<ProjectEditCommand>(&doc, std::move(*views_.drag_before), "Move " + name));
-  views_.drag_before.reset();
+  // Released: one undo step "Move <marker>" (the session rebuilds the cells and m_k(q); the solve follows).
+  doc.endMarkerMove();
   views_.drag_marker = -1;
   markers_dirty_ = true;
 }
@@ -348,9 +333,9 @@ void Studio::drawUvView(const ScreenRect& rect) {
   if (pan) uv_centre_ -= glm::vec2(io.MouseDelta.x, -io.MouseDelta.y) / uv_zoom_;
   markerDragInput(hovered, active, mouse);
   // The UV view paints unless the 3D view owns the open stroke or a marker is being dragged.
-  if (views_.drag_marker < 0 && !(stroke_ && views_.stroke_pane >= 0)) {
+  if (views_.drag_marker < 0 && !(strokeOpen() && views_.stroke_pane >= 0)) {
     const bool down = active && !pan && ImGui::IsMouseDown(ImGuiMouseButton_Left);
-    if (down && !stroke_) views_.stroke_pane = -1;
+    if (down && !strokeOpen()) views_.stroke_pane = -1;
     paintInput(down, screenToUv(mouse));
   }
   drawUvOverlays(hovered, mouse);
@@ -366,10 +351,10 @@ void Studio::drawUvOverlays(bool hovered, const glm::vec2& mouse) {
     const glm::vec2 top = uvToScreen({0.5f, 1.0f}), bottom = uvToScreen({0.5f, 0.0f});
     draw->AddLine(ImVec2(top.x, top.y), ImVec2(bottom.x, bottom.y), IM_COL32(255, 200, 80, 110), 1.0f);
   }
-  const int grab = hovered && !stroke_ && views_.drag_marker < 0 && display_.show_markers ? markerAt(mouse) : -1;
+  const int grab = hovered && !strokeOpen() && views_.drag_marker < 0 && display_.show_markers ? markerAt(mouse) : -1;
   if (views_.drag_marker >= 0 || (grab >= 0 && (display_.drag_markers || io.KeyShift) && !io.KeyAlt)) {
     ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
-  } else if ((hovered || stroke_) && !(stroke_ && views_.stroke_pane >= 0)) {
+  } else if ((hovered || strokeOpen()) && !(strokeOpen() && views_.stroke_pane >= 0)) {
     const float radius = brush_.radius * uv_zoom_;
     draw->AddCircle(ImVec2(mouse.x, mouse.y), radius, IM_COL32(255, 255, 255, 200), 48, 1.5f);
     draw->AddCircle(ImVec2(mouse.x, mouse.y), radius * brush_.hardness, IM_COL32(255, 255, 255, 70), 48, 1.0f);
@@ -385,7 +370,7 @@ void Studio::drawUvOverlays(bool hovered, const glm::vec2& mouse) {
   views_.cell_hover.region = region;
   const int shown = views_.drag_marker >= 0 ? views_.drag_marker : grab;
   int cell = -1;
-  if (hovered && !stroke_ && shown < 0 && display_.marker_cells && doc.markers_complete && !doc.cells.label.empty()) {
+  if (hovered && !strokeOpen() && shown < 0 && display_.marker_cells && doc.markers_complete && !doc.cells.label.empty()) {
     const glm::vec2 uv = screenToUv(mouse);
     const int x = static_cast<int>(std::floor(uv.x * doc.cells.width));
     const int y = static_cast<int>(std::floor((1.0f - uv.y) * doc.cells.height));
@@ -462,43 +447,34 @@ void Studio::drawViewSettings() {
 void Studio::paintInput(bool down, const std::optional<glm::vec2>& uv) {
   Document& doc = *document_;
   if (!down) {
-    if (stroke_) endStroke(false);
+    if (strokeOpen()) endStroke(false);
     return;
   }
-  if (!stroke_) {
+  if (!strokeOpen()) {
     if (stroke_cancelled_) return; // Esc cancelled the stroke this button press belongs to
     if (regionSuggestion()) return; // the views preview suggested masks: paint after Accept or Cancel
-    doc.painter->setMirror(mirror_, 0.5f);
-    stroke_.emplace(*doc.painter, &doc.undo, brush_);
-    if (!stroke_->status()) {
-      setError(stroke_->status().text());
-      stroke_.reset();
+    if (const engine::Status status = doc.beginStroke(brush_, mirror_); !status) {
+      setError(status.text());
       return;
     }
     stroke_time_ = 0.0;
-    views_.live_weights_valid = false;
-    // Painting a region whose file could not be read makes it the user's: the next save writes it.
-    if (brush_.mode != engine::BrushMode::kSmooth && brush_.region < doc.regionCount())
-      std::erase(doc.unreadable_masks, doc.masks.region_names[brush_.region]);
   }
   stroke_time_ += ImGui::GetIO().DeltaTime;
   if (!uv) return; // off the head or on a face without the paintable layout: no dab
   engine::StrokeSample sample;
   sample.uv = Eigen::Vector2f(uv->x, uv->y);
   sample.time = stroke_time_;
-  const engine::Status status = stroke_->addSamples({&sample, 1});
+  const engine::Status status = doc.feedStroke({&sample, 1});
   if (!status) setError(status.text());
 }
 
 void Studio::endStroke(bool cancel) {
-  if (!stroke_) return;
+  if (!strokeOpen()) return;
   if (cancel)
-    stroke_->cancelStroke();
+    document_->cancelStroke();
   else
-    stroke_->endStroke();
-  stroke_.reset();
+    document_->endStroke();
   views_.stroke_pane = -1;
-  views_.live_weights_valid = false;
 }
 
 } // namespace studio

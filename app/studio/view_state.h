@@ -11,10 +11,8 @@
 #include <vector>
 
 #include "engine/frame_resolve.h"
-#include "engine/live_mask_weights.h"
 #include "engine/localized_blend.h"
 #include "engine/mesh_ray_cast.h"
-#include "project_edit_command.h"
 #include "solve_job.h"
 
 namespace studio {
@@ -39,8 +37,6 @@ struct ViewState {
   bool orbiting = false;
 
   // [SECTION] Live feedback while painting
-  engine::LiveMaskWeights live_weights;
-  bool live_weights_valid = false; // reset() ran for the open stroke
   engine::FrameResolve frame_resolve;
   // The setup frame_resolve was built from (held, so a later setup can never reuse its address).
   std::shared_ptr<const engine::RetargetSetup> frame_resolve_setup;
@@ -65,8 +61,7 @@ struct ViewState {
   std::uint64_t residual_solve = 0;
 
   // [SECTION] Marker drag (UV view)
-  int drag_marker = -1;
-  std::optional<ProjectPoses> drag_before;
+  int drag_marker = -1; // the marker the pointer holds (its move is open in the session)
   glm::vec2 drag_offset{0.0f}; // marker UV minus the UV under the mouse at the grab
 
   // [SECTION] Cell view

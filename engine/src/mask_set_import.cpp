@@ -21,27 +21,15 @@ bool readBytes(const std::filesystem::path& path, std::string& out) {
 
 } // namespace
 
-Status importMaskSet(const std::filesystem::path& project_file, const std::filesystem::path& dir, MaskSetImport* info) {
-  namespace fs = std::filesystem;
-  Project project;
-  if (Status s = readProject(project_file, project); !s) return s;
+Status readMaskSetImport(const std::filesystem::path& dir, MaskSetImportSource& out) {
   MaskSetManifest manifest;
   if (Status s = readMaskSetManifest(dir, manifest); !s) return s;
-
-  MaskSetImport result;
+  MaskSetImportSource result;
   result.width = manifest.width;
   result.height = manifest.height;
-  if (!project.masks.empty()) {
-    MaskPng old;
-    if (readMaskPng(project.masks.front().path, old).ok()) {
-      result.previous_width = old.width;
-      result.previous_height = old.height;
-    }
-  }
   // every PNG must be a readable mask of the declared size before anything is written
-  std::vector<std::string> bytes(manifest.regions.size());
-  for (size_t k = 0; k < manifest.regions.size(); ++k) {
-    const fs::path image = dir / manifest.regions[k].image;
+  for (const MaskSetRegion& region : manifest.regions) {
+    const std::filesystem::path image = dir / region.image;
     MaskPng png;
     // the header first: a PNG of the wrong size is refused before it is decoded
     if (Status s = readMaskPngSize(image, png.width, png.height); !s) return s;
@@ -51,7 +39,31 @@ Status importMaskSet(const std::filesystem::path& project_file, const std::files
       return Status::failure(image.string(), "is " + std::to_string(png.width) + "x" + std::to_string(png.height) +
                                                  ", but masks.json says " + std::to_string(manifest.width) + "x" +
                                                  std::to_string(manifest.height));
-    if (!readBytes(image, bytes[k])) return Status::failure(image.string(), "cannot read the file");
+    std::string bytes;
+    if (!readBytes(image, bytes)) return Status::failure(image.string(), "cannot read the file");
+    result.sources.emplace_back(region.name, image);
+    result.bytes.push_back(std::move(bytes));
+  }
+  out = std::move(result);
+  return Status::success();
+}
+
+Status importMaskSet(const std::filesystem::path& project_file, const std::filesystem::path& dir, MaskSetImport* info) {
+  namespace fs = std::filesystem;
+  Project project;
+  if (Status s = readProject(project_file, project); !s) return s;
+  MaskSetImportSource set;
+  if (Status s = readMaskSetImport(dir, set); !s) return s;
+
+  MaskSetImport result;
+  result.width = set.width;
+  result.height = set.height;
+  if (!project.masks.empty()) {
+    MaskPng old;
+    if (readMaskPng(project.masks.front().path, old).ok()) {
+      result.previous_width = old.width;
+      result.previous_height = old.height;
+    }
   }
 
   const fs::path masks_dir = project.file.parent_path() / "masks";
@@ -65,21 +77,21 @@ Status importMaskSet(const std::filesystem::path& project_file, const std::files
       fs::remove(p, ec);
   };
   std::vector<MaskSource> sources;
-  for (size_t k = 0; k < manifest.regions.size(); ++k) {
-    const fs::path name(manifest.regions[k].image);
+  for (size_t k = 0; k < set.sources.size(); ++k) {
+    const fs::path name = set.sources[k].path.filename();
     fs::path target = masks_dir / name;
     // never overwrite a file: the project's current masks (or anything else) may live there; reuse an identical one
     bool reuse = false;
     for (int n = 1; fs::exists(target); ++n) {
       std::string existing;
-      if (readBytes(target, existing) && existing == bytes[k]) {
+      if (readBytes(target, existing) && existing == set.bytes[k]) {
         reuse = true;
         break;
       }
       target = masks_dir / (name.stem().string() + "-" + std::to_string(n) + name.extension().string());
     }
     if (!reuse) {
-      const std::string& data = bytes[k];
+      const std::string& data = set.bytes[k];
       if (Status s = writeFileAtomically(
               target,
               [&](std::ostream& out) -> std::string {
@@ -93,7 +105,7 @@ Status importMaskSet(const std::filesystem::path& project_file, const std::files
       }
       written.push_back(target);
     }
-    sources.push_back({manifest.regions[k].name, fs::absolute(target)});
+    sources.push_back({set.sources[k].region, fs::absolute(target)});
   }
   project.masks = sources;
   if (Status s = writeProject(project.file, project); !s) {

@@ -17,7 +17,7 @@ TEST(GpuBlend, MatchesTheCpuLocalizedBlend) {
   MOCAPBLEND_REQUIRE_GL();
   test_support::TempDir dir;
   std::unique_ptr<studio::Document> doc;
-  const engine::Status status = studio::loadDocument(test_support::writeSample(dir), doc);
+  const engine::Status status = engine::openProjectSession(test_support::writeSample(dir), doc);
   ASSERT_TRUE(status.ok()) << status.text();
   const engine::Rig& rig = doc->rig;
   render::GlRenderer renderer;

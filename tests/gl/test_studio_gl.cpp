@@ -292,7 +292,7 @@ TEST(StudioGl, UvDragPaintsUndoRedoAndSaveRoundTrip) {
   ASSERT_TRUE(s.app->save()) << s.app->error();
   EXPECT_FALSE(doc.undo.isModified());
   std::unique_ptr<studio::Document> reloaded;
-  const engine::Status status = studio::loadDocument(project, reloaded);
+  const engine::Status status = engine::openProjectSession(project, reloaded);
   ASSERT_TRUE(status.ok()) << status.text();
   ASSERT_EQ(reloaded->masks.image.data.size(), after.size());
   float worst = 0.0f;

@@ -292,7 +292,7 @@ TEST_F(Kill, StudioSaveIsTheOldOrTheNewProjectAndMasks) {
     engine::Status s = engine::readProject(p, out); // recovers the folder first, as the studio's open does
     if (!s) return s.text();
     std::unique_ptr<studio::Document> doc;
-    s = studio::loadDocument(p, doc);
+    s = engine::openProjectSession(p, doc);
     return s ? "" : s.text();
   };
   runKills(sc);
@@ -302,14 +302,14 @@ TEST_F(Kill, StudioSaveIsTheOldOrTheNewProjectAndMasks) {
 // depends on VARIANT (and names region 0 after it, so project.json changes too), says "ready", then saves.
 int studioSave(const char* project, int variant) {
   std::unique_ptr<studio::Document> doc;
-  if (!studio::loadDocument(project, doc)) return 2;
+  if (!engine::openProjectSession(project, doc)) return 2;
   auto& data = doc->masks.image.data;
   const size_t per_region = data.size() / static_cast<size_t>(doc->regionCount());
   for (size_t i = 0; i < data.size(); ++i)
     data[i] = (i / per_region == static_cast<size_t>(variant)) ? 1.0f : 0.0f;
   doc->masks.region_names[0] = variant ? "first_b" : "first_a";
   if (::write(1, "r", 1) != 1) return 3;
-  return studio::saveDocument(*doc, project) ? 0 : 1;
+  return engine::saveProjectSession(*doc, project) ? 0 : 1;
 }
 
 } // namespace

@@ -12,10 +12,10 @@
 #include <thread>
 #include <unistd.h>
 
-#include "engine/config_directory.h"
+#include "config_directory.h"
 #include "engine/marker_placement.h"
 #include "engine/mask_recovery.h"
-#include "engine/recent_projects.h"
+#include "recent_projects.h"
 #include "engine/retarget.h"
 #include "render/mock_renderer.h"
 #include "studio.h"
@@ -233,7 +233,7 @@ TEST(StudioProject, SaveAsWritesMasksAndProjectElsewhereAndReloadsTheSame) {
   const std::string neutral_text = json["rig"]["neutral"].get<std::string>();
   EXPECT_FALSE(fs::path(neutral_text).is_absolute()) << neutral_text;
   std::unique_ptr<studio::Document> reloaded;
-  const engine::Status status = studio::loadDocument(saved, reloaded);
+  const engine::Status status = engine::openProjectSession(saved, reloaded);
   ASSERT_TRUE(status.ok()) << status.text();
   EXPECT_EQ(reloaded->project.rig.neutral, neutral);
   EXPECT_EQ(reloaded->project.takes, takes);
@@ -328,7 +328,7 @@ TEST(StudioProject, UnsavedChangesGuardOnQuitAndOnOpen) {
   frames(app, 1);
   EXPECT_EQ(app.document()->project.file, a);
   std::unique_ptr<studio::Document> b_on_disk;
-  ASSERT_TRUE(studio::loadDocument(b, b_on_disk).ok());
+  ASSERT_TRUE(engine::openProjectSession(b, b_on_disk).ok());
   EXPECT_EQ(b_on_disk->regionCount(), 4) << "discarded, not saved";
 
   // Save and quit.
@@ -337,7 +337,7 @@ TEST(StudioProject, UnsavedChangesGuardOnQuitAndOnOpen) {
   app.resolveGuard(studio::GuardChoice::kSave);
   EXPECT_TRUE(app.quitRequested());
   std::unique_ptr<studio::Document> a_on_disk;
-  ASSERT_TRUE(studio::loadDocument(a, a_on_disk).ok());
+  ASSERT_TRUE(engine::openProjectSession(a, a_on_disk).ok());
   EXPECT_EQ(a_on_disk->masks.region_names.back(), "jaw");
 }
 
@@ -349,7 +349,7 @@ TEST(StudioProject, RecentProjectsPersistAcrossSessionsInTheConfigFolder) {
   engine::SampleProjectSummary summary;
   ASSERT_TRUE(engine::writeSampleProject(config.dir / "second", &summary).ok());
   const fs::path b = summary.project;
-  EXPECT_EQ(engine::configDirectory(), config.config());
+  EXPECT_EQ(studio::configDirectory(), config.config());
   {
     HeadlessImGui imgui;
     render::MockRenderer renderer;
@@ -374,7 +374,7 @@ TEST(StudioProject, RecentProjectsPersistAcrossSessionsInTheConfigFolder) {
   }
   // A missing project is pruned on request, and a broken list is reported, not fatal.
   fs::remove(b);
-  engine::RecentProjects recent(file);
+  studio::RecentProjects recent(file);
   ASSERT_TRUE(recent.load().ok());
   EXPECT_EQ(recent.pruneMissing(), 1);
   EXPECT_EQ(recent.entries(), (std::vector<fs::path>{a}));
@@ -394,7 +394,7 @@ TEST(StudioProject, RecentProjectsPersistAcrossSessionsInTheConfigFolder) {
 
 TEST(RecentProjects, KeepsTenMostRecentFirstWithoutDuplicates) {
   TempDir dir;
-  engine::RecentProjects recent(dir / "cfg" / "recent.json");
+  studio::RecentProjects recent(dir / "cfg" / "recent.json");
   for (int i = 0; i < 12; ++i)
     recent.add(dir / (std::to_string(i) + ".json").insert(0, 1, 'p')); // (GCC 12 -Wrestrict misfires on "p" + s)
   recent.add(dir / "sub" / ".." / "p5.json");                          // the same file, spelled differently
@@ -403,14 +403,14 @@ TEST(RecentProjects, KeepsTenMostRecentFirstWithoutDuplicates) {
   EXPECT_EQ(recent.entries()[1], dir / "p11.json");
   EXPECT_EQ(recent.entries()[9], dir / "p2.json") << "p5 moved to the front, so p2 still fits";
   ASSERT_TRUE(recent.save().ok());
-  engine::RecentProjects again(dir / "cfg" / "recent.json");
+  studio::RecentProjects again(dir / "cfg" / "recent.json");
   ASSERT_TRUE(again.load().ok());
   EXPECT_EQ(again.entries(), recent.entries());
   EXPECT_TRUE(again.remove(dir / "p11.json"));
   EXPECT_FALSE(again.remove(dir / "p11.json"));
   // Wrong format: named.
   const fs::path other = dir.write("other.json", R"({"format": "something-else", "projects": []})");
-  engine::RecentProjects wrong(other);
+  studio::RecentProjects wrong(other);
   const engine::Status status = wrong.load();
   EXPECT_FALSE(status.ok());
   EXPECT_EQ(status.file, other.string());

@@ -14,7 +14,7 @@ namespace engine {
 
 // Where the recovery file of `project` lives: <config_dir>/recovery/<16 hex digits>.masks, the digits being the
 // 64-bit FNV-1a hash of the project's absolute, normal path (so two projects never share one file).
-// @param[in] config_dir  configDirectory(); empty gives an empty path (no recovery)
+// @param[in] config_dir  the per-user state folder (the studio's configDirectory()); empty gives an empty path
 std::filesystem::path maskRecoveryPath(const std::filesystem::path& config_dir, const std::filesystem::path& project);
 
 // Writes `masks` to `file` atomically, creating its folder.

@@ -4,9 +4,25 @@
 #include <string>
 #include <vector>
 
+#include "engine/mask_set.h"
 #include "engine/status.h"
 
 namespace engine {
+
+// A mask set folder read for an import: every PNG masks.json names was checked to read as a mask of the declared
+// size.
+struct MaskSetImportSource {
+  int width = 0, height = 0;        // the set's size (masks.json)
+  std::vector<MaskSource> sources;  // one per region, in the set's order: its name and <dir>/<image>
+  std::vector<std::string> bytes;   // each PNG's bytes, as read
+};
+
+// Reads a mask set folder (exportMaskSet()'s) for an import: masks.json (readMaskSetManifest()), then each PNG's
+// header, contents and bytes. importMaskSet() copies the bytes into a project; ProjectSession::importMasks() loads
+// the sources (loadMaskSet()) into an open session.
+// @return ok, or the first problem naming its file (a PNG of another size than masks.json says, one that does not
+//         read as a mask)
+Status readMaskSetImport(const std::filesystem::path& dir, MaskSetImportSource& out);
 
 struct MaskSetImport {
   std::vector<std::filesystem::path> written;  // the PNG files copied beside the project

@@ -1,22 +1,27 @@
-#include "project_edit_command.h"
+#include "engine/project_edit_command.h"
 
 #include <cassert>
 #include <utility>
 
-namespace studio {
+#include "engine/project_session.h"
 
-ProjectEditCommand::ProjectEditCommand(Document* document, ProjectPoses before, std::string label)
-    : document_(document), other_(std::move(before)), label_(std::move(label)) {
-  assert(document != nullptr && "the document is required");
-  ++document_->project_revision;
+namespace engine {
+
+ProjectEditCommand::ProjectEditCommand(ProjectSession* session, ProjectPoses before, std::string label)
+    : session_(session), other_(std::move(before)), label_(std::move(label)) {
+  assert(session != nullptr && "the session is required");
+  const Project& project = session_->project;
+  if (project.basis_neutral != other_.basis_neutral || project.basis_shapes != other_.basis_shapes)
+    parts_ |= kPartBasis;
+  if (project.marker_uv != other_.marker_uv) parts_ |= kPartMarkers;
 }
 
 void ProjectEditCommand::swap() {
-  engine::Project& project = document_->project;
+  Project& project = session_->project;
   std::swap(project.basis_neutral, other_.basis_neutral);
   std::swap(project.basis_shapes, other_.basis_shapes);
   std::swap(project.marker_uv, other_.marker_uv);
-  ++document_->project_revision;
+  session_->notePending(parts_);
 }
 
 std::size_t ProjectEditCommand::bytes() const {
@@ -29,4 +34,4 @@ std::size_t ProjectEditCommand::bytes() const {
   return total;
 }
 
-} // namespace studio
+} // namespace engine

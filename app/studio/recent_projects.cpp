@@ -1,4 +1,4 @@
-#include "engine/recent_projects.h"
+#include "recent_projects.h"
 
 #include <algorithm>
 #include <fstream>
@@ -7,7 +7,7 @@
 
 #include "engine/atomic_file.h"
 
-namespace engine {
+namespace studio {
 namespace {
 
 std::filesystem::path normalPath(const std::filesystem::path& path) {
@@ -18,41 +18,42 @@ std::filesystem::path normalPath(const std::filesystem::path& path) {
 
 } // namespace
 
-Status RecentProjects::load() {
+engine::Status RecentProjects::load() {
   entries_.clear();
-  if (file_.empty()) return Status::success();
+  if (file_.empty()) return engine::Status::success();
   std::error_code ec;
-  if (!std::filesystem::exists(file_, ec)) return Status::success(); // first run
+  if (!std::filesystem::exists(file_, ec)) return engine::Status::success(); // first run
   std::ifstream in(file_, std::ios::binary);
-  if (!in) return Status::failure(file_.string(), "cannot open for reading");
+  if (!in) return engine::Status::failure(file_.string(), "cannot open for reading");
   nlohmann::json root;
   try {
     root = nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    return Status::failure(file_.string(), std::string("not valid JSON: ") + e.what());
+    return engine::Status::failure(file_.string(), std::string("not valid JSON: ") + e.what());
   }
   if (!root.is_object() || root.value("format", std::string()) != "mocapblend-recent")
-    return Status::failure(file_.string(), "not a recent projects list (expected \"format\": \"mocapblend-recent\")");
+    return engine::Status::failure(file_.string(),
+                                   "not a recent projects list (expected \"format\": \"mocapblend-recent\")");
   const auto it = root.find("projects");
   if (it == root.end() || !it->is_array())
-    return Status::failure(file_.string(), "\"projects\": expected an array of project paths");
+    return engine::Status::failure(file_.string(), "\"projects\": expected an array of project paths");
   // Read oldest first so that add() keeps the order and drops duplicates and overflow the same way it always does.
   for (auto entry = it->rbegin(); entry != it->rend(); ++entry)
     if (entry->is_string() && std::filesystem::path(entry->get<std::string>()).is_absolute())
       add(entry->get<std::string>());
-  return Status::success();
+  return engine::Status::success();
 }
 
-Status RecentProjects::save() const {
-  if (file_.empty()) return Status::success();
+engine::Status RecentProjects::save() const {
+  if (file_.empty()) return engine::Status::success();
   std::error_code ec;
   std::filesystem::create_directories(file_.parent_path(), ec);
-  if (ec) return Status::failure(file_.parent_path().string(), "cannot create the folder: " + ec.message());
+  if (ec) return engine::Status::failure(file_.parent_path().string(), "cannot create the folder: " + ec.message());
   nlohmann::json root = {{"format", "mocapblend-recent"}, {"version", 1}, {"projects", nlohmann::json::array()}};
   for (const std::filesystem::path& entry : entries_)
     root["projects"].push_back(entry.string());
   const std::string text = root.dump(2) + "\n";
-  return writeFileAtomically(file_, [&](std::ostream& out) {
+  return engine::writeFileAtomically(file_, [&](std::ostream& out) {
     out << text;
     return std::string();
   });
@@ -82,4 +83,4 @@ int RecentProjects::pruneMissing() {
   return static_cast<int>(before - entries_.size());
 }
 
-} // namespace engine
+} // namespace studio

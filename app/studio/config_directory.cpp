@@ -1,8 +1,8 @@
-#include "engine/config_directory.h"
+#include "config_directory.h"
 
 #include <cstdlib>
 
-namespace engine {
+namespace studio {
 
 std::filesystem::path configDirectory() {
   // The XDG spec says a relative XDG_CONFIG_HOME is invalid and must be ignored.
@@ -14,4 +14,4 @@ std::filesystem::path configDirectory() {
   return {};
 }
 
-} // namespace engine
+} // namespace studio

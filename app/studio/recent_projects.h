@@ -7,7 +7,7 @@
 
 #include "engine/status.h"
 
-namespace engine {
+namespace studio {
 
 class RecentProjects {
 public:
@@ -19,9 +19,9 @@ public:
   // Reads the list. A missing file is an empty list, not an error; entries that are not absolute paths are dropped,
   // duplicates removed and the list cut to kMaxEntries.
   // @return ok, or a failure naming the file (not JSON, wrong format); the list is then left empty
-  Status load();
+  engine::Status load();
   // Writes the list atomically, creating the folder. @return ok (also when no file is set), or the write failure
-  Status save() const;
+  engine::Status save() const;
 
   // Moves `project` (made absolute and normal) to the front, dropping an older entry for the same file and the
   // oldest entries beyond kMaxEntries. Does not save.
@@ -39,4 +39,4 @@ private:
   std::vector<std::filesystem::path> entries_; // absolute, most recent first, <= kMaxEntries
 };
 
-} // namespace engine
+} // namespace studio
