@@ -10,10 +10,10 @@
 
 #include "basis_suggestion_job.h"
 #include "engine/head_fit.h"
-#include "recent_projects.h"
 #include "file_browser.h"
 #include "marker_placement_job.h"
 #include "mask_autosave.h"
+#include "recent_projects.h"
 #include "take_preview.h"
 
 namespace studio {

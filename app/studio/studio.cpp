@@ -516,9 +516,9 @@ int Studio::keyPresses(int key) const {
 }
 
 bool Studio::busy() const {
-  return clock_.playing() || strokeOpen() || views_.drag_marker >= 0 || views_.orbiting ||
-         pending_open_.has_value() || solving() || exporting() || views_.compare_job.running() || placingMarkers() ||
-         suggestingBasis() || readingBasisTake() || project_ui_.autosave.running() || suggestingRegions();
+  return clock_.playing() || strokeOpen() || views_.drag_marker >= 0 || views_.orbiting || pending_open_.has_value() ||
+         solving() || exporting() || views_.compare_job.running() || placingMarkers() || suggestingBasis() ||
+         readingBasisTake() || project_ui_.autosave.running() || suggestingRegions();
 }
 
 double Studio::idleSeconds() const {

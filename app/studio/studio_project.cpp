@@ -271,8 +271,7 @@ void Studio::tickProjectHandling(double seconds) {
     if (!placed.status) {
       setError("place markers: " + placed.status.text());
       ui.placement_summary = "placement failed";
-    } else if (const engine::Status status = doc.applyMarkerPlacement(placed.face_markers, placed.placement);
-               !status) {
+    } else if (const engine::Status status = doc.applyMarkerPlacement(placed.face_markers, placed.placement); !status) {
       setError(status.text());
     } else {
       // The distances are in the mesh's units (the rig OBJ's, not the take's millimetres): say so, and what that

@@ -370,7 +370,8 @@ void Studio::drawUvOverlays(bool hovered, const glm::vec2& mouse) {
   views_.cell_hover.region = region;
   const int shown = views_.drag_marker >= 0 ? views_.drag_marker : grab;
   int cell = -1;
-  if (hovered && !strokeOpen() && shown < 0 && display_.marker_cells && doc.markers_complete && !doc.cells.label.empty()) {
+  if (hovered && !strokeOpen() && shown < 0 && display_.marker_cells && doc.markers_complete &&
+      !doc.cells.label.empty()) {
     const glm::vec2 uv = screenToUv(mouse);
     const int x = static_cast<int>(std::floor(uv.x * doc.cells.width));
     const int y = static_cast<int>(std::floor((1.0f - uv.y) * doc.cells.height));

@@ -61,7 +61,7 @@ struct ViewState {
   std::uint64_t residual_solve = 0;
 
   // [SECTION] Marker drag (UV view)
-  int drag_marker = -1; // the marker the pointer holds (its move is open in the session)
+  int drag_marker = -1;        // the marker the pointer holds (its move is open in the session)
   glm::vec2 drag_offset{0.0f}; // marker UV minus the UV under the mouse at the grab
 
   // [SECTION] Cell view

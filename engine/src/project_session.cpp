@@ -11,8 +11,8 @@
 #include "engine/marker_region_weights.h"
 #include "engine/mask_png_writer.h"
 #include "engine/mask_set_import.h"
-#include "engine/project_marker_placement.h"
 #include "engine/project_edit_command.h"
+#include "engine/project_marker_placement.h"
 #include "engine/region_edit_command.h"
 #include "engine/remove_mask_region.h"
 #include "engine/reorder_mask_regions.h"
@@ -257,7 +257,8 @@ void ProjectSession::refreshMarkers() {
 
 Status ProjectSession::refuseDuringEdit(const char* what) const {
   if (stroke_) return Status::failure(project.file.string(), std::string(what) + ": a stroke is being painted");
-  if (moving_marker_ >= 0) return Status::failure(project.file.string(), std::string(what) + ": a marker is being moved");
+  if (moving_marker_ >= 0)
+    return Status::failure(project.file.string(), std::string(what) + ": a marker is being moved");
   return Status::success();
 }
 
@@ -389,13 +390,14 @@ Status ProjectSession::replaceMasks(MaskSet&& replacement, const std::string& la
       image.data.size() != image.texelCount() * static_cast<size_t>(regions) ||
       replacement.region_names.size() != static_cast<size_t>(regions))
     return Status::failure(project.file.string(),
-                           label + ": expected 1 to " + std::to_string(kMaxRegions) + " mask planes with one name each, got " +
-                               std::to_string(regions) + " planes of " + std::to_string(image.width) + "x" +
-                               std::to_string(image.height) + " and " +
+                           label + ": expected 1 to " + std::to_string(kMaxRegions) +
+                               " mask planes with one name each, got " + std::to_string(regions) + " planes of " +
+                               std::to_string(image.width) + "x" + std::to_string(image.height) + " and " +
                                std::to_string(replacement.region_names.size()) + " names");
   for (size_t k = 0; k < replacement.region_names.size(); ++k) {
     const std::string& name = replacement.region_names[k];
-    if (!validRegionName(name) || std::count(replacement.region_names.begin(), replacement.region_names.end(), name) > 1)
+    if (!validRegionName(name) ||
+        std::count(replacement.region_names.begin(), replacement.region_names.end(), name) > 1)
       return Status::failure(project.file.string(), label + ": region " + std::to_string(k) + " name \"" + name +
                                                         "\" is empty, repeated or not a valid file name");
   }
@@ -448,8 +450,8 @@ Status ProjectSession::beginMarkerMove(int marker) {
   if (Status s = refuseDuringEdit("move a marker"); !s) return s;
   if (marker < 0 || marker >= static_cast<int>(project.face_markers.size()) ||
       !project.marker_uv.count(project.face_markers[static_cast<size_t>(marker)]))
-    return Status::failure(project.file.string(), "face marker " + std::to_string(marker) +
-                                                      " does not exist or has no UV to move");
+    return Status::failure(project.file.string(),
+                           "face marker " + std::to_string(marker) + " does not exist or has no UV to move");
   moving_marker_ = marker;
   move_before_ = ProjectPoses::of(project);
   return Status::success();
@@ -526,9 +528,9 @@ Status ProjectSession::setBasisPose(int pose, const BasisFrames& frames, int tak
       return fail("basis pose \"" + name + "\": frames " + std::to_string(frames.first) + ".." +
                   std::to_string(frames.last) + " are not a range (need 0 <= first <= last)");
     if (take_frames >= 0 && frames.last >= take_frames)
-      return Status::failure(frames.take.string(), "basis pose \"" + name + "\" frame " +
-                                                       std::to_string(frames.last) + " is out of range (the take has " +
-                                                       std::to_string(take_frames) + " frames)");
+      return Status::failure(frames.take.string(), "basis pose \"" + name + "\" frame " + std::to_string(frames.last) +
+                                                       " is out of range (the take has " + std::to_string(take_frames) +
+                                                       " frames)");
   }
   ProjectPoses before = ProjectPoses::of(project);
   if (pose == kNeutralPose)

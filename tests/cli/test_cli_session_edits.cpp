@@ -22,7 +22,8 @@ TEST(CliSessionEdits, PlaceMarkersAndImportMasksWriteTheSameBytesAsBefore) {
   ASSERT_EQ(mocapblend("make-sample " + quoted(dir / "s"), dir).code, 0);
   const fs::path project = dir / "s" / "project.json";
 
-  test_support::CliRun run = mocapblend("place-markers " + quoted(project) + " --out " + quoted(dir / "s/placed.json"), dir);
+  test_support::CliRun run =
+      mocapblend("place-markers " + quoted(project) + " --out " + quoted(dir / "s/placed.json"), dir);
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_EQ(readText(dir / "s/placed.json"), readText(kGolden / "place_markers_sample.json"));
 

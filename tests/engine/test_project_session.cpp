@@ -81,9 +81,9 @@ struct State {
   Eigen::MatrixXf vertex_weights, marker_weights;
 
   static State of(const ProjectSession& s) {
-    return {s.masks.image.data,      s.masks.width(),           s.masks.height(),    s.regionCount(),
-            s.masks.region_names,    s.unreadable_masks,        s.project.basis_neutral, s.project.basis_shapes,
-            s.project.marker_uv,     s.vertex_weights,          s.marker_weights};
+    return {s.masks.image.data,   s.masks.width(),    s.masks.height(),        s.regionCount(),
+            s.masks.region_names, s.unreadable_masks, s.project.basis_neutral, s.project.basis_shapes,
+            s.project.marker_uv,  s.vertex_weights,   s.marker_weights};
   }
   bool operator==(const State& o) const {
     return mask_data == o.mask_data && width == o.width && height == o.height && regions == o.regions &&
@@ -247,12 +247,14 @@ TEST_F(ProjectSessionTest, BasisEditsAreOneStepEach) {
   const engine::BasisFrames blink = s.basisPose(0);
   ASSERT_FALSE(blink.take.empty());
   const std::string shape = s.project.rig.shapes[0].name;
-  expectOneStep(s, "Basis " + shape, engine::kPartBasis,
-                [&] { ASSERT_TRUE(s.setBasisPose(0, {blink.take, 0, 1}, 100).ok()); });
+  expectOneStep(s, "Basis " + shape, engine::kPartBasis, [&] {
+    ASSERT_TRUE(s.setBasisPose(0, {blink.take, 0, 1}, 100).ok());
+  });
   expectOneStep(s, shape + " from rig", engine::kPartBasis,
                 [&] { ASSERT_TRUE(s.setBasisPose(0, engine::BasisFrames::rig()).ok()); });
-  expectOneStep(s, "Basis neutral", engine::kPartBasis,
-                [&] { ASSERT_TRUE(s.setBasisPose(ProjectSession::kNeutralPose, {blink.take, 2, 2}).ok()); });
+  expectOneStep(s, "Basis neutral", engine::kPartBasis, [&] {
+    ASSERT_TRUE(s.setBasisPose(ProjectSession::kNeutralPose, {blink.take, 2, 2}).ok());
+  });
   const std::map<std::string, engine::BasisFrames> poses = {{s.project.rig.shapes[1].name, {blink.take, 3, 3}},
                                                             {s.project.rig.shapes[2].name, {blink.take, 4, 5}}};
   expectOneStep(s, "Accept 2 suggested poses", engine::kPartBasis,
@@ -277,8 +279,13 @@ TEST_F(ProjectSessionTest, MaskReplacementsAreOneStepEach) {
   EXPECT_FALSE(s.importMasks(dir / "absent").ok());
 
   // a suggestion: two halves
+  const auto region = [](const char* name) {
+    engine::SuggestedRegion r;
+    r.name = name;
+    return r;
+  };
   engine::MaskSuggestion suggestion;
-  suggestion.regions = {{"left"}, {"right"}};
+  suggestion.regions = {region("left"), region("right")};
   suggestion.masks = engine::MaskImage(s.masks.width(), s.masks.height(), 2);
   for (int y = 0; y < s.masks.height(); ++y)
     for (int x = 0; x < s.masks.width(); ++x)
@@ -287,7 +294,7 @@ TEST_F(ProjectSessionTest, MaskReplacementsAreOneStepEach) {
                 [&] { ASSERT_TRUE(s.acceptMaskSuggestion(suggestion, "Suggest 2 regions").ok()); });
   EXPECT_EQ(s.regionCount(), 2);
   engine::MaskSuggestion small;
-  small.regions = {{"one"}};
+  small.regions = {region("one")};
   small.masks = engine::MaskImage(8, 8, 1, 1.0f);
   EXPECT_FALSE(s.acceptMaskSuggestion(small, "Suggest 1 region").ok()) << "another resolution";
   EXPECT_EQ(small.masks.data.size(), 64u) << "a refused suggestion keeps its masks";

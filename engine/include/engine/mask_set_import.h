@@ -12,9 +12,9 @@ namespace engine {
 // A mask set folder read for an import: every PNG masks.json names was checked to read as a mask of the declared
 // size.
 struct MaskSetImportSource {
-  int width = 0, height = 0;        // the set's size (masks.json)
-  std::vector<MaskSource> sources;  // one per region, in the set's order: its name and <dir>/<image>
-  std::vector<std::string> bytes;   // each PNG's bytes, as read
+  int width = 0, height = 0;       // the set's size (masks.json)
+  std::vector<MaskSource> sources; // one per region, in the set's order: its name and <dir>/<image>
+  std::vector<std::string> bytes;  // each PNG's bytes, as read
 };
 
 // Reads a mask set folder (exportMaskSet()'s) for an import: masks.json (readMaskSetManifest()), then each PNG's

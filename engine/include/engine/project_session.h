@@ -100,9 +100,9 @@ public:
   Eigen::Vector3f bounds_min = Eigen::Vector3f::Zero(), bounds_max = Eigen::Vector3f::Zero();
 
   // Derived from the markers (recomputed when a marker's UV changes)
-  bool markers_complete = false;  // every face marker has a UV
-  Mesh::RowsX2f marker_uv;        // #face markers by 2 (0 where unknown)
-  MarkerCells cells;              // at the masks' resolution, when markers_complete
+  bool markers_complete = false;                // every face marker has a UV
+  Mesh::RowsX2f marker_uv;                      // #face markers by 2 (0 where unknown)
+  MarkerCells cells;                            // at the masks' resolution, when markers_complete
   std::vector<MarkerLayoutPoint> marker_points; // #face markers
 
   // Derived from the masks (recomputed after every change of the masks, the regions or the markers)
