@@ -117,6 +117,7 @@ bool Studio::openProject(const std::filesystem::path& path) {
   uv_zoom_ = 0.0f;
   // What the open computed is taken as seen (the first frame uploads it all): the open solves once, below.
   seen_mask_weights_revision_ = document_->revisions().mask_weights;
+  seen_steps_revision_ = document_->revisions().steps;
   uploaded_masks_revision_ = document_->revisions().masks;
   styles_dirty_ = markers_dirty_ = frame_weights_dirty_ = true;
   mask_realloc_ = true;
@@ -311,12 +312,12 @@ void Studio::syncRenderer() {
   if (revisions.mask_weights != seen_mask_weights_revision_) {
     seen_mask_weights_revision_ = revisions.mask_weights;
     views_.residuals_dirty = markers_dirty_ = true;
-    // During a stroke the current frame is re-solved at once; after a finished step (stroke end, undo, redo, an edit)
-    // the whole take.
-    if (strokeOpen())
-      liveResolve();
-    else
-      resolve_pending_ = true;
+    if (strokeOpen()) liveResolve(); // the current frame, at once
+  }
+  // The whole take after a finished step (a stroke's end, an edit, undo, redo), not during a stroke.
+  if (revisions.steps != seen_steps_revision_) {
+    seen_steps_revision_ = revisions.steps;
+    resolve_pending_ = true;
   }
   if (resolve_pending_ && !strokeOpen()) startSolve(true);
   // A suggested-regions preview shows its masks in place of the document's, until it is accepted or cancelled.

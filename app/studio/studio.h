@@ -406,8 +406,9 @@ private:
   bool mirror_ = false;
   double stroke_time_ = 0.0;
   bool stroke_cancelled_ = false; // Esc cancelled the stroke; no new one until the button is released
-  // The session revisions the views last took: the mask weights (re-solve), the texels (texture upload).
-  std::uint64_t seen_mask_weights_revision_ = 0, uploaded_masks_revision_ = 0;
+  // The session revisions the views last took: the mask weights (live re-solve), the undo steps (take re-solve),
+  // the texels (texture upload).
+  std::uint64_t seen_mask_weights_revision_ = 0, seen_steps_revision_ = 0, uploaded_masks_revision_ = 0;
 
   // [SECTION] Regions UI state (colours are presentation only; the project stores the masks)
   std::vector<glm::vec3> region_colours_;

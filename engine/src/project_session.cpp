@@ -131,6 +131,7 @@ void ProjectSession::stepApplied() {
   const unsigned parts = pending_parts_ != 0 ? pending_parts_ : kPartMasks;
   pending_parts_ = 0;
   changed(parts);
+  revisions_.steps = revisions_.latest;
 }
 
 void ProjectSession::changed(unsigned parts) {

@@ -114,6 +114,7 @@ void expectOneStep(ProjectSession& s, const std::string& label, unsigned parts, 
   EXPECT_EQ(s.undo.undoCount(), steps + 1) << "one step";
   EXPECT_EQ(s.undo.undoLabel(), label);
   EXPECT_EQ(moved(r0), parts) << "the edit";
+  EXPECT_GT(s.revisions().steps, r0.steps) << "a step";
   const bool weights = parts & (engine::kPartMasks | engine::kPartRegions | engine::kPartMarkers);
   EXPECT_EQ(s.revisions().mask_weights != r0.mask_weights, weights);
   EXPECT_EQ(s.revisions().project != r0.project, (parts & (engine::kPartMarkers | engine::kPartBasis)) != 0);
@@ -124,11 +125,13 @@ void expectOneStep(ProjectSession& s, const std::string& label, unsigned parts, 
   ASSERT_TRUE(s.undo.undo());
   EXPECT_TRUE(State::of(s) == before) << "undo restores the state exactly";
   EXPECT_EQ(moved(r0), parts) << "undo";
+  EXPECT_GT(s.revisions().steps, r0.steps);
   EXPECT_EQ(s.revisions().mask_weights != r0.mask_weights, weights);
   r0 = s.revisions();
   ASSERT_TRUE(s.undo.redo());
   EXPECT_TRUE(State::of(s) == after) << "redo re-applies it exactly";
   EXPECT_EQ(moved(r0), parts) << "redo";
+  EXPECT_GT(s.revisions().steps, r0.steps);
 }
 
 // [SECTION] Open
@@ -375,6 +378,7 @@ TEST_F(ProjectSessionTest, AViewTooFarBehindTakesTheWholeImage) {
     ASSERT_TRUE(s.feedStroke({&sample, 1}).ok());
   }
   s.cancelStroke();
+  EXPECT_EQ(s.revisions().steps, 0u) << "feeds and a cancel are no undo steps";
   const engine::TexelRect all = s.maskChangeSince(seen);
   EXPECT_EQ(all.width(), s.masks.width());
   EXPECT_EQ(all.height(), s.masks.height());

@@ -72,6 +72,7 @@ struct SessionRevisions {
   std::uint64_t basis = 0;        // the basis poses
   std::uint64_t project = 0;      // the newest of markers and basis: the project fields a retarget set-up reads
   std::uint64_t file = 0;         // project.file and the masks' paths (a save)
+  std::uint64_t steps = 0;        // the last undo step done, undone or redone (a stroke's feeds and a cancel are none)
   std::uint64_t latest = 0;       // the newest of all
 };
 
