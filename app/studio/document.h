@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/project.h"
-#include "engine/project_session.h"
+#include "engine/project/project.h"
+#include "engine/project/project_session.h"
 
 namespace studio {
 

@@ -1,6 +1,6 @@
 #include "marker_placement_job.h"
 
-#include "engine/project_marker_placement.h"
+#include "engine/project/project_marker_placement.h"
 
 namespace studio {
 

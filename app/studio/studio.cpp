@@ -1,7 +1,7 @@
 #include "studio.h"
 
 #include "config_directory.h"
-#include "engine/region_palette.h"
+#include "engine/mask/region_palette.h"
 
 #include <GLFW/glfw3.h> // key codes only: the GLFW backend fills io.KeysDown[] with them
 #include <algorithm>

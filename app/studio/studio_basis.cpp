@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <map>
 
-#include "engine/retarget_warnings.h"
+#include "engine/solve/retarget_warnings.h"
 #include "studio.h"
 
 namespace studio {

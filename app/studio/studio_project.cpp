@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "config_directory.h"
-#include "engine/mask_recovery.h"
+#include "engine/mask/mask_recovery.h"
 #include "studio.h"
 
 namespace studio {

@@ -8,7 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <imgui.h>
 
-#include "engine/surface_uv.h"
+#include "engine/project/surface_uv.h"
 #include "studio.h"
 
 namespace studio {
@@ -452,7 +452,7 @@ void Studio::paintInput(bool down, const std::optional<glm::vec2>& uv) {
     return;
   }
   if (!strokeOpen()) {
-    if (stroke_cancelled_) return; // Esc cancelled the stroke this button press belongs to
+    if (stroke_cancelled_) return;  // Esc cancelled the stroke this button press belongs to
     if (regionSuggestion()) return; // the views preview suggested masks: paint after Accept or Cancel
     if (const engine::Status status = doc.beginStroke(brush_, mirror_); !status) {
       setError(status.text());

@@ -1,7 +1,7 @@
-#include "engine/project_marker_placement.h"
+#include "engine/project/project_marker_placement.h"
 
-#include "engine/head_stabilizer.h"
-#include "engine/retarget.h"
+#include "engine/solve/head_stabilizer.h"
+#include "engine/solve/retarget.h"
 
 namespace engine {
 

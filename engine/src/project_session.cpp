@@ -1,4 +1,4 @@
-#include "engine/project_session.h"
+#include "engine/project/project_session.h"
 
 #include <algorithm>
 #include <cassert>
@@ -6,17 +6,17 @@
 #include <system_error>
 #include <utility>
 
-#include "engine/add_mask_region.h"
-#include "engine/file_transaction.h"
-#include "engine/marker_region_weights.h"
-#include "engine/mask_png_writer.h"
-#include "engine/mask_set_import.h"
-#include "engine/project_edit_command.h"
-#include "engine/project_marker_placement.h"
-#include "engine/region_edit_command.h"
-#include "engine/remove_mask_region.h"
-#include "engine/reorder_mask_regions.h"
-#include "engine/vertex_normals.h"
+#include "engine/io/file_transaction.h"
+#include "engine/io/mask_png_writer.h"
+#include "engine/mask/add_mask_region.h"
+#include "engine/mask/marker_region_weights.h"
+#include "engine/mask/mask_set_import.h"
+#include "engine/mask/remove_mask_region.h"
+#include "engine/mask/reorder_mask_regions.h"
+#include "engine/paint/project_edit_command.h"
+#include "engine/paint/region_edit_command.h"
+#include "engine/project/project_marker_placement.h"
+#include "engine/project/vertex_normals.h"
 
 namespace engine {
 namespace {

@@ -1,9 +1,9 @@
-#include "engine/region_edit_command.h"
+#include "engine/paint/region_edit_command.h"
 
 #include <cassert>
 #include <utility>
 
-#include "engine/project_session.h"
+#include "engine/project/project_session.h"
 
 namespace engine {
 

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "engine/marker_region_weights.h"
-#include "engine/mask_set_export.h"
-#include "engine/project_marker_placement.h"
-#include "engine/project_session.h"
-#include "engine/sample_project.h"
+#include "engine/mask/marker_region_weights.h"
+#include "engine/mask/mask_set_export.h"
+#include "engine/project/project_marker_placement.h"
+#include "engine/project/project_session.h"
+#include "engine/sample/sample_project.h"
 #include "temp_dir.h"
 
 namespace {

@@ -13,9 +13,9 @@
 #include <unistd.h>
 
 #include "config_directory.h"
-#include "engine/marker_placement.h"
-#include "engine/mask_recovery.h"
-#include "engine/retarget.h"
+#include "engine/mask/mask_recovery.h"
+#include "engine/solve/retarget.h"
+#include "engine/suggest/marker_placement.h"
 #include "recent_projects.h"
 #include "render/mock_renderer.h"
 #include "studio.h"
