@@ -200,8 +200,8 @@ void feedback(benchmark::State& state, const std::string& name, Weights weights,
   engine::LiveMaskWeights live;
   live.reset(s->sampling, s->cells, masks, s->marker_uv);
   engine::FrameResolve resolve;
-  if (const std::string p = resolve.setup(s->S, live.markerWeights().cast<double>(), s->settings); !p.empty()) {
-    state.SkipWithError(p.c_str());
+  if (const engine::Status p = resolve.setup(s->S, live.markerWeights().cast<double>(), s->settings); !p) {
+    state.SkipWithError(p.message.c_str());
     return;
   }
   engine::LocalizedBlend cpu_blend(s->rig, live.vertexWeights());

@@ -118,8 +118,8 @@ int runBatch(const Words& words) {
       if (name == "livelink") f = {name, ".livelink.csv", true};
       engine::TakeOutputOptions check;
       check.livelink = f.livelink;
-      if (const std::string bad = engine::checkOutput("take" + f.extension, check); !bad.empty())
-        return fail("batch: --format: \"" + name + "\": " + bad);
+      if (const engine::Status s = engine::checkOutput("take" + f.extension, check); !s)
+        return fail("batch: --format: \"" + name + "\": " + s.message); // the format, not the dummy file name
       formats.push_back(f);
     }
     if (formats.empty()) return fail("batch: --format lists no format");

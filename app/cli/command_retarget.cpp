@@ -64,8 +64,7 @@ int runRetarget(const Words& words) {
   if (!args.number("--tolerance", output.tolerance, problem)) return fail("retarget: " + problem);
   if (output.tolerance && *output.tolerance < 0.0) return fail("retarget: --tolerance must be >= 0");
   const std::filesystem::path out_path(*out);
-  if (const std::string bad = engine::checkOutput(out_path, output); !bad.empty())
-    return fail(out_path.string() + ": " + bad);
+  if (const engine::Status s = engine::checkOutput(out_path, output); !s) return fail(s);
 
   engine::Project project;
   if (auto s = engine::readProject(args.positionals()[0], project); !s) return fail(s);

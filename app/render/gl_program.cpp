@@ -21,23 +21,24 @@ std::string glslVersion() {
   return text != nullptr ? reinterpret_cast<const char*>(text) : "unknown";
 }
 
-// Compiles one stage; on failure returns 0 and fills `error` with the file, the GLSL version and the driver log.
-GLuint compile(GLenum stage, const std::string& source, const std::string& file, std::string& error) {
-  const GLuint shader = glCreateShader(stage);
+// Compiles one stage into `shader`; on failure `shader` is 0 and the Status says the file, the GLSL version and the
+// driver log.
+engine::Status compile(GLenum stage, const std::string& source, const std::string& file, GLuint& shader) {
+  shader = glCreateShader(stage);
   const char* text = source.c_str();
   glShaderSource(shader, 1, &text, nullptr);
   glCompileShader(shader);
   GLint ok = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok == GL_TRUE) return shader;
+  if (ok == GL_TRUE) return engine::Status::success();
   GLint length = 0;
   glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
   std::string log(static_cast<size_t>(length > 1 ? length : 1), '\0');
   glGetShaderInfoLog(shader, length, nullptr, log.data());
-  error = "shader " + file + " failed to compile (GLSL #version 330 core, driver GLSL " + glslVersion() + "):\n" +
-          log.c_str();
   glDeleteShader(shader);
-  return 0;
+  shader = 0;
+  return engine::Status::failure("", "shader " + file + " failed to compile (GLSL #version 330 core, driver GLSL " +
+                                         glslVersion() + "):\n" + log.c_str());
 }
 
 } // namespace
@@ -46,14 +47,12 @@ GlProgram::~GlProgram() {
   if (program_ != 0) glDeleteProgram(program_);
 }
 
-bool GlProgram::load(const std::filesystem::path& dir, const std::string& vertex_stem, const std::string& fragment_stem,
-                     const std::vector<std::string>& prelude, const std::vector<const char*>& feedback,
-                     std::string* error_out) {
-  std::string error;
+engine::Status GlProgram::load(const std::filesystem::path& dir, const std::string& vertex_stem,
+                               const std::string& fragment_stem, const std::vector<std::string>& prelude,
+                               const std::vector<const char*>& feedback) {
   auto fail = [&](const std::string& message) {
     std::fprintf(stderr, "mocapblend-studio: error: %s\n", message.c_str());
-    if (error_out != nullptr) *error_out = message;
-    return false;
+    return engine::Status::failure("", message);
   };
   const std::filesystem::path vert_file = dir / (vertex_stem + ".vert");
   const std::filesystem::path frag_file = dir / (fragment_stem + ".frag");
@@ -72,12 +71,11 @@ bool GlProgram::load(const std::filesystem::path& dir, const std::string& vertex
     vert_source.insert(line_end == std::string::npos ? vert_source.size() : line_end + 1, inserted);
   }
 
-  const GLuint vs = compile(GL_VERTEX_SHADER, vert_source, vert_file.string(), error);
-  if (vs == 0) return fail(error);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, frag_source, frag_file.string(), error);
-  if (fs == 0) {
+  GLuint vs = 0, fs = 0;
+  if (engine::Status s = compile(GL_VERTEX_SHADER, vert_source, vert_file.string(), vs); !s) return fail(s.message);
+  if (engine::Status s = compile(GL_FRAGMENT_SHADER, frag_source, frag_file.string(), fs); !s) {
     glDeleteShader(vs);
-    return fail(error);
+    return fail(s.message);
   }
   const GLuint program = glCreateProgram();
   glAttachShader(program, vs);
@@ -101,7 +99,7 @@ bool GlProgram::load(const std::filesystem::path& dir, const std::string& vertex
   }
   if (program_ != 0) glDeleteProgram(program_);
   program_ = program;
-  return true;
+  return engine::Status::success();
 }
 
 } // namespace render

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/status.h"
+
 namespace render {
 
 class GlProgram {
@@ -16,17 +18,16 @@ public:
 
   // Reads <dir>/<vertex_stem>.vert and <dir>/<fragment_stem>.frag, inserts the prelude files (e.g. blend.glsl) after
   // each vertex shader's #version line, compiles and links. On failure prints the shader's file name, the GLSL
-  // version and the driver log to stderr (like imgui_impl_opengl3's CheckShader) and returns false.
+  // version and the driver log to stderr (like imgui_impl_opengl3's CheckShader) and returns them.
   // @param[in] dir            shader folder (shaderDirectory())
   // @param[in] vertex_stem    file stem of the vertex stage; the program's name
   // @param[in] fragment_stem  file stem of the fragment stage
   // @param[in] prelude        files in `dir` prepended to the vertex stage, in order
   // @param[in] feedback       vertex outputs to capture with transform feedback (interleaved), or none
-  // @param[out] error         the same message as printed
-  // @return true when the program linked
-  bool load(const std::filesystem::path& dir, const std::string& vertex_stem, const std::string& fragment_stem,
-            const std::vector<std::string>& prelude = {}, const std::vector<const char*>& feedback = {},
-            std::string* error = nullptr);
+  // @return ok when the program linked, else a Status with the message printed (which names the shader file or the
+  //         program, so the Status has no separate file)
+  engine::Status load(const std::filesystem::path& dir, const std::string& vertex_stem, const std::string& fragment_stem,
+                      const std::vector<std::string>& prelude = {}, const std::vector<const char*>& feedback = {});
 
   GLuint id() const { return program_; }
   bool valid() const { return program_ != 0; }

@@ -88,12 +88,12 @@ GlRenderer::~GlRenderer() {
   if (cell_texture_ != 0) glDeleteTextures(1, &cell_texture_);
 }
 
-bool GlRenderer::init(const std::filesystem::path& shader_dir, std::string* error) {
+engine::Status GlRenderer::init(const std::filesystem::path& shader_dir) {
   const std::vector<std::string> blend{"blend.glsl"};
-  if (!mesh_program_.load(shader_dir, "mesh", "mesh", blend, {"v_position"}, error)) return false;
-  if (!marker_program_.load(shader_dir, "markers", "markers", blend, {}, error)) return false;
-  if (!uv_program_.load(shader_dir, "uv_view", "uv_view", {}, {}, error)) return false;
-  if (!uv_lines_program_.load(shader_dir, "uv_lines", "uv_lines", {}, {}, error)) return false;
+  if (engine::Status s = mesh_program_.load(shader_dir, "mesh", "mesh", blend, {"v_position"}); !s) return s;
+  if (engine::Status s = marker_program_.load(shader_dir, "markers", "markers", blend); !s) return s;
+  if (engine::Status s = uv_program_.load(shader_dir, "uv_view", "uv_view"); !s) return s;
+  if (engine::Status s = uv_lines_program_.load(shader_dir, "uv_lines", "uv_lines"); !s) return s;
   // Sampler units never change: set them once.
   for (const GlProgram* program : {&mesh_program_, &marker_program_, &uv_program_}) {
     glUseProgram(program->id());
@@ -111,11 +111,11 @@ bool GlRenderer::init(const std::filesystem::path& shader_dir, std::string* erro
   const std::vector<UvVertex> quad{{0, 0, 0, 0, 0}, {1, 0, 0, 0, 0}, {1, 1, 0, 0, 0},
                                    {0, 0, 0, 0, 0}, {1, 1, 0, 0, 0}, {0, 1, 0, 0, 0}};
   makeUvVertexArray(uv_quad_vao_, uv_quad_vbo_, quad);
-  return true;
+  return engine::Status::success();
 }
 
-bool GlRenderer::setRig(const engine::Rig& rig, const engine::Mesh::RowsX3f& normals,
-                        const std::vector<engine::Mesh::RowsX3f>& shape_normals, std::string* error) {
+engine::Status GlRenderer::setRig(const engine::Rig& rig, const engine::Mesh::RowsX3f& normals,
+                                  const std::vector<engine::Mesh::RowsX3f>& shape_normals) {
   assert(normals.rows() == rig.vertexCount() && "one normal per vertex");
   assert(static_cast<int>(shape_normals.size()) == rig.shapeCount() && "one normal delta per shape");
   const engine::Mesh& mesh = rig.neutral;
@@ -130,13 +130,13 @@ bool GlRenderer::setRig(const engine::Rig& rig, const engine::Mesh::RowsX3f& nor
   glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &max_texels);
   const long long needed = 2LL * vertex_count_ * std::max(shape_count_, 1);
   if (needed > max_texels) {
-    if (error != nullptr)
-      *error = "the rig needs " + std::to_string(needed) + " texels of blendshape deltas (" +
-               std::to_string(vertex_count_) + " vertices x " + std::to_string(shape_count_) +
-               " shapes x 2), more than this GPU's GL_MAX_TEXTURE_BUFFER_SIZE " + std::to_string(max_texels);
+    const std::string why = "the rig needs " + std::to_string(needed) + " texels of blendshape deltas (" +
+                            std::to_string(vertex_count_) + " vertices x " + std::to_string(shape_count_) +
+                            " shapes x 2), more than this GPU's GL_MAX_TEXTURE_BUFFER_SIZE " +
+                            std::to_string(max_texels);
     vertex_count_ = shape_count_ = 0;
     mesh_index_count_ = 0;
-    return false;
+    return engine::Status::failure("", why);
   }
 
   // [SECTION] Texture buffers: neutral (position, normal) per vertex; (delta, normal delta) per vertex and shape
@@ -225,7 +225,7 @@ bool GlRenderer::setRig(const engine::Rig& rig, const engine::Mesh::RowsX3f& nor
   }
   makeUvVertexArray(uv_lines_vao_, uv_lines_vbo_, lines);
   uv_line_vertex_count_ = static_cast<GLsizei>(lines.size());
-  return true;
+  return engine::Status::success();
 }
 
 void GlRenderer::setRegionWeights(const Eigen::MatrixXf& region_weights) {

@@ -21,12 +21,11 @@ public:
 
   // Loads the shader programs. Needs a current OpenGL 3.3 core context (which must outlive the renderer).
   // @param[in] shader_dir  folder with the .vert/.frag files (shaderDirectory())
-  // @param[out] error      the failing shader's name, GLSL version and driver log
-  // @return false if a program failed (it is also printed to stderr)
-  bool init(const std::filesystem::path& shader_dir, std::string* error);
+  // @return ok, or the failing shader's name, GLSL version and driver log (it is also printed to stderr)
+  engine::Status init(const std::filesystem::path& shader_dir);
 
-  bool setRig(const engine::Rig& rig, const engine::Mesh::RowsX3f& normals,
-              const std::vector<engine::Mesh::RowsX3f>& shape_normals, std::string* error) override;
+  engine::Status setRig(const engine::Rig& rig, const engine::Mesh::RowsX3f& normals,
+                        const std::vector<engine::Mesh::RowsX3f>& shape_normals) override;
   void setRegionWeights(const Eigen::MatrixXf& region_weights) override;
   void setFrameWeights(const Eigen::MatrixXf& weights) override;
   void setCompareFrameWeights(const Eigen::MatrixXf& weights) override;

@@ -2,13 +2,15 @@
 
 namespace render {
 
-bool MockRenderer::setRig(const engine::Rig& rig, const engine::Mesh::RowsX3f& normals,
-                          const std::vector<engine::Mesh::RowsX3f>& shape_normals, std::string* /*error*/) {
+engine::Status MockRenderer::setRig(const engine::Rig& rig, const engine::Mesh::RowsX3f& normals,
+                                    const std::vector<engine::Mesh::RowsX3f>& shape_normals) {
   ++rig_calls;
   vertex_count = rig.vertexCount();
   shape_count = rig.shapeCount();
   // The same preconditions the GL renderer relies on, so a studio bug fails here too.
-  return normals.rows() == rig.vertexCount() && static_cast<int>(shape_normals.size()) == rig.shapeCount();
+  if (normals.rows() != rig.vertexCount() || static_cast<int>(shape_normals.size()) != rig.shapeCount())
+    return engine::Status::failure("", "the normals or normal deltas do not fit the rig");
+  return engine::Status::success();
 }
 
 void MockRenderer::setRegionWeights(const Eigen::MatrixXf& region_weights) {

@@ -9,8 +9,8 @@ namespace render {
 
 class MockRenderer final : public Renderer {
 public:
-  bool setRig(const engine::Rig& rig, const engine::Mesh::RowsX3f& normals,
-              const std::vector<engine::Mesh::RowsX3f>& shape_normals, std::string* error) override;
+  engine::Status setRig(const engine::Rig& rig, const engine::Mesh::RowsX3f& normals,
+                        const std::vector<engine::Mesh::RowsX3f>& shape_normals) override;
   void setRegionWeights(const Eigen::MatrixXf& region_weights) override;
   void setFrameWeights(const Eigen::MatrixXf& weights) override;
   void setCompareFrameWeights(const Eigen::MatrixXf& weights) override;

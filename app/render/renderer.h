@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/status.h"
 #include "engine/core/texel_rect.h"
 #include "engine/mask/marker_cells.h"
 #include "engine/mask/mask_image.h"
@@ -75,10 +76,10 @@ public:
   // @param[in] rig      the loaded rig (#V vertices, #S shapes, paintable_faces)
   // @param[in] normals  #V by 3 unit normals of the neutral
   // @param[in] shape_normals  #S normal deltas (#V by 3 each): normals of neutral + delta_i minus `normals`
-  // @param[out] error   why it failed (e.g. the rig exceeds GL_MAX_TEXTURE_BUFFER_SIZE)
-  // @return false on failure; the renderer then draws nothing
-  virtual bool setRig(const engine::Rig& rig, const engine::Mesh::RowsX3f& normals,
-                      const std::vector<engine::Mesh::RowsX3f>& shape_normals, std::string* error) = 0;
+  // @return ok, or why it failed (e.g. the rig exceeds GL_MAX_TEXTURE_BUFFER_SIZE; no file: the caller knows the
+  //         project); the renderer then draws nothing
+  virtual engine::Status setRig(const engine::Rig& rig, const engine::Mesh::RowsX3f& normals,
+                                const std::vector<engine::Mesh::RowsX3f>& shape_normals) = 0;
   // Per-vertex region weights r_k(v): #V by #K, each row sums to 1. Called when the masks changed.
   virtual void setRegionWeights(const Eigen::MatrixXf& region_weights) = 0;
   // This frame's shape weights: #K by #S, w(k, i) = weight of shape i in region k.

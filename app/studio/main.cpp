@@ -50,9 +50,11 @@ int fail(const std::string& text) {
   std::fprintf(stderr, "mocapblend-studio: error: %s\n", text.c_str());
   return 1;
 }
+int fail(const engine::Status& status) { return fail(status.text()); }
 
-// @return an empty string, or the problem with the command line
-std::string parse(int argc, char** argv, Arguments& out) {
+// @return ok, or the problem with the command line
+engine::Status parse(int argc, char** argv, Arguments& out) {
+  auto bad = [](const std::string& problem) { return engine::Status::failure("", problem); };
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&](const char* name) -> const char* {
@@ -65,76 +67,86 @@ std::string parse(int argc, char** argv, Arguments& out) {
       char* end = nullptr;
       const long frame = v == nullptr ? -1 : std::strtol(v, &end, 10);
       if (v == nullptr || *v == '\0' || *end != '\0' || frame < 0 || frame > std::numeric_limits<int>::max())
-        return "--frame needs a frame number >= 0";
+        return bad("--frame needs a frame number >= 0");
       out.frame = static_cast<int>(frame);
     } else if (arg == "--take") {
       const char* v = value("--take");
-      if (v == nullptr || *v == '\0') return "--take needs a take's file name or path";
+      if (v == nullptr || *v == '\0') return bad("--take needs a take's file name or path");
       out.take = v;
     } else if (arg == "--screenshot") {
       const char* v = value("--screenshot");
-      if (v == nullptr) return "--screenshot needs a file name";
+      if (v == nullptr) return bad("--screenshot needs a file name");
       out.screenshot = v;
     } else if (arg == "--suggest-regions") {
       const char* v = value("--suggest-regions");
       char* end = nullptr;
       const long k = v == nullptr ? -1 : std::strtol(v, &end, 10);
       if (v == nullptr || *v == '\0' || *end != '\0' || k < 1 || k > engine::kMaxSuggestedRegions)
-        return "--suggest-regions needs a region count from 1 to 32";
+        return bad("--suggest-regions needs a region count from 1 to 32");
       out.suggest_regions = static_cast<int>(k);
     } else if (arg == "--side-by-side") {
       out.side_by_side = true;
     } else if (arg == "--size") {
       const char* v = value("--size");
       if (v == nullptr || std::sscanf(v, "%dx%d", &out.width, &out.height) != 2 || out.width < 320 || out.height < 240)
-        return "--size needs WIDTHxHEIGHT, at least 320x240";
+        return bad("--size needs WIDTHxHEIGHT, at least 320x240");
     } else if (arg.size() > 1 && arg[0] == '-') {
-      return "unknown option \"" + arg + "\" (see --help)";
+      return bad("unknown option \"" + arg + "\" (see --help)");
     } else if (!out.project) {
       out.project = arg;
     } else {
-      return "more than one project given (\"" + out.project->string() + "\" and \"" + arg + "\")";
+      return bad("more than one project given (\"" + out.project->string() + "\" and \"" + arg + "\")");
     }
   }
-  if (out.suggest_regions && !out.project) return "--suggest-regions needs a PROJECT";
-  if ((out.take || out.frame) && !out.project) return std::string(out.take ? "--take" : "--frame") + " needs a PROJECT";
-  return {};
+  if (out.suggest_regions && !out.project) return bad("--suggest-regions needs a PROJECT");
+  if ((out.take || out.frame) && !out.project) return bad(std::string(out.take ? "--take" : "--frame") + " needs a PROJECT");
+  return engine::Status::success();
 }
 
 // The index of the timeline's take (studio::timelineTakes: the project's takes, then its basis takes) that `name`
 // names: its path (absolute, or relative to the working folder or to the project's folder), or else its file name
-// when only one take has it. -1 with `error` set when none does.
-int findTake(const engine::Project& project, const std::string& name, std::string& error) {
+// when only one take has it.
+// @param[out] index  the take's index (unchanged on failure)
+// @return ok, or a Status naming the project file when no take, or more than one, fits
+engine::Status findTake(const engine::Project& project, const std::string& name, int& index) {
   namespace fs = std::filesystem;
   const std::vector<fs::path> takes = studio::timelineTakes(project);
   const fs::path given(name);
   for (const fs::path& candidate :
        {fs::absolute(given).lexically_normal(), (project.file.parent_path() / given).lexically_normal()})
     for (size_t i = 0; i < takes.size(); ++i)
-      if (takes[i] == candidate) return static_cast<int>(i);
+      if (takes[i] == candidate) {
+        index = static_cast<int>(i);
+        return engine::Status::success();
+      }
   int found = -1, matches = 0;
   for (size_t i = 0; i < takes.size(); ++i)
     if (takes[i].filename() == given.filename() && given.filename() == given) found = static_cast<int>(i), ++matches;
-  if (matches == 1) return found;
+  if (matches == 1) {
+    index = found;
+    return engine::Status::success();
+  }
   std::string listed;
   for (const auto& take : takes)
     listed += (listed.empty() ? "" : ", ") + take.filename().string();
-  error = project.file.string() + ": --take \"" + name + "\": " +
-          (matches > 1 ? "several takes have that file name, give its path"
-                       : "not one of the project's takes (" + (listed.empty() ? "none" : listed) + ")");
-  return -1;
+  return engine::Status::failure(
+      project.file.string(), "--take \"" + name + "\": " +
+                                 (matches > 1 ? "several takes have that file name, give its path"
+                                              : "not one of the project's takes (" + (listed.empty() ? "none" : listed) +
+                                                    ")"));
 }
 
-// Once the take's solve is in: its problem, or "" when it solved and the requested frame is in the take.
-std::string solvedTakeProblem(const studio::Studio& app, const std::optional<int>& frame) {
+// Once the take's solve is in: ok when it solved and the requested frame is in the take, else the problem.
+engine::Status solvedTake(const studio::Studio& app, const std::optional<int>& frame) {
   const auto& solve = app.solve();
-  if (!solve) return "the take was not solved";
-  if (!solve->status) return solve->status.text();
+  if (!solve) return engine::Status::failure("", "the take was not solved");
+  if (!solve->status) return solve->status;
   if (frame && *frame >= solve->frame_count)
-    return solve->take_file.string() + ": --frame " + std::to_string(*frame) +
-           " is past the end of the take, which has " + std::to_string(solve->frame_count) + " frames (0-" +
-           std::to_string(solve->frame_count - 1) + ")";
-  return {};
+    return engine::Status::failure(solve->take_file.string(),
+                                   "--frame " + std::to_string(*frame) + " is past the end of the take, which has " +
+                                       std::to_string(solve->frame_count) + " frames (0-" +
+                                       std::to_string(solve->frame_count - 1) + ")");
+  return engine::Status::success();
 }
 
 } // namespace
@@ -146,13 +158,13 @@ int main(int argc, char** argv) {
       return 0;
     }
   Arguments args;
-  if (const std::string problem = parse(argc, argv, args); !problem.empty()) return fail(problem);
+  if (const engine::Status s = parse(argc, argv, args); !s) return fail(s);
 
   studio::StudioWindow window;
-  std::string error;
-  if (!window.create(args.width, args.height, "mocapblend studio", !args.screenshot, &error)) return fail(error);
+  if (const engine::Status s = window.create(args.width, args.height, "mocapblend studio", !args.screenshot); !s)
+    return fail(s);
   render::GlRenderer renderer;
-  if (!renderer.init(render::shaderDirectory(), &error)) return 1; // init printed the shader and the driver log
+  if (!renderer.init(render::shaderDirectory())) return 1; // init printed the shader and the driver log
 
   studio::StudioOptions options;
   options.ui_scale = window.contentScale();
@@ -167,8 +179,8 @@ int main(int argc, char** argv) {
     if (args.screenshot) return 1;
   }
   if (args.take && app.document()) {
-    const int index = findTake(app.document()->project, *args.take, error);
-    if (index < 0) return fail(error);
+    int index = 0;
+    if (const engine::Status s = findTake(app.document()->project, *args.take, index); !s) return fail(s);
     app.selectTake(index);
   }
   // the take and frame asked for on the command line wait for the take's solve (the clock learns its length then)
@@ -200,17 +212,17 @@ int main(int argc, char** argv) {
       app.frameTick(1.0 / 60.0);
       if (i == 0 && start_pending) {
         // a solve that failed has printed its error already; a frame past the end has not
-        const std::string problem = solvedTakeProblem(app, args.frame);
+        const engine::Status solved = solvedTake(app, args.frame);
         // (shapes without a pose are shown in the UI, not printed: say it here)
         const bool printed = app.solve() && !app.solve()->status && app.solve()->shapes_without_pose.empty();
-        if (!problem.empty()) return printed ? 1 : fail(problem);
+        if (!solved) return printed ? 1 : fail(solved);
         app.clock().seek(args.frame.value_or(0));
       }
       window.renderUi();
       if (i < 5) window.swap();
     }
     if (args.suggest_regions && !app.regionSuggestion()) return fail(app.regionSuggestionError());
-    if (!window.writeScreenshot(*args.screenshot, &error)) return fail(error);
+    if (const engine::Status s = window.writeScreenshot(*args.screenshot); !s) return fail(s);
     return 0;
   }
 
@@ -225,8 +237,8 @@ int main(int argc, char** argv) {
     app.frameTick(seconds);
     if (start_pending && app.solve()) {
       start_pending = false;
-      if (const std::string problem = solvedTakeProblem(app, args.frame); !problem.empty()) {
-        if (app.solve()->status) fail(problem); // a failed solve has shown its own error
+      if (const engine::Status solved = solvedTake(app, args.frame); !solved) {
+        if (app.solve()->status) fail(solved); // a failed solve has shown its own error
       } else if (args.frame) {
         app.clock().seek(*args.frame);
       }

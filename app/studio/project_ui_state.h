@@ -27,8 +27,8 @@ struct ProjectUiState {
   engine::RecentProjects recent;
   std::filesystem::path config_dir; // engine::configDirectory(), read once; empty = no recent list, no recovery
   bool config_loaded = false;
-  // Reads the config folder and the recent list, once. @return a problem to show ("" if none)
-  std::string loadConfig();
+  // Reads the config folder and the recent list, once. @return ok, or a problem to show
+  engine::Status loadConfig();
 
   // [SECTION] Unsaved-changes guard
   GuardAction guard = GuardAction::kNone;

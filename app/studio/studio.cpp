@@ -328,9 +328,8 @@ void Studio::syncRenderer() {
   syncRegionUi();
   Document& doc = *document_;
   if (!rig_uploaded_) {
-    std::string error;
-    if (!renderer_.setRig(doc.rig, doc.normals, doc.shape_normals, &error))
-      setError(doc.project.file.string() + ": " + error);
+    if (const engine::Status s = renderer_.setRig(doc.rig, doc.normals, doc.shape_normals); !s)
+      setError(doc.project.file.string() + ": " + s.message);
     rig_uploaded_ = true;
     mask_realloc_ = true;
     uploaded_mask_weights_revision_ = 0;

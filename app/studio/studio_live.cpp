@@ -108,14 +108,14 @@ void Studio::liveResolve() {
   if (frame < 0 || frame >= targets.frameCount()) return;
   const auto started = std::chrono::steady_clock::now();
   const Eigen::MatrixXd A = doc.marker_weights.cast<double>();
-  std::string problem;
+  engine::Status status;
   if (views_.frame_resolve_setup != solve_->setup) {
-    problem = views_.frame_resolve.setup(setup.S, A, setup.settings, doc.solved_shapes);
-    views_.frame_resolve_setup = problem.empty() ? solve_->setup : nullptr;
+    status = views_.frame_resolve.setup(setup.S, A, setup.settings, doc.solved_shapes);
+    views_.frame_resolve_setup = status ? solve_->setup : nullptr;
   } else {
-    problem = views_.frame_resolve.setMarkerWeights(A, doc.solved_shapes);
+    status = views_.frame_resolve.setMarkerWeights(A, doc.solved_shapes);
   }
-  if (!problem.empty()) return; // e.g. a region painted away entirely; the background solve reports it
+  if (!status) return; // e.g. a region painted away entirely; the background solve reports it
   Eigen::VectorXd t;
   std::vector<std::uint8_t> present;
   if (!targets.frame(frame, t, present)) return;

@@ -14,14 +14,16 @@
 
 namespace studio {
 
-std::string ProjectUiState::loadConfig() {
-  if (config_loaded) return {};
+engine::Status ProjectUiState::loadConfig() {
+  if (config_loaded) return engine::Status::success();
   config_loaded = true;
   config_dir = engine::configDirectory();
-  if (config_dir.empty()) return {}; // no HOME: nothing is remembered, nothing to complain about
+  if (config_dir.empty()) return engine::Status::success(); // no HOME: nothing is remembered, nothing to complain about
   recent = engine::RecentProjects(config_dir / "recent.json");
-  const engine::Status status = recent.load();
-  return status ? std::string() : "the recent projects list is ignored: " + status.text();
+  // the consequence first, then the list's "file: problem"
+  if (const engine::Status status = recent.load(); !status)
+    return engine::Status::failure("", "the recent projects list is ignored: " + status.text());
+  return engine::Status::success();
 }
 
 // [SECTION] Open, save, guard
@@ -94,7 +96,7 @@ void Studio::showExportDialog() {
 void Studio::rememberRecent(const std::filesystem::path& path) {
   ProjectUiState& ui = project_ui_;
   if (!options_.keep_user_state) ui.config_loaded = true; // leaves config_dir empty: nothing is kept
-  if (const std::string problem = ui.loadConfig(); !problem.empty()) setError(problem);
+  if (const engine::Status s = ui.loadConfig(); !s) setError(s.text());
   if (ui.config_dir.empty()) return;
   ui.recent.add(path);
   if (const engine::Status status = ui.recent.save(); !status)
@@ -263,7 +265,7 @@ void Studio::discardRecovery() {
 
 void Studio::tickProjectHandling(double seconds) {
   if (!options_.keep_user_state) project_ui_.config_loaded = true; // leaves config_dir empty: nothing is kept
-  if (const std::string problem = project_ui_.loadConfig(); !problem.empty()) setError(problem);
+  if (const engine::Status s = project_ui_.loadConfig(); !s) setError(s.text());
   if (!document_) return;
   ProjectUiState& ui = project_ui_;
   Document& doc = *document_;

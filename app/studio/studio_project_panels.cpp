@@ -193,10 +193,9 @@ void Studio::drawBasisPreview(const engine::BasisFrames& frames) {
   const Document& doc = *document_;
   const engine::Take* take = ui.takes.get(frames.take);
   if (take == nullptr) {
-    const std::string problem = ui.takes.error(frames.take);
-    if (!problem.empty()) {
+    if (const engine::Status status = ui.takes.status(frames.take); !status) {
       ImGui::PushTextWrapPos(0.0f);
-      ImGui::TextColored(kErrorColour, "%s", problem.c_str());
+      ImGui::TextColored(kErrorColour, "%s", status.text().c_str());
       ImGui::PopTextWrapPos();
     } else {
       ui.takes.request(frames.take);

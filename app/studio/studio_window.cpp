@@ -32,22 +32,18 @@ StudioWindow::~StudioWindow() {
   glfwTerminate();
 }
 
-bool StudioWindow::create(int width, int height, const std::string& title, bool vsync, std::string* error) {
+engine::Status StudioWindow::create(int width, int height, const std::string& title, bool vsync) {
   glfwSetErrorCallback(glfwError);
-  if (!glfwInit()) {
-    *error = "cannot initialize GLFW (is DISPLAY set? run under xvfb-run on a machine without a display)";
-    return false;
-  }
+  if (!glfwInit())
+    return engine::Status::failure(
+        "", "cannot initialize GLFW (is DISPLAY set? run under xvfb-run on a machine without a display)");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
-  if (window_ == nullptr) {
-    *error = "cannot create a window with an OpenGL 3.3 core context";
-    return false;
-  }
+  if (window_ == nullptr) return engine::Status::failure("", "cannot create a window with an OpenGL 3.3 core context");
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(vsync ? 1 : 0);
   float sx = 1.0f, sy = 1.0f;
@@ -65,7 +61,7 @@ bool StudioWindow::create(int width, int height, const std::string& title, bool 
   ImGui_ImplGlfw_InitForOpenGL(window_, false);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   imgui_ = true;
-  return true;
+  return engine::Status::success();
 }
 
 void StudioWindow::beginFrame(double wait_seconds) {
@@ -91,7 +87,7 @@ void StudioWindow::swap() {
   glfwSwapBuffers(window_);
 }
 
-bool StudioWindow::writeScreenshot(const std::filesystem::path& path, std::string* error) {
+engine::Status StudioWindow::writeScreenshot(const std::filesystem::path& path) {
   int width = 0, height = 0;
   glfwGetFramebufferSize(window_, &width, &height);
   std::vector<unsigned char> pixels(static_cast<size_t>(width) * height * 3);
@@ -104,11 +100,9 @@ bool StudioWindow::writeScreenshot(const std::filesystem::path& path, std::strin
   std::vector<unsigned char> flipped(pixels.size());
   for (int y = 0; y < height; ++y)
     std::memcpy(flipped.data() + y * row, pixels.data() + (height - 1 - y) * row, row);
-  if (stbi_write_png(path.string().c_str(), width, height, 3, flipped.data(), static_cast<int>(row)) == 0) {
-    *error = path.string() + ": cannot write the PNG";
-    return false;
-  }
-  return true;
+  if (stbi_write_png(path.string().c_str(), width, height, 3, flipped.data(), static_cast<int>(row)) == 0)
+    return engine::Status::failure(path.string(), "cannot write the PNG");
+  return engine::Status::success();
 }
 
 } // namespace studio

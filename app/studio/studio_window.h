@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <string>
 
+#include "engine/core/status.h"
+
 struct GLFWwindow;
 
 namespace studio {
@@ -17,8 +19,8 @@ public:
   // Opens the window, makes its context current, creates the ImGui context (dark theme, fonts at the monitor's
   // content scale) and initializes the backends.
   // @param[in] width, height  window size in screen coordinates
-  // @param[out] error         what failed (GLFW init, no 3.3 core context)
-  bool create(int width, int height, const std::string& title, bool vsync, std::string* error);
+  // @return ok, or what failed (GLFW init, no 3.3 core context)
+  engine::Status create(int width, int height, const std::string& title, bool vsync);
   GLFWwindow* handle() const { return window_; }
   // The monitor's content scale (1 on a standard display, 2 on HiDPI).
   float contentScale() const { return scale_; }
@@ -31,7 +33,8 @@ public:
   void renderUi();
   void swap();
   // Writes the default framebuffer's back buffer (what renderUi drew) as a PNG, rows flipped to top-down.
-  bool writeScreenshot(const std::filesystem::path& path, std::string* error);
+  // @return ok, or a Status naming `path`
+  engine::Status writeScreenshot(const std::filesystem::path& path);
 
 private:
   GLFWwindow* window_ = nullptr;

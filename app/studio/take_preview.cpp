@@ -35,10 +35,10 @@ const engine::Take* TakePreview::get(const std::filesystem::path& path) {
   return it != entries_.end() && it->second.done ? it->second.take.get() : nullptr;
 }
 
-std::string TakePreview::error(const std::filesystem::path& path) {
+engine::Status TakePreview::status(const std::filesystem::path& path) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto it = entries_.find(path);
-  return it != entries_.end() && it->second.done && !it->second.status ? it->second.status.text() : std::string();
+  return it != entries_.end() && it->second.done ? it->second.status : engine::Status::success();
 }
 
 void TakePreview::wait() {

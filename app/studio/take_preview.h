@@ -25,8 +25,8 @@ public:
   void request(const std::filesystem::path& path);
   // The take, once read; nullptr while reading or after a failure.
   const engine::Take* get(const std::filesystem::path& path);
-  // The read's failure ("" while reading, when read, or never requested).
-  std::string error(const std::filesystem::path& path);
+  // The read's failure (ok while reading, when read, or never requested).
+  engine::Status status(const std::filesystem::path& path);
   bool loading() const { return running_.load(); }
   // Waits for the running read.
   void wait();

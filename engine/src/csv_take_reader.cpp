@@ -55,19 +55,17 @@ bool isComment(std::string_view line) {
   return !t.empty() && t.front() == '#';
 }
 
-// Reads a "# rate=<Hz>" comment into `rate` (other comments are ignored). False on a rate that is not a positive
-// number, with `error` set.
-bool readRateComment(std::string_view line, int64_t line_number, double& rate, std::string& error) {
+// Reads a "# rate=<Hz>" comment into `rate` (other comments are ignored).
+// @return ok, or a Status naming `file` and the line for a rate that is not a usable positive number
+Status readRateComment(const std::string& file, std::string_view line, int64_t line_number, double& rate) {
   const std::string_view body = detail::trimBlanks(detail::trimBlanks(line).substr(1));
-  if (body.substr(0, 5) != "rate=") return true;
+  if (body.substr(0, 5) != "rate=") return Status::success();
   const std::string_view value = body.substr(5);
   // zero, negative, denormal (1e-320 gives an infinite end time) and absurd rates are all refused
-  if (!detail::parseDouble(value, rate) || !std::isfinite(rate) || !usableTakeRate(rate)) {
-    error = "line " + std::to_string(line_number) + ": '# rate=' is " + detail::shownText(value) +
-            ", expected frames per second between 0.001 and 1000000";
-    return false;
-  }
-  return true;
+  if (!detail::parseDouble(value, rate) || !std::isfinite(rate) || !usableTakeRate(rate))
+    return Status::failure(file, "line " + std::to_string(line_number) + ": '# rate=' is " +
+                                     detail::shownText(value) + ", expected frames per second between 0.001 and 1000000");
+  return Status::success();
 }
 
 // The rate from the time column's first and last of `rows` evenly spaced times. Times are written rounded (12
@@ -93,7 +91,7 @@ Status readTakeCsv(const std::filesystem::path& path, Take& out) {
   bool have_header = false;
   while (reader.next(line)) {
     if (isComment(line)) {
-      if (std::string error; !readRateComment(line, reader.lineNumber(), comment_rate, error)) return fail(error);
+      if (Status s = readRateComment(file, line, reader.lineNumber(), comment_rate); !s) return s;
       continue;
     }
     if (detail::trimBlanks(line).empty()) continue;
@@ -159,7 +157,7 @@ Status readTakeCsv(const std::filesystem::path& path, Take& out) {
   while (row < row_count && reader.next(line)) {
     if (detail::trimBlanks(line).empty()) continue;
     if (isComment(line)) {
-      if (std::string error; !readRateComment(line, reader.lineNumber(), comment_rate, error)) return fail(error);
+      if (Status s = readRateComment(file, line, reader.lineNumber(), comment_rate); !s) return s;
       continue;
     }
     detail::splitFields(line, ',', fields);
@@ -203,7 +201,7 @@ Status readTakeCsv(const std::filesystem::path& path, Take& out) {
   // only blank lines and comments follow the last row (a short take's "# rate=" among them)
   while (row == row_count && reader.next(line))
     if (isComment(line))
-      if (std::string error; !readRateComment(line, reader.lineNumber(), comment_rate, error)) return fail(error);
+      if (Status s = readRateComment(file, line, reader.lineNumber(), comment_rate); !s) return s;
   if (!reader.error().empty()) return fail(reader.error());
   if (row != row_count) return fail("the file changed while it was read");
 

@@ -29,7 +29,7 @@ Status writeTakeCsv(const std::filesystem::path& path, const Take& take) {
   const std::string file = path.string();
   auto fail = [&](const std::string& message) { return Status::failure(file, message); };
   const int64_t markers = take.markerCount();
-  if (const std::string problem = detail::takeRowsProblem(take); !problem.empty()) return fail(problem);
+  if (Status s = detail::checkTakeRows(file, take); !s) return s;
   for (int64_t m = 0; m < markers; ++m) {
     if (take.labels[m].empty()) return fail("marker " + std::to_string(m) + " has an empty label");
     if (take.labels[m].find_first_of("\r\n") != std::string::npos)

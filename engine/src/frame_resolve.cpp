@@ -4,20 +4,22 @@
 
 namespace engine {
 
-std::string FrameResolve::setup(const Eigen::MatrixXd& S, const Eigen::MatrixXd& A, const solver::Settings& settings,
-                                const solver::ShapeMask& solved) {
+Status FrameResolve::setup(const Eigen::MatrixXd& S, const Eigen::MatrixXd& A, const solver::Settings& settings,
+                           const solver::ShapeMask& solved) {
   S_ = S;
   settings_ = settings;
   ready_ = false;
   return setMarkerWeights(A, solved);
 }
 
-std::string FrameResolve::setMarkerWeights(const Eigen::MatrixXd& A, const solver::ShapeMask& solved) {
+Status FrameResolve::setMarkerWeights(const Eigen::MatrixXd& A, const solver::ShapeMask& solved) {
   auto next = std::make_unique<solver::BlendSolver>();
-  if (std::string problem = next->setup(S_, A, settings_, solved); !problem.empty()) return problem;
+  // the solver's own string convention, translated here at the engine's boundary
+  if (std::string problem = next->setup(S_, A, settings_, solved); !problem.empty())
+    return Status::failure("", std::move(problem));
   solver_ = std::move(next);
   ready_ = true;
-  return {};
+  return Status::success();
 }
 
 solver::SolveError FrameResolve::solve(const Eigen::Ref<const Eigen::VectorXd>& t, const std::uint8_t* present,

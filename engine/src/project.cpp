@@ -504,17 +504,16 @@ bool Project::anyPoseFromRig() const {
   return false;
 }
 
-bool Project::faceMarkerUvs(std::vector<Eigen::Vector2d>& out, std::string* missing) const {
+Status Project::faceMarkerUvs(std::vector<Eigen::Vector2d>& out) const {
   out.clear();
   for (const auto& name : face_markers) {
     auto it = marker_uv.find(name);
-    if (it == marker_uv.end()) {
-      if (missing) *missing = name;
-      return false;
-    }
+    if (it == marker_uv.end())
+      return Status::failure(file.string(),
+                             "face marker \"" + name + "\" has no UV (run `mocapblend place-markers` first)");
     out.push_back(it->second);
   }
-  return true;
+  return Status::success();
 }
 
 std::vector<std::string> projectProblems(const std::filesystem::path& path) {

@@ -46,9 +46,7 @@ namespace {
 Status markerWeightsOf(const Project& project, const Rig& rig, MaskSet& masks, Eigen::MatrixXd& weights) {
   const std::string file = project.file.string();
   std::vector<Eigen::Vector2d> uvs;
-  std::string missing;
-  if (!project.faceMarkerUvs(uvs, &missing))
-    return Status::failure(file, "face marker \"" + missing + "\" has no UV (run `mocapblend place-markers` first)");
+  if (Status s = project.faceMarkerUvs(uvs); !s) return s;
   if (project.masks.empty()) return Status::failure(file, "masks: the project has no masks");
   if (Status s = loadMaskSet(project.masks, masks); !s) return s;
   Mesh::RowsX2f marker_uv(static_cast<Eigen::Index>(uvs.size()), 2);
@@ -154,9 +152,9 @@ Status buildBasis(const Project& project, TakeCache& cache, bool neutral_only, E
   // "rig" poses: the neutral's markers plus each shape's delta at the markers' surface points, mapped by the
   // similarity that aligns the rig's neutral surface to the neutral markers
   std::vector<Eigen::Vector2d> uvs;
-  std::string missing;
-  if (!project.faceMarkerUvs(uvs, &missing))
-    return Status::failure(file, "basis.shapes: a \"rig\" pose needs every face marker's UV, and \"" + missing +
+  if (!project.faceMarkerUvs(uvs)) // `uvs` stops before the first marker without one
+    return Status::failure(file, "basis.shapes: a \"rig\" pose needs every face marker's UV, and \"" +
+                                     project.face_markers[uvs.size()] +
                                      "\" has none (run `mocapblend place-markers` first)");
   Rig loaded;
   if (!rig) {

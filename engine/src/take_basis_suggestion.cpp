@@ -51,9 +51,7 @@ Status suggestBasisFromTakes(const Project& project, const Rig& rig, const std::
     result.shape_names.push_back(rig.shapes[i].name);
 
   std::vector<Eigen::Vector2d> uvs;
-  std::string missing;
-  if (!project.faceMarkerUvs(uvs, &missing))
-    return Status::failure(file, "face marker \"" + missing + "\" has no UV (run `mocapblend place-markers` first)");
+  if (Status s = project.faceMarkerUvs(uvs); !s) return s;
   Eigen::MatrixXd S0;
   HeadStabilizer stabilizer;
   if (Status s = buildBasis(project, cache, true, S0, stabilizer); !s) return s;

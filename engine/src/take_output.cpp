@@ -46,14 +46,15 @@ std::string lowerExtension(const std::filesystem::path& path) {
   return ext;
 }
 
-std::string checkOutput(const std::filesystem::path& out, const TakeOutputOptions& options) {
+Status checkOutput(const std::filesystem::path& out, const TakeOutputOptions& options) {
   const std::string ext = lowerExtension(out);
   const auto& known = outputExtensions();
+  auto fail = [&](const std::string& message) { return Status::failure(out.string(), message); };
   if (std::find(known.begin(), known.end(), ext) == known.end())
-    return "unsupported output format \"" + ext + "\" (expected " + supportedOutputExtensions() + ")";
-  if (options.livelink && ext != ".csv") return "--livelink needs a .csv output";
-  if (options.tolerance && ext != ".anim" && ext != ".json") return "--tolerance needs a .anim or .json output";
-  return "";
+    return fail("unsupported output format \"" + ext + "\" (expected " + supportedOutputExtensions() + ")");
+  if (options.livelink && ext != ".csv") return fail("--livelink needs a .csv output");
+  if (options.tolerance && ext != ".anim" && ext != ".json") return fail("--tolerance needs a .anim or .json output");
+  return Status::success();
 }
 
 Status writeTakeOutput(const Project& project, const RetargetSetup& setup, const Take& take,
@@ -61,8 +62,7 @@ Status writeTakeOutput(const Project& project, const RetargetSetup& setup, const
                        RetargetSummary& summary, std::string& report, const Progress& progress,
                        std::vector<std::string>* warnings) {
   report.clear();
-  if (const std::string problem = checkOutput(out, options); !problem.empty())
-    return Status::failure(out.string(), problem);
+  if (Status s = checkOutput(out, options); !s) return s;
   const std::string ext = lowerExtension(out);
   if (ext == ".csv" && !options.livelink) // streamed: an hour-long take never sits in memory
     return retargetToCsv(setup, take, take_file, out, &summary, progress);
@@ -77,8 +77,7 @@ Status writeTakeOutput(const Project& project, const RetargetSetup& setup, const
 Status writeWeightsOutput(const Project& project, const TakeWeights& weights, const std::filesystem::path& out,
                           const TakeOutputOptions& options, std::string& report, std::vector<std::string>* warnings) {
   report.clear();
-  if (const std::string problem = checkOutput(out, options); !problem.empty())
-    return Status::failure(out.string(), problem);
+  if (Status s = checkOutput(out, options); !s) return s;
   const std::string ext = lowerExtension(out);
   const bool global = weights.mode == SolveMode::global;
   // the region rig, loaded only by the formats that need it (shared when the caller passes a cache)

@@ -7,14 +7,15 @@
 
 namespace engine::detail {
 
-std::string takeRowsProblem(const Take& take) {
+Status checkTakeRows(const std::string& file, const Take& take) {
   const int64_t markers = take.markerCount();
   if (take.positions.rows() != 3 * markers)
-    return "the take has " + std::to_string(markers) + " labels but " + std::to_string(take.positions.rows()) +
-           " position rows (expected 3 per marker)";
+    return Status::failure(file, "the take has " + std::to_string(markers) + " labels but " +
+                                     std::to_string(take.positions.rows()) + " position rows (expected 3 per marker)");
   if (!(std::isfinite(take.rate) && take.rate > 0.0))
-    return "the take's rate " + std::to_string(take.rate) + " Hz is not a positive finite number";
-  return "";
+    return Status::failure(file, "the take's rate " + std::to_string(take.rate) +
+                                     " Hz is not a positive finite number");
+  return Status::success();
 }
 
 void appendTakeRow(std::string& text, const Take& take, int64_t frame, char separator, int time_digits,

@@ -4,13 +4,16 @@
 #include <ostream>
 #include <string>
 
+#include "engine/core/status.h"
 #include "engine/io/take.h"
 
 namespace engine::detail {
 
-// What stops `take` from being written as text rows: "" or the problem (the positions do not hold 3 rows per label,
-// or the rate is not a positive finite number). Label rules differ by format and are checked by each writer.
-std::string takeRowsProblem(const Take& take);
+// Checks that `take` can be written as text rows: the positions hold 3 rows per label and the rate is a positive
+// finite number. Label rules differ by format and are checked by each writer.
+// @param[in] file  the file being written, for the Status
+// @return ok, or a Status naming `file` and the problem
+Status checkTakeRows(const std::string& file, const Take& take);
 
 // Appends the row of take frame `frame` (0-based; the row is numbered first_number + frame), ending in '\n'.
 // @param[in] separator     ',' (CSV) or '\t' (TRC)
@@ -20,7 +23,8 @@ void appendTakeRow(std::string& text, const Take& take, int64_t frame, char sepa
                    int64_t first_number);
 
 // Writes every row to `stream`, flushed about every megabyte after whatever `text` already holds (the header).
-// @return "" or the problem ("write failed at frame N")
+// @return "" or the problem ("write failed ... (at frame N)"): the message of a writeFileAtomically() callback, which
+//         names the file
 std::string writeTakeRows(std::ostream& stream, std::string& text, const Take& take, char separator, int time_digits,
                           int64_t first_number);
 

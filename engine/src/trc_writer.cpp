@@ -13,7 +13,7 @@ Status writeTrc(const std::filesystem::path& path, const Take& take) {
   auto fail = [&](const std::string& message) { return Status::failure(file, message); };
   const int64_t markers = take.markerCount();
   const int64_t frames = take.frameCount();
-  if (const std::string problem = detail::takeRowsProblem(take); !problem.empty()) return fail(problem);
+  if (Status s = detail::checkTakeRows(file, take); !s) return s;
   for (int64_t m = 0; m < markers; ++m) {
     const std::string& label = take.labels[m];
     const std::string where = "marker " + std::to_string(m) + " label '" + label + "'";

@@ -75,7 +75,7 @@ TEST(FrameResolve, OneFrameEqualsTheWholeTakeSolve) {
   engine::FrameTargets targets;
   ASSERT_TRUE(engine::frameTargets(s.setup, *s.take, s.take_file, targets).ok());
   engine::FrameResolve live;
-  ASSERT_EQ(live.setup(s.setup.S, s.setup.A, s.setup.settings, s.setup.solved), "");
+  ASSERT_TRUE(live.setup(s.setup.S, s.setup.A, s.setup.settings, s.setup.solved).ok());
   const int shapes = s.setup.shapeCount(), regions = s.setup.regionCount();
   Eigen::VectorXd t;
   std::vector<std::uint8_t> present;
@@ -97,13 +97,15 @@ TEST(FrameResolve, OneFrameEqualsTheWholeTakeSolve) {
   live.solve(t, present.data(), nullptr, before);
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(s.setup.markerCount(), regions);
   A.col(0).setOnes();
-  ASSERT_EQ(live.setMarkerWeights(A), "");
+  ASSERT_TRUE(live.setMarkerWeights(A).ok());
   Eigen::MatrixXd after;
   live.solve(t, present.data(), nullptr, after);
   EXPECT_GT((after.col(0) - before.col(0)).cwiseAbs().maxCoeff(), 1e-3);
   // Bad weights are refused and the previous ones stay.
   A(0, 0) = -1.0;
-  EXPECT_NE(live.setMarkerWeights(A), "");
+  const engine::Status refused = live.setMarkerWeights(A);
+  EXPECT_FALSE(refused.ok());
+  EXPECT_NE(refused.message.find("marker 0 in region 0"), std::string::npos) << refused.text();
   EXPECT_TRUE(live.ready());
 }
 

@@ -21,9 +21,10 @@ TEST(GpuBlend, MatchesTheCpuLocalizedBlend) {
   ASSERT_TRUE(status.ok()) << status.text();
   const engine::Rig& rig = doc->rig;
   render::GlRenderer renderer;
-  std::string error;
-  ASSERT_TRUE(renderer.init(render::shaderDirectory(), &error)) << error;
-  ASSERT_TRUE(renderer.setRig(rig, doc->normals, doc->shape_normals, &error)) << error;
+  const engine::Status shaders = renderer.init(render::shaderDirectory());
+  ASSERT_TRUE(shaders.ok()) << shaders.text();
+  const engine::Status uploaded = renderer.setRig(rig, doc->normals, doc->shape_normals);
+  ASSERT_TRUE(uploaded.ok()) << uploaded.text();
   renderer.setRegionWeights(doc->vertex_weights);
 
   // Vertices of no triangle are never drawn, so they cannot be read back.

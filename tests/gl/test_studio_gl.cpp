@@ -31,7 +31,10 @@ struct GlStudio {
   render::GlRenderer renderer;
   std::unique_ptr<studio::Studio> app;
   bool init(std::string& error) {
-    if (!renderer.init(render::shaderDirectory(), &error)) return false;
+    if (const engine::Status s = renderer.init(render::shaderDirectory()); !s) {
+      error = s.text();
+      return false;
+    }
     app = std::make_unique<studio::Studio>(renderer, testOptions());
     return true;
   }

@@ -37,8 +37,8 @@ TEST(StudioWindowGl, DroppedProjectOpensOnTheNextFrameAndCloseIsGuarded) {
 
   HeadlessImGui imgui(960.0f, 600.0f);
   render::GlRenderer renderer;
-  std::string error;
-  ASSERT_TRUE(renderer.init(render::shaderDirectory(), &error)) << error;
+  const engine::Status shaders = renderer.init(render::shaderDirectory());
+  ASSERT_TRUE(shaders.ok()) << shaders.text();
   studio::StudioOptions options;
   options.popups = false;
   studio::Studio app(renderer, options);

@@ -22,7 +22,10 @@ struct GlApp {
   render::GlRenderer renderer;
   std::unique_ptr<studio::Studio> app;
   bool init(std::string& error) {
-    if (!renderer.init(render::shaderDirectory(), &error)) return false;
+    if (const engine::Status s = renderer.init(render::shaderDirectory()); !s) {
+      error = s.text();
+      return false;
+    }
     studio::StudioOptions options;
     options.popups = false;
     options.autosave_seconds = 0.0;

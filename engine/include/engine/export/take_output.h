@@ -32,8 +32,8 @@ std::string supportedOutputExtensions();
 std::string lowerExtension(const std::filesystem::path& path);
 
 // Checks that `out`'s extension is a known format and that the options fit it (--livelink only with .csv, ...).
-// @return "" or the problem (without the file name)
-std::string checkOutput(const std::filesystem::path& out, const TakeOutputOptions& options);
+// @return ok, or a Status naming `out` and the problem
+Status checkOutput(const std::filesystem::path& out, const TakeOutputOptions& options);
 
 // Solves `take` and writes the result to `out` (atomically) in the format of its extension.
 // @param[out] summary   the solve's summary (frames, unsolved frames, residual)

@@ -67,8 +67,10 @@ struct Project {
   std::vector<std::string> shapesWithoutPose() const;
   bool anyPoseFromRig() const;
 
-  // UVs of the face markers in project order; false (and `missing` names the first) when one has none.
-  bool faceMarkerUvs(std::vector<Eigen::Vector2d>& out, std::string* missing = nullptr) const;
+  // UVs of the face markers in project order.
+  // @param[out] out  #face_markers UVs; on failure, the UVs of the markers before the first without one
+  // @return ok, or a Status naming the project file and the first face marker without a UV
+  Status faceMarkerUvs(std::vector<Eigen::Vector2d>& out) const;
 };
 
 // Reads and validates a project file: JSON syntax, format and version, types, and the rules of docs/PROJECT_FORMAT.md

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "engine/core/status.h"
 #include "solver/blend_solver.h"
 
 namespace engine {
@@ -20,13 +21,13 @@ public:
   // @param[in] settings  the project's solver settings (RetargetSetup::settings)
   // @param[in] solved    #shapes by #regions: the shapes each region solves (RetargetSetup::solved, or recomputed
   //                      from the live masks); empty = every shape
-  // @return "" or the solver's message
-  std::string setup(const Eigen::MatrixXd& S, const Eigen::MatrixXd& A, const solver::Settings& settings,
-                    const solver::ShapeMask& solved = {});
+  // @return ok, or a Status with the solver's message (and no file: the data is in memory)
+  Status setup(const Eigen::MatrixXd& S, const Eigen::MatrixXd& A, const solver::Settings& settings,
+               const solver::ShapeMask& solved = {});
   // Replaces m_k(q) (same #markers; #regions may change, e.g. a region was added) and redoes the per-region
   // precomputation G_k = D^T A_k^2 D: about #regions * #shapes^2 * 3 #markers flops.
-  // @return "" or the solver's message (then the previous weights stay in use)
-  std::string setMarkerWeights(const Eigen::MatrixXd& A, const solver::ShapeMask& solved = {});
+  // @return ok, or a Status with the solver's message (then the previous weights stay in use)
+  Status setMarkerWeights(const Eigen::MatrixXd& A, const solver::ShapeMask& solved = {});
 
   // Solves one frame for every region.
   // @param[in]  t         3*#markers stabilized targets (mm)
