@@ -26,8 +26,9 @@ public:
   // @param[in] feedback       vertex outputs to capture with transform feedback (interleaved), or none
   // @return ok when the program linked, else a Status with the message printed (which names the shader file or the
   //         program, so the Status has no separate file)
-  engine::Status load(const std::filesystem::path& dir, const std::string& vertex_stem, const std::string& fragment_stem,
-                      const std::vector<std::string>& prelude = {}, const std::vector<const char*>& feedback = {});
+  engine::Status load(const std::filesystem::path& dir, const std::string& vertex_stem,
+                      const std::string& fragment_stem, const std::vector<std::string>& prelude = {},
+                      const std::vector<const char*>& feedback = {});
 
   GLuint id() const { return program_; }
   bool valid() const { return program_ != 0; }

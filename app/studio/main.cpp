@@ -50,7 +50,9 @@ int fail(const std::string& text) {
   std::fprintf(stderr, "mocapblend-studio: error: %s\n", text.c_str());
   return 1;
 }
-int fail(const engine::Status& status) { return fail(status.text()); }
+int fail(const engine::Status& status) {
+  return fail(status.text());
+}
 
 // @return ok, or the problem with the command line
 engine::Status parse(int argc, char** argv, Arguments& out) {
@@ -99,7 +101,8 @@ engine::Status parse(int argc, char** argv, Arguments& out) {
     }
   }
   if (out.suggest_regions && !out.project) return bad("--suggest-regions needs a PROJECT");
-  if ((out.take || out.frame) && !out.project) return bad(std::string(out.take ? "--take" : "--frame") + " needs a PROJECT");
+  if ((out.take || out.frame) && !out.project)
+    return bad(std::string(out.take ? "--take" : "--frame") + " needs a PROJECT");
   return engine::Status::success();
 }
 
@@ -130,10 +133,10 @@ engine::Status findTake(const engine::Project& project, const std::string& name,
   for (const auto& take : takes)
     listed += (listed.empty() ? "" : ", ") + take.filename().string();
   return engine::Status::failure(
-      project.file.string(), "--take \"" + name + "\": " +
-                                 (matches > 1 ? "several takes have that file name, give its path"
-                                              : "not one of the project's takes (" + (listed.empty() ? "none" : listed) +
-                                                    ")"));
+      project.file.string(),
+      "--take \"" + name + "\": " +
+          (matches > 1 ? "several takes have that file name, give its path"
+                       : "not one of the project's takes (" + (listed.empty() ? "none" : listed) + ")"));
 }
 
 // Once the take's solve is in: ok when it solved and the requested frame is in the take, else the problem.
@@ -142,10 +145,10 @@ engine::Status solvedTake(const studio::Studio& app, const std::optional<int>& f
   if (!solve) return engine::Status::failure("", "the take was not solved");
   if (!solve->status) return solve->status;
   if (frame && *frame >= solve->frame_count)
-    return engine::Status::failure(solve->take_file.string(),
-                                   "--frame " + std::to_string(*frame) + " is past the end of the take, which has " +
-                                       std::to_string(solve->frame_count) + " frames (0-" +
-                                       std::to_string(solve->frame_count - 1) + ")");
+    return engine::Status::failure(solve->take_file.string(), "--frame " + std::to_string(*frame) +
+                                                                  " is past the end of the take, which has " +
+                                                                  std::to_string(solve->frame_count) + " frames (0-" +
+                                                                  std::to_string(solve->frame_count - 1) + ")");
   return engine::Status::success();
 }
 

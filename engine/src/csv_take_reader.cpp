@@ -63,8 +63,8 @@ Status readRateComment(const std::string& file, std::string_view line, int64_t l
   const std::string_view value = body.substr(5);
   // zero, negative, denormal (1e-320 gives an infinite end time) and absurd rates are all refused
   if (!detail::parseDouble(value, rate) || !std::isfinite(rate) || !usableTakeRate(rate))
-    return Status::failure(file, "line " + std::to_string(line_number) + ": '# rate=' is " +
-                                     detail::shownText(value) + ", expected frames per second between 0.001 and 1000000");
+    return Status::failure(file, "line " + std::to_string(line_number) + ": '# rate=' is " + detail::shownText(value) +
+                                     ", expected frames per second between 0.001 and 1000000");
   return Status::success();
 }
 

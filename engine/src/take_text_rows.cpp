@@ -13,8 +13,8 @@ Status checkTakeRows(const std::string& file, const Take& take) {
     return Status::failure(file, "the take has " + std::to_string(markers) + " labels but " +
                                      std::to_string(take.positions.rows()) + " position rows (expected 3 per marker)");
   if (!(std::isfinite(take.rate) && take.rate > 0.0))
-    return Status::failure(file, "the take's rate " + std::to_string(take.rate) +
-                                     " Hz is not a positive finite number");
+    return Status::failure(file,
+                           "the take's rate " + std::to_string(take.rate) + " Hz is not a positive finite number");
   return Status::success();
 }
 

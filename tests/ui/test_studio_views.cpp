@@ -300,8 +300,8 @@ TEST(StudioViews, PaintingResolvesTheCurrentFrameWithinTheStroke) {
   // Independently: the same one-frame solve from the engine.
   const studio::SolveResult& solve = *a.app.solve();
   engine::FrameResolve check;
-  ASSERT_TRUE(check.setup(solve.setup->S, doc.marker_weights.cast<double>(), solve.setup->settings, doc.solved_shapes)
-                  .ok());
+  ASSERT_TRUE(
+      check.setup(solve.setup->S, doc.marker_weights.cast<double>(), solve.setup->settings, doc.solved_shapes).ok());
   Eigen::VectorXd t;
   std::vector<std::uint8_t> present;
   ASSERT_TRUE(solve.targets->frame(200, t, present));
