@@ -1,5 +1,6 @@
 // End-to-end retargeting benchmark: load the project, stabilize, solve, write the CSV, for a one-minute 120 fps
-// take with 85 face markers, 53 shapes and 4 regions (the target: under 1 s).
+// take with 85 face markers, 53 shapes and 4 regions (the target: under 1 s); and the studio's whole-take
+// solve of that take, before and after it stabilized every frame once.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -7,6 +8,7 @@
 
 #include "bench_markers.h"
 #include "engine/c3d_writer.h"
+#include "engine/frame_targets.h"
 #include "engine/mask_png_writer.h"
 #include "engine/obj_mesh_writer.h"
 #include "engine/project.h"
@@ -63,27 +65,33 @@ fs::path benchProject() {
   project.rig.neutral = dir / "neutral.obj";
   engine::writeObjMesh(project.rig.neutral, mesh);
   // retargeting reads only the neutral's UV layout; the shapes' geometry comes from the training take
-  for (const auto& name : names) project.rig.shapes.push_back({name, {project.rig.neutral}});
+  for (const auto& name : names)
+    project.rig.shapes.push_back({name, {project.rig.neutral}});
   project.rig.mask_materials = {"M_Face"};
-  for (const auto& m : markers) project.face_markers.push_back(m.label);
-  for (const auto& m : head_markers) project.head_markers.push_back(m.label);
+  for (const auto& m : markers)
+    project.face_markers.push_back(m.label);
+  for (const auto& m : head_markers)
+    project.head_markers.push_back(m.label);
   project.marker_uv = uv;
 
   // training take: neutral then one frame per shape
   Eigen::MatrixXd training = Eigen::MatrixXd::Zero(kShapes, kShapes + 1);
-  for (int i = 0; i < kShapes; ++i) training(i, i + 1) = 1.0;
+  for (int i = 0; i < kShapes; ++i)
+    training(i, i + 1) = 1.0;
   engine::SyntheticTakeSpec spec;
   spec.rate = kRate;
   spec.noise_mm = 0.05;
   const fs::path training_path = dir / "training.c3d";
   engine::writeC3d(training_path, engine::synthesizeTake(mesh.V, deltas, training, all, spec));
   project.basis_neutral = {training_path, 0, 0};
-  for (int i = 0; i < kShapes; ++i) project.basis_shapes[names[i]] = {training_path, i + 1, i + 1};
+  for (int i = 0; i < kShapes; ++i)
+    project.basis_shapes[names[i]] = {training_path, i + 1, i + 1};
 
   // the performance: smoothly varying sparse weights, head motion, noise
   Eigen::MatrixXd weights = Eigen::MatrixXd::Zero(kShapes, kFrames);
   for (int f = 0; f < kFrames; ++f)
-    for (int i = 0; i < kShapes; i += 5) weights(i, f) = 0.1 * std::max(0.0, std::sin(0.002 * f * (i + 3) + i));
+    for (int i = 0; i < kShapes; i += 5)
+      weights(i, f) = 0.1 * std::max(0.0, std::sin(0.002 * f * (i + 3) + i));
   spec.noise_mm = 0.2;
   spec.head_motion = engine::wobblingHeadMotion(kFrames, kRate, Eigen::Vector3d(0, -80, -20), 6.0, 15.0);
   const fs::path take_path = dir / "performance.c3d";
@@ -140,11 +148,78 @@ void BM_RetargetSolveOnly(benchmark::State& state) {
   for (auto _ : state) {
     engine::retargetTake(setup, *take, "bench", [](int, const Eigen::MatrixXd&) { return std::string(); });
   }
-  state.counters["region_frames"] = benchmark::Counter(static_cast<double>(kFrames) * kRegions,
-                                                       benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["region_frames"] =
+      benchmark::Counter(static_cast<double>(kFrames) * kRegions, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_RetargetSolveOnly)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 
-}  // namespace
+// The studio's whole-take solve (app/studio/solve_job.cpp) of the same take, into the float weights it keeps, plus the
+// stabilized targets it keeps for the single-frame re-solves and the residual heat.
+//   Before: retargetTake (stabilizes every frame) and frameTargets (stabilizes them all again).
+//   After:  frameTargets once, then retargetTargets from those targets.
+// Arg 0 is a take's first solve; arg 1 a re-solve after a stroke, when the job kept the targets (before, retargetTake
+// still stabilized every frame; after, only the solve runs).
+struct StudioSolve {
+  engine::RetargetSetup setup;
+  engine::TakeCache cache;
+  const engine::Take* take = nullptr;
+  Eigen::MatrixXf weights;
+  engine::WeightSink sink = [this](int first, const Eigen::MatrixXd& W) {
+    weights.middleCols(first, W.cols()) = W.cast<float>();
+    return std::string();
+  };
+
+  explicit StudioSolve(benchmark::State& state) {
+    engine::Project project;
+    engine::Status status = engine::readProject(benchProject(), project);
+    if (status) status = engine::prepareRetarget(project, {}, cache, setup);
+    if (status) take = cache.get(project.takes.front(), status);
+    if (!status) state.SkipWithError(status.text().c_str());
+    if (take) weights.resize(setup.shapeCount() * setup.regionCount(), take->frameCount());
+  }
+};
+
+void BM_StudioSolveBefore(benchmark::State& state) {
+  StudioSolve s(state);
+  if (!s.take) return;
+  const bool first_solve = state.range(0) == 0;
+  for (auto _ : state) {
+    engine::retargetTake(s.setup, *s.take, "bench", s.sink);
+    if (first_solve) {
+      engine::FrameTargets targets;
+      engine::frameTargets(s.setup, *s.take, "bench", targets);
+      benchmark::DoNotOptimize(targets.T.data());
+    }
+  }
+}
+BENCHMARK(BM_StudioSolveBefore)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+
+void BM_StudioSolveAfter(benchmark::State& state) {
+  StudioSolve s(state);
+  if (!s.take) return;
+  const bool first_solve = state.range(0) == 0;
+  engine::FrameTargets kept;
+  engine::frameTargets(s.setup, *s.take, "bench", kept);
+  for (auto _ : state) {
+    engine::FrameTargets targets;
+    if (first_solve) engine::frameTargets(s.setup, *s.take, "bench", targets);
+    engine::retargetTargets(s.setup, first_solve ? targets : kept, "bench", s.sink);
+  }
+}
+BENCHMARK(BM_StudioSolveAfter)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+
+// Stabilizing the whole take alone (engine::frameTargets), what the studio no longer does twice.
+void BM_StabilizeTake(benchmark::State& state) {
+  StudioSolve s(state);
+  if (!s.take) return;
+  for (auto _ : state) {
+    engine::FrameTargets targets;
+    engine::frameTargets(s.setup, *s.take, "bench", targets);
+    benchmark::DoNotOptimize(targets.T.data());
+  }
+}
+BENCHMARK(BM_StabilizeTake)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+
+} // namespace
 
 BENCHMARK_MAIN();

@@ -1,8 +1,10 @@
 #pragma once
-// BackgroundJob<Result>: the studio's one worker type. start() runs a function on a worker thread so the UI never
-// waits for it; the UI polls running() and progress(), takes the result once with takeResult(), and may cancel()
+// BackgroundJob<Result, State>: the studio's one worker type. start() runs a function on a worker thread so the UI
+// never waits for it; the UI polls running() and progress(), takes the result once with takeResult(), and may cancel()
 // (the function sees Context::cancelled() and its result is dropped) or wait() on a condition variable (no sleeps).
 // When the function returns, the worker wakes the UI loop, which may be sleeping in glfwWaitEvents (ui_wake.h).
+// `State` is what the worker keeps from one run to the next (a job's caches): only the running function touches it,
+// through Context::state(), and start() waits for the previous run before the next one sees it.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -16,7 +18,10 @@
 
 namespace studio {
 
-template <class Result>
+// The State of a job that keeps nothing between runs.
+struct NoJobState {};
+
+template <class Result, class State = NoJobState>
 class BackgroundJob {
 public:
   // What the running function sees of its job.
@@ -24,12 +29,15 @@ public:
   public:
     void setProgress(double fraction) { job_.progress_ = fraction; }
     bool cancelled() const { return job_.cancel_.load(); }
+    // The worker's state, kept between runs (no other thread touches it while the function runs).
+    State& state() { return job_.state_; }
 
   private:
     friend class BackgroundJob;
     explicit Context(BackgroundJob& job) : job_(job) {}
     BackgroundJob& job_;
   };
+  using Work = std::function<Result(Context&)>;
 
   BackgroundJob() = default;
   ~BackgroundJob() { wait(); }
@@ -38,9 +46,9 @@ public:
 
   // Runs `work` on a worker thread, progress starting at `initial_progress`.
   // @return false (nothing started) while a run is still going
-  bool start(std::function<Result(Context&)> work, double initial_progress = 0.0) {
+  bool start(Work work, double initial_progress = 0.0) {
     if (running_) return false;
-    if (worker_.joinable()) worker_.join();
+    if (worker_.joinable()) worker_.join(); // the last run is over: its state is ours until the next one starts
     cancel_ = false;
     progress_ = initial_progress;
     running_ = true;
@@ -58,11 +66,21 @@ public:
     });
     return true;
   }
+  // Cancels a running function, waits for it, then starts `work` (always starts).
+  void restart(Work work, double initial_progress = 0.0) {
+    cancel();
+    wait();
+    start(std::move(work), initial_progress);
+  }
 
   bool running() const { return running_.load(); }
   double progress() const { return progress_.load(); }
-  // Asks the running function to stop; whatever it returns is dropped.
-  void cancel() { cancel_ = true; }
+  // Asks the running function to stop; whatever it returns is dropped, and so is a finished result not taken yet.
+  void cancel() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    cancel_ = true;
+    result_.reset();
+  }
   // Blocks until no run is going or `seconds` passed. @return true if none runs
   bool wait(double seconds = 1e9) {
     {
@@ -89,6 +107,7 @@ private:
   std::mutex mutex_;
   std::condition_variable done_;
   std::optional<Result> result_;
+  State state_; // the worker's (see Context::state)
 };
 
 } // namespace studio

@@ -1,17 +1,16 @@
 #pragma once
-// SolveJob: retargets a whole take on a worker thread (engine::prepareBasisSetup + setRegions with the live marker
-// weights, then engine::retargetTake) so the UI never waits for it; the UI polls progress() and takes the finished
-// weights with takeResult().
+// SolveJob: retargets a whole take on a worker thread (a BackgroundJob): engine::prepareBasisSetup + setRegions with
+// the live marker weights, the take stabilized once (engine::frameTargets), then every frame solved from those
+// targets (engine::retargetTargets, the weights of engine::retargetTake bit for bit). The UI polls progress() and
+// takes the finished weights with takeResult(); the targets come with them for the single-frame re-solves.
 #include <Eigen/Core>
-#include <atomic>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
-#include <mutex>
-#include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "background_job.h"
 #include "engine/frame_targets.h"
 #include "engine/project.h"
 #include "engine/retarget.h"
@@ -45,21 +44,29 @@ struct SolveResult {
   std::shared_ptr<const engine::FrameTargets> targets;
 };
 
+// What the solve worker keeps between runs (only the worker touches it).
+struct SolveJobState {
+  engine::TakeCache cache;
+  std::unique_ptr<engine::RetargetSetup> basis; // prepareBasisSetup() of the last run, reused while only masks change
+  std::shared_ptr<const engine::FrameTargets> targets; // of targets_file, stabilized with `basis`
+  std::filesystem::path targets_file;
+};
+
 class SolveJob {
 public:
   SolveJob() = default;
-  ~SolveJob(); // cancels and joins
+  ~SolveJob() { cancel(); }
   SolveJob(const SolveJob&) = delete;
   SolveJob& operator=(const SolveJob&) = delete;
 
-  // Starts solving take `take_index` of `project`; a running solve is cancelled first.
+  // Starts solving take `take_index` of `project`; a running solve is cancelled first (its result is dropped).
   // @param[in] project         copied; the worker never touches the caller's
   // @param[in] take_index      index into project.takes
   // @param[in] marker_weights  #face markers by #regions live m_k(q) (the masks as painted, not as saved); used in
   //                            localized mode (engine::setRegions), so the mask files are not read
   // @param[in] mask_revision   stored in the result
-  // @param[in] reuse_setup     keep the previous engine::prepareBasisSetup() result (same project, only the masks
-  //                            changed)
+  // @param[in] reuse_setup     keep the previous engine::prepareBasisSetup() result and the take's stabilized targets
+  //                            (same project, only the masks changed)
   // @param[in] solved          #shapes by #regions: the shapes each region solves, from the live masks' influence
   //                            (Document::solved_shapes)
   void start(const engine::Project& project, int take_index, const Eigen::MatrixXf& marker_weights,
@@ -67,36 +74,26 @@ public:
              bool reuse_setup);
   // Solver overrides for the next start() (e.g. {.mode = global} for the side-by-side comparison).
   void setOverrides(const engine::RetargetOverrides& overrides) { overrides_ = overrides; }
-  // Stops a running solve (its result is dropped) and waits for the worker.
-  void cancel();
-  bool running() const { return running_.load(); }
+  // Stops a running solve (its result, or a finished one not taken yet, is dropped) and waits for the worker.
+  void cancel() {
+    job_.cancel();
+    job_.wait();
+  }
+  bool running() const { return job_.running(); }
   // How many solves start() has begun (a fast solve may be over before anyone sees it running).
   std::uint64_t started() const { return started_; }
-  // Fraction done in [0, 1] of the running solve.
-  double progress() const { return progress_.load(); }
+  // Fraction done in [0, 1] of the running solve: stabilizing to 0.1, solving to 1.
+  double progress() const { return job_.progress(); }
   // Moves a finished result out (once). @return false if none is ready
-  bool takeResult(SolveResult& out);
-  // Blocks until the running solve is done or `seconds` passed. @return true if nothing is running any more
-  bool wait(double seconds);
+  bool takeResult(SolveResult& out) { return job_.takeResult(out); }
+  // Blocks (on a condition variable) until the running solve is done or `seconds` passed. @return true if nothing
+  // is running any more
+  bool wait(double seconds = 1e9) { return job_.wait(seconds); }
 
 private:
-  void run(engine::Project project, int take_index, Eigen::MatrixXf marker_weights,
-           std::vector<std::string> region_names, solver::ShapeMask solved, std::uint64_t mask_revision,
-           bool reuse_setup);
-
-  std::thread worker_;
-  std::atomic<bool> running_{false};
-  std::atomic<bool> cancel_{false};
-  std::atomic<double> progress_{0.0};
-  std::uint64_t started_ = 0; // (start() runs on the UI thread only)
-  std::mutex mutex_;
-  std::optional<SolveResult> result_;
-  // Worker-only state (the worker is joined before start() touches it).
-  engine::TakeCache cache_;
-  std::unique_ptr<engine::RetargetSetup> setup_;
-  engine::RetargetOverrides overrides_;
-  std::shared_ptr<const engine::FrameTargets> targets_; // of targets_file_, valid while setup_ is reused
-  std::filesystem::path targets_file_;
+  BackgroundJob<SolveResult, SolveJobState> job_;
+  engine::RetargetOverrides overrides_; // (UI thread only: copied into each run)
+  std::uint64_t started_ = 0;           // (UI thread only)
 };
 
 } // namespace studio

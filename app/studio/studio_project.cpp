@@ -1,10 +1,8 @@
 // Studio project handling: the unsaved-changes guard, recent projects, mask autosave and recovery, basis edits and
 // Place markers. The panels and dialogs for them are in studio_project_panels.cpp.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <system_error>
-#include <thread>
 
 #include "engine/config_directory.h"
 #include "engine/mask_recovery.h"
@@ -208,10 +206,7 @@ void Studio::tickAutosave(double seconds) {
 }
 
 bool Studio::waitForAutosave(double seconds) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (project_ui_.autosave.running() && std::chrono::steady_clock::now() < end)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  return !project_ui_.autosave.running();
+  return project_ui_.autosave.wait(seconds);
 }
 
 bool Studio::recoverMasks() {

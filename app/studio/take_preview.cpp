@@ -3,51 +3,52 @@
 #include <utility>
 
 #include "engine/take_io.h"
-#include "ui_wake.h"
 
 namespace studio {
 
 void TakePreview::request(const std::filesystem::path& path) {
-  if (path.empty() || running_) return;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (entries_.count(path) != 0) return;
-    entries_[path] = Entry{};
-  }
-  if (worker_.joinable()) worker_.join();
-  running_ = true;
-  worker_ = std::thread([this, path] {
-    auto take = std::make_unique<engine::Take>();
-    engine::Status status = engine::readTake(path, *take);
-    std::lock_guard<std::mutex> lock(mutex_);
-    Entry& entry = entries_[path];
-    entry.status = std::move(status);
-    if (entry.status) entry.take = std::move(take);
-    entry.done = true;
-    running_ = false;
-    wakeUi(); // the loop may sleep in glfwWaitEvents
+  collect();
+  if (path.empty() || job_.running() || entries_.count(path) != 0) return;
+  entries_[path] = Entry{};
+  job_.start([path](BackgroundJob<Read>::Context&) {
+    Read read;
+    read.path = path;
+    read.take = std::make_unique<engine::Take>();
+    read.status = engine::readTake(path, *read.take);
+    if (!read.status) read.take.reset();
+    return read;
   });
 }
 
+void TakePreview::collect() {
+  Read read;
+  if (!job_.takeResult(read)) return;
+  Entry& entry = entries_[read.path];
+  entry.status = std::move(read.status);
+  entry.take = std::move(read.take);
+  entry.done = true;
+}
+
 const engine::Take* TakePreview::get(const std::filesystem::path& path) {
-  std::lock_guard<std::mutex> lock(mutex_);
+  collect();
   const auto it = entries_.find(path);
   return it != entries_.end() && it->second.done ? it->second.take.get() : nullptr;
 }
 
 std::string TakePreview::error(const std::filesystem::path& path) {
-  std::lock_guard<std::mutex> lock(mutex_);
+  collect();
   const auto it = entries_.find(path);
   return it != entries_.end() && it->second.done && !it->second.status ? it->second.status.text() : std::string();
 }
 
 void TakePreview::wait() {
-  if (worker_.joinable()) worker_.join();
+  job_.wait();
+  collect();
 }
 
 void TakePreview::clear() {
-  wait();
-  std::lock_guard<std::mutex> lock(mutex_);
+  job_.cancel();
+  job_.wait();
   entries_.clear();
 }
 

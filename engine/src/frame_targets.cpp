@@ -1,34 +1,50 @@
 #include "engine/frame_targets.h"
 
+#include <algorithm>
 #include <cassert>
-#include <cmath>
 #include <limits>
 
 namespace engine {
+namespace {
 
-bool FrameTargets::frame(int f, Eigen::VectorXd& t, std::vector<std::uint8_t>& present) const {
+constexpr int kReportFrames = 512; // frames between progress reports and cancel checks
+
+} // namespace
+
+bool FrameTargets::frame(int f, Eigen::VectorXd& t, std::vector<std::uint8_t>& flags) const {
   assert(f >= 0 && f < frameCount() && "frame out of range");
-  t = T.col(f).cast<double>();
-  const int markers = markerCount();
-  present.assign(static_cast<size_t>(markers), 0);
-  for (int q = 0; q < markers; ++q)
-    present[q] = std::isnan(T(3 * q, f)) ? 0 : 1;
-  return solvable[static_cast<size_t>(f)] != 0;
+  t = T.col(f);
+  flags.assign(present.col(f).data(), present.col(f).data() + present.rows());
+  return solvable(f);
 }
 
-Status frameTargets(const RetargetSetup& setup, const Take& take, const std::string& file, FrameTargets& out) {
+Status frameTargets(const RetargetSetup& setup, const Take& take, const std::string& file, FrameTargets& out,
+                    const Progress& progress, const std::function<bool()>& cancelled) {
+  // the same checks as retargetTake(), so a take it refuses is refused here with the same message
   TakeBinding binding;
   if (Status s = bindTake(take, file, setup.face_markers, setup.head_markers, binding); !s) return s;
+  if (!(take.rate > 0.0)) return Status::failure(file, "the take has no frame rate");
   const int markers = setup.markerCount(), frames = take.frameCount();
-  out.T.setConstant(3 * markers, frames, std::numeric_limits<float>::quiet_NaN());
-  out.solvable.assign(static_cast<size_t>(frames), 0);
-  Eigen::VectorXd t(3 * markers);
-  std::vector<std::uint8_t> present(static_cast<size_t>(markers));
-  for (int f = 0; f < frames; ++f) {
-    if (setup.stabilizer.stabilize(take, binding, f, t, present.data()) != StabilizeResult::ok) continue;
-    out.solvable[static_cast<size_t>(f)] = 1;
-    for (int q = 0; q < markers; ++q)
-      if (present[q]) out.T.block<3, 1>(3 * q, f) = t.segment<3>(3 * q).cast<float>();
+  out.T.resize(3 * markers, frames);
+  out.present.resize(markers, frames);
+  out.stabilized.assign(static_cast<size_t>(frames), StabilizeResult::ok);
+  out.head_rms.assign(setup.stabilizer.enabled() ? static_cast<size_t>(frames) : size_t{0}, 0.0f);
+  for (int begin = 0; begin < frames; begin += kReportFrames) {
+    if (cancelled && cancelled()) return Status::failure(file, "cancelled");
+    const int end = std::min(frames, begin + kReportFrames);
+    for (int f = begin; f < end; ++f) {
+      double head_rms = 0.0;
+      const StabilizeResult result =
+          setup.stabilizer.stabilize(take, binding, f, out.T.col(f), out.present.col(f).data(), nullptr, &head_rms);
+      out.stabilized[static_cast<size_t>(f)] = result;
+      if (!out.head_rms.empty()) out.head_rms[static_cast<size_t>(f)] = static_cast<float>(head_rms);
+      // a frame that is not solved has no targets (what FrameTargets::frame() promises)
+      if (result != StabilizeResult::ok) {
+        out.T.col(f).setConstant(std::numeric_limits<double>::quiet_NaN());
+        out.present.col(f).setZero();
+      }
+    }
+    if (progress) progress(static_cast<double>(end) / frames);
   }
   return Status::success();
 }

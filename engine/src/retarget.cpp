@@ -1,9 +1,11 @@
 #include "engine/retarget.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "engine/atomic_file.h"
+#include "engine/frame_targets.h"
 #include "engine/marker_region_weights.h"
 #include "engine/mask_set.h"
 #include "engine/obj_mesh_reader.h"
@@ -17,7 +19,7 @@
 namespace engine {
 namespace {
 
-constexpr int kChunkFrames = 512;  // frames stabilized and solved together; bounds memory for hour-long takes
+constexpr int kChunkFrames = 512; // frames stabilized and solved together; bounds memory for hour-long takes
 
 std::string poseName(int pose, const std::vector<std::string>& shapes) {
   return pose == 0 ? std::string("neutral") : "\"" + shapes[pose - 1] + "\"";
@@ -28,7 +30,7 @@ std::string framesText(const BasisFrames& frames) {
                                      : "frames " + std::to_string(frames.first) + "-" + std::to_string(frames.last);
 }
 
-}  // namespace
+} // namespace
 
 const Take* TakeCache::get(const std::filesystem::path& path, Status& status) {
   auto it = takes_.find(path);
@@ -52,7 +54,8 @@ Status markerWeightsOf(const Project& project, const Rig& rig, MaskSet& masks, E
   if (project.masks.empty()) return Status::failure(file, "masks: the project has no masks");
   if (Status s = loadMaskSet(project.masks, masks); !s) return s;
   Mesh::RowsX2f marker_uv(static_cast<Eigen::Index>(uvs.size()), 2);
-  for (size_t q = 0; q < uvs.size(); ++q) marker_uv.row(static_cast<Eigen::Index>(q)) = uvs[q].cast<float>().transpose();
+  for (size_t q = 0; q < uvs.size(); ++q)
+    marker_uv.row(static_cast<Eigen::Index>(q)) = uvs[q].cast<float>().transpose();
   weights = markerRegionWeights(rig, masks.image, marker_uv).cast<double>();
   return Status::success();
 }
@@ -82,7 +85,8 @@ Status buildBasis(const Project& project, TakeCache& cache, bool neutral_only, E
                   HeadStabilizer& stabilizer, const Rig* rig) {
   const std::string file = project.file.string();
   std::vector<std::string> shape_names;
-  for (const auto& s : project.rig.shapes) shape_names.push_back(s.name);
+  for (const auto& s : project.rig.shapes)
+    shape_names.push_back(s.name);
   stabilizer = HeadStabilizer();
   // the poses in basis order: neutral first, then the rig's shapes
   std::vector<const BasisFrames*> poses{&project.basis_neutral};
@@ -137,11 +141,12 @@ Status buildBasis(const Project& project, TakeCache& cache, bool neutral_only, E
         return Status::failure(file, where + ": frame " + std::to_string(f) + " has only " + std::to_string(visible) +
                                          " visible head markers, stabilization needs 3");
       if (result == StabilizeResult::degenerate_head)
-        return Status::failure(file, where + ": frame " + std::to_string(f) + ": the visible head markers are collinear");
+        return Status::failure(file,
+                               where + ": frame " + std::to_string(f) + ": the visible head markers are collinear");
       for (int q = 0; q < markers; ++q)
         if (!present[q])
-          return Status::failure(file, where + ": face marker \"" + project.face_markers[q] + "\" is missing in frame " +
-                                           std::to_string(f));
+          return Status::failure(file, where + ": face marker \"" + project.face_markers[q] +
+                                           "\" is missing in frame " + std::to_string(f));
       sum += t;
     }
     S.col(static_cast<Eigen::Index>(pose)) = sum / (frames.last - frames.first + 1);
@@ -183,7 +188,8 @@ Status prepareBasisSetup(const Project& project, const RetargetOverrides& overri
   setup.min_influence = overrides.min_influence.value_or(project.min_influence);
   if (!(setup.min_influence >= 0.0 && setup.min_influence <= 1.0))
     return Status::failure(file, "min_influence must be in [0, 1], got " + std::to_string(setup.min_influence));
-  for (const auto& s : project.rig.shapes) setup.shape_names.push_back(s.name);
+  for (const auto& s : project.rig.shapes)
+    setup.shape_names.push_back(s.name);
   setup.face_markers = project.face_markers;
   setup.head_markers = project.head_markers;
   if (Status s = buildBasis(project, cache, false, setup.S, setup.stabilizer, rig); !s) return s;
@@ -256,23 +262,25 @@ Status prepareRetarget(const Project& project, const RetargetOverrides& override
   return Status::success();
 }
 
-Status retargetTake(const RetargetSetup& setup, const Take& take, const std::string& file, const WeightSink& sink,
-                    RetargetSummary* summary, const Progress& progress, int threads) {
-  TakeBinding binding;
-  if (Status s = bindTake(take, file, setup.face_markers, setup.head_markers, binding); !s) return s;
-  if (!(take.rate > 0.0)) return Status::failure(file, "the take has no frame rate");
+namespace {
+
+// The solve shared by retargetTake() and retargetTargets(), chunk by chunk: `stabilized(frame, t, present, head_rms)`
+// gives one frame's targets (3*#markers, NaN where missing), present flags and head RMS, and returns how its
+// stabilization went; only the `ok` frames are solved.
+template <class Stabilized>
+Status solveChunks(const RetargetSetup& setup, int frames, const std::string& file, const Stabilized& stabilized,
+                   const WeightSink& sink, RetargetSummary* summary, const Progress& progress, int threads) {
   solver::BlendSolver solver;
   if (const std::string problem = solver.setup(setup.S, setup.A, setup.settings, setup.solved); !problem.empty())
     return Status::failure(file, "solver set-up: " + problem);
 
   const int markers = setup.markerCount(), regions = setup.regionCount(), shapes = setup.shapeCount();
-  const int frames = take.frameCount();
   const int chunk = std::min(kChunkFrames, std::max(frames, 1));
   Eigen::MatrixXd T(3 * markers, chunk), solved(shapes * regions, chunk), W(shapes * regions, chunk);
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> present(markers, chunk);
   std::vector<int> solvable;
   std::vector<solver::SolveInfo> info(static_cast<size_t>(chunk) * regions);
-  Eigen::VectorXd last = Eigen::VectorXd::Zero(shapes * regions);  // the neutral, for leading unsolved frames
+  Eigen::VectorXd last = Eigen::VectorXd::Zero(shapes * regions); // the neutral, for leading unsolved frames
   RetargetSummary totals;
   totals.frames = frames;
   if (setup.stabilizer.enabled()) totals.head_rms.reserve(static_cast<size_t>(frames));
@@ -284,13 +292,12 @@ Status retargetTake(const RetargetSetup& setup, const Take& take, const std::str
 
   for (int begin = 0; begin < frames; begin += chunk) {
     const int count = std::min(chunk, frames - begin);
-    // stabilize; frames that cannot be stabilized are left out of the solve
+    // the chunk's stabilized frames, side by side; frames that cannot be stabilized are left out of the solve
     solvable.clear();
     for (int j = 0; j < count; ++j) {
       const int n = static_cast<int>(solvable.size());
       double head_rms = 0.0;
-      const StabilizeResult result =
-          setup.stabilizer.stabilize(take, binding, begin + j, T.col(n), present.col(n).data(), nullptr, &head_rms);
+      const StabilizeResult result = stabilized(begin + j, T.col(n), present.col(n).data(), &head_rms);
       if (setup.stabilizer.enabled()) totals.head_rms.push_back(static_cast<float>(head_rms));
       if (result == StabilizeResult::ok) solvable.push_back(j);
       if (result == StabilizeResult::too_few_head) ++totals.too_few_head_frames;
@@ -338,6 +345,45 @@ Status retargetTake(const RetargetSetup& setup, const Take& take, const std::str
   return Status::success();
 }
 
+} // namespace
+
+Status retargetTake(const RetargetSetup& setup, const Take& take, const std::string& file, const WeightSink& sink,
+                    RetargetSummary* summary, const Progress& progress, int threads) {
+  TakeBinding binding;
+  if (Status s = bindTake(take, file, setup.face_markers, setup.head_markers, binding); !s) return s;
+  if (!(take.rate > 0.0)) return Status::failure(file, "the take has no frame rate");
+  // stabilized chunk by chunk, just before the solve: nothing of the take is held beyond one chunk
+  const auto stabilized = [&](int frame, Eigen::Ref<Eigen::VectorXd> t, std::uint8_t* present, double* head_rms) {
+    return setup.stabilizer.stabilize(take, binding, frame, t, present, nullptr, head_rms);
+  };
+  return solveChunks(setup, take.frameCount(), file, stabilized, sink, summary, progress, threads);
+}
+
+Status retargetTargets(const RetargetSetup& setup, const FrameTargets& targets, const std::string& file,
+                       const WeightSink& sink, RetargetSummary* summary, const Progress& progress, int threads) {
+  const int frames = targets.frameCount();
+  const bool head_rms_fits =
+      targets.head_rms.size() == (setup.stabilizer.enabled() ? static_cast<size_t>(frames) : size_t{0});
+  if (targets.markerCount() != setup.markerCount() || targets.T.rows() != 3 * setup.markerCount() ||
+      targets.present.rows() != setup.markerCount() || targets.present.cols() != frames ||
+      targets.stabilized.size() != static_cast<size_t>(frames) || !head_rms_fits) {
+    std::string message = "the stabilized targets (";
+    message += std::to_string(targets.markerCount()) + " markers, " + std::to_string(frames) + " frames";
+    message += targets.head_rms.empty() ? ")" : ", head stabilized)";
+    message += " do not fit the solve set-up (" + std::to_string(setup.markerCount()) + " markers";
+    message += setup.stabilizer.enabled() ? ", head stabilized)" : ")";
+    return Status::failure(file, message);
+  }
+  // the targets as frameTargets() stabilized them, copied into the chunk
+  const auto stabilized = [&](int frame, Eigen::Ref<Eigen::VectorXd> t, std::uint8_t* present, double* head_rms) {
+    t = targets.T.col(frame);
+    std::copy_n(targets.present.col(frame).data(), setup.markerCount(), present);
+    *head_rms = targets.head_rms.empty() ? 0.0 : static_cast<double>(targets.head_rms[static_cast<size_t>(frame)]);
+    return targets.stabilized[static_cast<size_t>(frame)];
+  };
+  return solveChunks(setup, frames, file, stabilized, sink, summary, progress, threads);
+}
+
 Status retargetToCsv(const RetargetSetup& setup, const Take& take, const std::string& take_file,
                      const std::filesystem::path& out, RetargetSummary* summary, const Progress& progress) {
   Status solve_status;
@@ -360,4 +406,4 @@ Status retargetToCsv(const RetargetSetup& setup, const Take& take, const std::st
   return write_status;
 }
 
-}  // namespace engine
+} // namespace engine

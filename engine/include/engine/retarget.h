@@ -31,7 +31,7 @@ struct RetargetOverrides {
 
 // Takes read from disk, shared by the basis poses and the performance takes (a training take is read once).
 class TakeCache {
- public:
+public:
   // @return the take, or nullptr with `status` set.
   const Take* get(const std::filesystem::path& path, Status& status);
   // Frees the take read from `path` (pointers from get() to it become invalid); nothing when it is not cached.
@@ -45,12 +45,12 @@ private:
 struct RetargetSetup {
   SolveMode mode = SolveMode::localized;
   solver::Settings settings;
-  std::vector<std::string> region_names;  // #regions: the project's masks in order, or {"global"}
-  std::vector<std::string> shape_names;   // #shapes: the rig's shapes in order
-  std::vector<std::string> face_markers;  // #markers
+  std::vector<std::string> region_names; // #regions: the project's masks in order, or {"global"}
+  std::vector<std::string> shape_names;  // #shapes: the rig's shapes in order
+  std::vector<std::string> face_markers; // #markers
   std::vector<std::string> head_markers;
-  Eigen::MatrixXd S;  // 3*#markers by (#shapes+1): stabilized basis poses, neutral first, millimetres
-  Eigen::MatrixXd A;  // #markers by #regions: m_k(q) (localized) or 1 (global)
+  Eigen::MatrixXd S;          // 3*#markers by (#shapes+1): stabilized basis poses, neutral first, millimetres
+  Eigen::MatrixXd A;          // #markers by #regions: m_k(q) (localized) or 1 (global)
   double min_influence = 0.0; // the threshold `solved` was made with
   Eigen::MatrixXd influence;  // #regions by #shapes region influence I(k, i); empty when not computed (global, or
                               // min_influence 0 without include/exclude lists)
@@ -111,10 +111,10 @@ struct RetargetSummary {
   int iteration_limit_solves = 0; // region-frames that stopped at the iteration limit
   // The fit: the weighted marker residual sqrt(sum_q a_kq^2 |(S w_k - t)_q|^2 / sum_q a_kq^2) of a region-frame, in
   // mm, counted only where the region weights some present marker (a region painted where no marker is fits nothing).
-  double mean_fit_rms = 0.0;                // mean over those region-frames
-  std::vector<double> region_fit_rms;       // #regions: the mean over that region's frames; NaN when it has none
-  std::vector<int> region_fit_frames;       // #regions: how many frames each mean is over
-  std::vector<int> unsolved_frame_indices;  // 0-based take frames that were not solved, ascending
+  double mean_fit_rms = 0.0;               // mean over those region-frames
+  std::vector<double> region_fit_rms;      // #regions: the mean over that region's frames; NaN when it has none
+  std::vector<int> region_fit_frames;      // #regions: how many frames each mean is over
+  std::vector<int> unsolved_frame_indices; // 0-based take frames that were not solved, ascending
   // #frames head-marker RMS after rigid alignment (mm), NaN where not aligned; empty without head markers
   std::vector<float> head_rms;
 };
@@ -125,7 +125,8 @@ using WeightSink = std::function<std::string(int first, const Eigen::MatrixXd& W
 // Told the fraction done, from 0 to 1.
 using Progress = std::function<void(double)>;
 
-// Solves every frame of a take.
+// Solves every frame of a take, stabilizing each chunk of 512 frames just before it is solved (nothing of the take
+// is held beyond one chunk: the CLI's streaming path).
 // @param[in] setup  from prepareRetarget
 // @param[in] take   the take (markers matched by label)
 // @param[in] file   the take's file, for messages
@@ -134,10 +135,24 @@ using Progress = std::function<void(double)>;
 Status retargetTake(const RetargetSetup& setup, const Take& take, const std::string& file, const WeightSink& sink,
                     RetargetSummary* summary = nullptr, const Progress& progress = {}, int threads = 0);
 
+struct FrameTargets; // frame_targets.h
+// Solves every frame from targets stabilized once (frameTargets() of the take with this set-up's markers and
+// stabilizer), as the studio does: the same weights, chunks and summary as retargetTake() on that take, bit for bit.
+// @param[in] setup    from prepareRetarget (the regions may differ from the targets' set-up, the markers and the
+//                     stabilizer not)
+// @param[in] targets  from frameTargets(setup, take, ...)
+// @param[in] file     the take's file, for messages
+// @param[in] sink     receives the weights, chunk by chunk
+// @return ok, or an error naming the file (targets that do not fit the set-up's markers or stabilizer, the solver
+//         set-up, or what the sink said)
+Status retargetTargets(const RetargetSetup& setup, const FrameTargets& targets, const std::string& file,
+                       const WeightSink& sink, RetargetSummary* summary = nullptr, const Progress& progress = {},
+                       int threads = 0);
+
 // Writes a weight CSV: `frame,time,<region>/<shape>,...`, one row per take frame, shortest round-trip digits
 // (at least 9 significant digits of precision). Atomic: on failure no partial file is left behind.
 Status retargetToCsv(const RetargetSetup& setup, const Take& take, const std::string& take_file,
                      const std::filesystem::path& out, RetargetSummary* summary = nullptr,
                      const Progress& progress = {});
 
-}  // namespace engine
+} // namespace engine
