@@ -7,17 +7,17 @@
 #include <map>
 
 #include "bench_markers.h"
-#include "engine/c3d_writer.h"
-#include "engine/frame_targets.h"
-#include "engine/mask_png_writer.h"
-#include "engine/obj_mesh_writer.h"
-#include "engine/project.h"
-#include "engine/retarget.h"
-#include "engine/sample_head.h"
-#include "engine/sample_markers.h"
-#include "engine/sample_masks.h"
-#include "engine/synthetic_take.h"
-#include "engine/take_io.h"
+#include "engine/io/c3d_writer.h"
+#include "engine/io/mask_png_writer.h"
+#include "engine/io/obj_mesh_writer.h"
+#include "engine/io/take_io.h"
+#include "engine/project/project.h"
+#include "engine/sample/sample_head.h"
+#include "engine/sample/sample_markers.h"
+#include "engine/sample/sample_masks.h"
+#include "engine/sample/synthetic_take.h"
+#include "engine/solve/frame_targets.h"
+#include "engine/solve/retarget.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
 #include "mask_autosave.h"
 
-#include "engine/mask_recovery.h"
+#include "engine/mask/mask_recovery.h"
 
 namespace studio {
 

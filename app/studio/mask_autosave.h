@@ -5,8 +5,8 @@
 #include <optional>
 
 #include "background_job.h"
-#include "engine/mask_set.h"
-#include "engine/status.h"
+#include "engine/core/status.h"
+#include "engine/mask/mask_set.h"
 
 namespace studio {
 

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "basis_suggestion_job.h"
-#include "engine/head_fit.h"
 #include "engine/recent_projects.h"
+#include "engine/solve/head_fit.h"
 #include "file_browser.h"
 #include "marker_placement_job.h"
 #include "mask_autosave.h"
@@ -48,7 +48,7 @@ struct ProjectUiState {
   // [SECTION] Basis panel
   int selected_pose = -2; // -1 the neutral, 0.. rig shapes, -2 none
   int edit_first = 0, edit_last = 0, edit_take = 0;
-  std::string basis_error; // shown in the panel
+  std::string basis_error;       // shown in the panel
   bool open_basis_panel = false; // open the panel's header at the next frame (shapes without a pose at open)
   TakePreview takes;
 

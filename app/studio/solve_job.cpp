@@ -3,8 +3,8 @@
 #include <chrono>
 #include <utility>
 
-#include "engine/retarget_warnings.h"
-#include "engine/take_io.h"
+#include "engine/io/take_io.h"
+#include "engine/solve/retarget_warnings.h"
 
 namespace studio {
 namespace {

@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "background_job.h"
-#include "engine/frame_targets.h"
-#include "engine/project.h"
-#include "engine/retarget.h"
-#include "engine/status.h"
+#include "engine/core/status.h"
+#include "engine/project/project.h"
+#include "engine/solve/frame_targets.h"
+#include "engine/solve/retarget.h"
 
 namespace studio {
 

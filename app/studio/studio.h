@@ -19,8 +19,8 @@
 #include <glm/glm.hpp>
 
 #include "document.h"
-#include "engine/brush.h"
-#include "engine/stroke_undo_scope.h"
+#include "engine/paint/brush.h"
+#include "engine/paint/stroke_undo_scope.h"
 #include "export_job.h"
 #include "input_queue.h"
 #include "orbit_camera.h"
@@ -398,7 +398,7 @@ private:
   std::optional<SolveResult> solve_;
   int take_index_ = 0;                  // into timelineTakes(document_->project)
   std::filesystem::path timeline_take_; // that take
-  bool resolve_pending_ = false; // the masks changed while a stroke was open or a solve ran
+  bool resolve_pending_ = false;        // the masks changed while a stroke was open or a solve ran
   std::uint64_t solved_mask_revision_ = 0;
   Eigen::MatrixXf frame_weights_;
 
@@ -416,7 +416,7 @@ private:
   int solo_region_ = -1;
   int rename_region_ = -1;
   char rename_buffer_[128] = {};
-  bool rename_typing_ = false; // the rename field had the keyboard in the last frame
+  bool rename_typing_ = false;       // the rename field had the keyboard in the last frame
   SuggestRegionsUi suggest_regions_; // "Suggest regions...": its window, job and previewed suggestion
   int selected_marker_ = -1;
 

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/fit_report.h"
+#include "engine/solve/fit_report.h"
 #include "studio.h"
 
 namespace studio {

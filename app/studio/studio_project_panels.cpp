@@ -7,7 +7,7 @@
 #include <string>
 #include <system_error>
 
-#include "engine/head_stabilizer.h"
+#include "engine/solve/head_stabilizer.h"
 #include "studio.h"
 
 namespace studio {

@@ -8,7 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <imgui.h>
 
-#include "engine/surface_uv.h"
+#include "engine/project/surface_uv.h"
 #include "studio.h"
 
 namespace studio {
@@ -466,7 +466,7 @@ void Studio::paintInput(bool down, const std::optional<glm::vec2>& uv) {
     return;
   }
   if (!stroke_) {
-    if (stroke_cancelled_) return; // Esc cancelled the stroke this button press belongs to
+    if (stroke_cancelled_) return;  // Esc cancelled the stroke this button press belongs to
     if (regionSuggestion()) return; // the views preview suggested masks: paint after Accept or Cancel
     doc.painter->setMirror(mirror_, 0.5f);
     stroke_.emplace(*doc.painter, &doc.undo, brush_);

@@ -1,20 +1,20 @@
-#include "engine/retarget.h"
+#include "engine/solve/retarget.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "engine/atomic_file.h"
-#include "engine/frame_targets.h"
-#include "engine/marker_region_weights.h"
-#include "engine/mask_set.h"
-#include "engine/obj_mesh_reader.h"
-#include "engine/paintable_faces.h"
-#include "engine/region_influence.h"
-#include "engine/rig_marker_poses.h"
-#include "engine/take_io.h"
-#include "engine/vertex_region_weights.h"
-#include "engine/weights_csv_writer.h"
+#include "engine/export/weights_csv_writer.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/obj_mesh_reader.h"
+#include "engine/io/take_io.h"
+#include "engine/mask/marker_region_weights.h"
+#include "engine/mask/mask_set.h"
+#include "engine/mask/region_influence.h"
+#include "engine/mask/vertex_region_weights.h"
+#include "engine/project/paintable_faces.h"
+#include "engine/solve/frame_targets.h"
+#include "engine/suggest/rig_marker_poses.h"
 
 namespace engine {
 namespace {

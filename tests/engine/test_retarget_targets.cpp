@@ -7,10 +7,10 @@
 #include <cstring>
 #include <limits>
 
-#include "engine/frame_targets.h"
-#include "engine/project.h"
-#include "engine/retarget.h"
-#include "engine/sample_project.h"
+#include "engine/project/project.h"
+#include "engine/sample/sample_project.h"
+#include "engine/solve/frame_targets.h"
+#include "engine/solve/retarget.h"
 #include "temp_dir.h"
 
 namespace {

@@ -11,8 +11,8 @@
 #include <optional>
 
 #include "background_job.h"
-#include "engine/project.h"
-#include "engine/retarget.h"
+#include "engine/project/project.h"
+#include "engine/solve/retarget.h"
 #include "export_job.h"
 #include "mask_autosave.h"
 #include "solve_job.h"
