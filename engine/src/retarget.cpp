@@ -1,5 +1,6 @@
 #include "engine/solve/retarget.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -12,6 +13,7 @@
 #include "engine/mask/region_influence.h"
 #include "engine/mask/vertex_region_weights.h"
 #include "engine/project/paintable_faces.h"
+#include "engine/solve/frame_targets.h"
 #include "engine/suggest/rig_marker_poses.h"
 
 namespace engine {
@@ -258,17 +260,19 @@ Status prepareRetarget(const Project& project, const RetargetOverrides& override
   return Status::success();
 }
 
-Status retargetTake(const RetargetSetup& setup, const Take& take, const std::string& file, const WeightSink& sink,
-                    RetargetSummary* summary, const Progress& progress, int threads) {
-  TakeBinding binding;
-  if (Status s = bindTake(take, file, setup.face_markers, setup.head_markers, binding); !s) return s;
-  if (!(take.rate > 0.0)) return Status::failure(file, "the take has no frame rate");
+namespace {
+
+// The solve shared by retargetTake() and retargetTargets(), chunk by chunk: `stabilized(frame, t, present, head_rms)`
+// gives one frame's targets (3*#markers, NaN where missing), present flags and head RMS, and returns how its
+// stabilization went; only the `ok` frames are solved.
+template <class Stabilized>
+Status solveChunks(const RetargetSetup& setup, int frames, const std::string& file, const Stabilized& stabilized,
+                   const WeightSink& sink, RetargetSummary* summary, const Progress& progress, int threads) {
   solver::BlendSolver solver;
   if (const std::string problem = solver.setup(setup.S, setup.A, setup.settings, setup.solved); !problem.empty())
     return Status::failure(file, "solver set-up: " + problem);
 
   const int markers = setup.markerCount(), regions = setup.regionCount(), shapes = setup.shapeCount();
-  const int frames = take.frameCount();
   const int chunk = std::min(kChunkFrames, std::max(frames, 1));
   Eigen::MatrixXd T(3 * markers, chunk), solved(shapes * regions, chunk), W(shapes * regions, chunk);
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> present(markers, chunk);
@@ -286,13 +290,12 @@ Status retargetTake(const RetargetSetup& setup, const Take& take, const std::str
 
   for (int begin = 0; begin < frames; begin += chunk) {
     const int count = std::min(chunk, frames - begin);
-    // stabilize; frames that cannot be stabilized are left out of the solve
+    // the chunk's stabilized frames, side by side; frames that cannot be stabilized are left out of the solve
     solvable.clear();
     for (int j = 0; j < count; ++j) {
       const int n = static_cast<int>(solvable.size());
       double head_rms = 0.0;
-      const StabilizeResult result =
-          setup.stabilizer.stabilize(take, binding, begin + j, T.col(n), present.col(n).data(), nullptr, &head_rms);
+      const StabilizeResult result = stabilized(begin + j, T.col(n), present.col(n).data(), &head_rms);
       if (setup.stabilizer.enabled()) totals.head_rms.push_back(static_cast<float>(head_rms));
       if (result == StabilizeResult::ok) solvable.push_back(j);
       if (result == StabilizeResult::too_few_head) ++totals.too_few_head_frames;
@@ -338,6 +341,45 @@ Status retargetTake(const RetargetSetup& setup, const Take& take, const std::str
                                                                : std::numeric_limits<double>::quiet_NaN();
   if (summary) *summary = totals;
   return Status::success();
+}
+
+} // namespace
+
+Status retargetTake(const RetargetSetup& setup, const Take& take, const std::string& file, const WeightSink& sink,
+                    RetargetSummary* summary, const Progress& progress, int threads) {
+  TakeBinding binding;
+  if (Status s = bindTake(take, file, setup.face_markers, setup.head_markers, binding); !s) return s;
+  if (!(take.rate > 0.0)) return Status::failure(file, "the take has no frame rate");
+  // stabilized chunk by chunk, just before the solve: nothing of the take is held beyond one chunk
+  const auto stabilized = [&](int frame, Eigen::Ref<Eigen::VectorXd> t, std::uint8_t* present, double* head_rms) {
+    return setup.stabilizer.stabilize(take, binding, frame, t, present, nullptr, head_rms);
+  };
+  return solveChunks(setup, take.frameCount(), file, stabilized, sink, summary, progress, threads);
+}
+
+Status retargetTargets(const RetargetSetup& setup, const FrameTargets& targets, const std::string& file,
+                       const WeightSink& sink, RetargetSummary* summary, const Progress& progress, int threads) {
+  const int frames = targets.frameCount();
+  const bool head_rms_fits =
+      targets.head_rms.size() == (setup.stabilizer.enabled() ? static_cast<size_t>(frames) : size_t{0});
+  if (targets.markerCount() != setup.markerCount() || targets.T.rows() != 3 * setup.markerCount() ||
+      targets.present.rows() != setup.markerCount() || targets.present.cols() != frames ||
+      targets.stabilized.size() != static_cast<size_t>(frames) || !head_rms_fits) {
+    std::string message = "the stabilized targets (";
+    message += std::to_string(targets.markerCount()) + " markers, " + std::to_string(frames) + " frames";
+    message += targets.head_rms.empty() ? ")" : ", head stabilized)";
+    message += " do not fit the solve set-up (" + std::to_string(setup.markerCount()) + " markers";
+    message += setup.stabilizer.enabled() ? ", head stabilized)" : ")";
+    return Status::failure(file, message);
+  }
+  // the targets as frameTargets() stabilized them, copied into the chunk
+  const auto stabilized = [&](int frame, Eigen::Ref<Eigen::VectorXd> t, std::uint8_t* present, double* head_rms) {
+    t = targets.T.col(frame);
+    std::copy_n(targets.present.col(frame).data(), setup.markerCount(), present);
+    *head_rms = targets.head_rms.empty() ? 0.0 : static_cast<double>(targets.head_rms[static_cast<size_t>(frame)]);
+    return targets.stabilized[static_cast<size_t>(frame)];
+  };
+  return solveChunks(setup, frames, file, stabilized, sink, summary, progress, threads);
 }
 
 Status retargetToCsv(const RetargetSetup& setup, const Take& take, const std::string& take_file,

@@ -125,7 +125,8 @@ using WeightSink = std::function<std::string(int first, const Eigen::MatrixXd& W
 // Told the fraction done, from 0 to 1.
 using Progress = std::function<void(double)>;
 
-// Solves every frame of a take.
+// Solves every frame of a take, stabilizing each chunk of 512 frames just before it is solved (nothing of the take
+// is held beyond one chunk: the CLI's streaming path).
 // @param[in] setup  from prepareRetarget
 // @param[in] take   the take (markers matched by label)
 // @param[in] file   the take's file, for messages
@@ -133,6 +134,20 @@ using Progress = std::function<void(double)>;
 // @return ok, or an error naming the file (a marker the take lacks entirely, or what the sink said).
 Status retargetTake(const RetargetSetup& setup, const Take& take, const std::string& file, const WeightSink& sink,
                     RetargetSummary* summary = nullptr, const Progress& progress = {}, int threads = 0);
+
+struct FrameTargets; // frame_targets.h
+// Solves every frame from targets stabilized once (frameTargets() of the take with this set-up's markers and
+// stabilizer), as the studio does: the same weights, chunks and summary as retargetTake() on that take, bit for bit.
+// @param[in] setup    from prepareRetarget (the regions may differ from the targets' set-up, the markers and the
+//                     stabilizer not)
+// @param[in] targets  from frameTargets(setup, take, ...)
+// @param[in] file     the take's file, for messages
+// @param[in] sink     receives the weights, chunk by chunk
+// @return ok, or an error naming the file (targets that do not fit the set-up's markers or stabilizer, the solver
+//         set-up, or what the sink said)
+Status retargetTargets(const RetargetSetup& setup, const FrameTargets& targets, const std::string& file,
+                       const WeightSink& sink, RetargetSummary* summary = nullptr, const Progress& progress = {},
+                       int threads = 0);
 
 // Writes a weight CSV: `frame,time,<region>/<shape>,...`, one row per take frame, shortest round-trip digits
 // (at least 9 significant digits of precision). Atomic: on failure no partial file is left behind.
