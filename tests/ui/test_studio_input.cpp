@@ -182,8 +182,13 @@ TEST(StudioIdle, WaitsWhenNothingHappensAndDrawsWhileSomethingDoes) {
   SampleStudio s(options);
   studio::Studio& app = s.app;
   ASSERT_TRUE(s.open()) << app.error();
-  EXPECT_GT(app.idleSeconds(), 0.0);
-  EXPECT_LE(app.idleSeconds(), 0.25) << "a solve runs: its progress bar moves";
+  // While the first solve runs, its progress bar moves. (The sample's solve can end before this line on a fast
+  // machine: idleSeconds() is read first, so a solve still running afterwards was running while it was computed.)
+  const double idle_while_solving = app.idleSeconds();
+  if (app.solving()) {
+    EXPECT_GT(idle_while_solving, 0.0);
+    EXPECT_LE(idle_while_solving, 0.25) << "a solve runs: its progress bar moves";
+  }
   ASSERT_TRUE(app.waitForSolve(test_support::kJobWaitSeconds));
   for (int i = 0; i < 6; ++i)
     app.frameTick(1.0 / 60.0);

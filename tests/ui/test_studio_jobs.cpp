@@ -229,9 +229,9 @@ TEST(TakePreview, ReadsATakeOnceAndNamesTheFileItCouldNotRead) {
   preview.wait();
   EXPECT_FALSE(preview.loading());
   const engine::Take* take = preview.get(training);
-  ASSERT_NE(take, nullptr) << preview.error(training);
+  ASSERT_NE(take, nullptr) << preview.status(training).text();
   EXPECT_GT(take->frameCount(), 0);
-  EXPECT_EQ(preview.error(training), "");
+  EXPECT_TRUE(preview.status(training).ok());
   preview.request(training); // read already: nothing starts
   EXPECT_FALSE(preview.loading());
   EXPECT_EQ(preview.get(training), take);
@@ -240,10 +240,10 @@ TEST(TakePreview, ReadsATakeOnceAndNamesTheFileItCouldNotRead) {
   preview.request(gone);
   preview.wait();
   EXPECT_EQ(preview.get(gone), nullptr);
-  EXPECT_NE(preview.error(gone).find(gone.string()), std::string::npos) << preview.error(gone);
+  EXPECT_NE(preview.status(gone).text().find(gone.string()), std::string::npos) << preview.status(gone).text();
   preview.clear();
   EXPECT_EQ(preview.get(training), nullptr);
-  EXPECT_EQ(preview.error(gone), "");
+  EXPECT_TRUE(preview.status(gone).ok());
 }
 
 TEST(MaskAutosave, WritesTheRecoveryAndNamesTheFileItCouldNotWrite) {
@@ -267,7 +267,8 @@ TEST(MaskAutosave, WritesTheRecoveryAndNamesTheFileItCouldNotWrite) {
   result = autosave.takeResult();
   ASSERT_TRUE(result.has_value());
   EXPECT_FALSE(result->ok());
-  EXPECT_NE(result->text().find(bad.string()), std::string::npos) << result->text();
+  // The failure names where it could not write: the folder that cannot be made (a plain file stands there).
+  EXPECT_NE(result->text().find(bad.parent_path().string()), std::string::npos) << result->text();
 }
 
 } // namespace
