@@ -35,7 +35,7 @@ const engine::Take* TakePreview::get(const std::filesystem::path& path) {
   return it != entries_.end() && it->second.done ? it->second.take.get() : nullptr;
 }
 
-std::string TakePreview::error(const std::filesystem::path& path) {
+engine::Status TakePreview::status(const std::filesystem::path& path) {
   collect();
   const auto it = entries_.find(path);
   return it != entries_.end() && it->second.done ? it->second.status : engine::Status::success();
