@@ -1,5 +1,6 @@
 // End-to-end retargeting benchmark: load the project, stabilize, solve, write the CSV, for a one-minute 120 fps
-// take with 85 face markers, 53 shapes and 4 regions (the target: under 1 s).
+// take with 85 face markers, 53 shapes and 4 regions (the target: under 1 s); and the studio's whole-take
+// solve of that take, before and after it stabilized every frame once.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "engine/sample/sample_markers.h"
 #include "engine/sample/sample_masks.h"
 #include "engine/sample/synthetic_take.h"
+#include "engine/solve/frame_targets.h"
 #include "engine/solve/retarget.h"
 
 namespace {
@@ -150,6 +152,73 @@ void BM_RetargetSolveOnly(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(kFrames) * kRegions, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_RetargetSolveOnly)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+
+// The studio's whole-take solve (app/studio/solve_job.cpp) of the same take, into the float weights it keeps, plus the
+// stabilized targets it keeps for the single-frame re-solves and the residual heat.
+//   Before: retargetTake (stabilizes every frame) and frameTargets (stabilizes them all again).
+//   After:  frameTargets once, then retargetTargets from those targets.
+// Arg 0 is a take's first solve; arg 1 a re-solve after a stroke, when the job kept the targets (before, retargetTake
+// still stabilized every frame; after, only the solve runs).
+struct StudioSolve {
+  engine::RetargetSetup setup;
+  engine::TakeCache cache;
+  const engine::Take* take = nullptr;
+  Eigen::MatrixXf weights;
+  engine::WeightSink sink = [this](int first, const Eigen::MatrixXd& W) {
+    weights.middleCols(first, W.cols()) = W.cast<float>();
+    return std::string();
+  };
+
+  explicit StudioSolve(benchmark::State& state) {
+    engine::Project project;
+    engine::Status status = engine::readProject(benchProject(), project);
+    if (status) status = engine::prepareRetarget(project, {}, cache, setup);
+    if (status) take = cache.get(project.takes.front(), status);
+    if (!status) state.SkipWithError(status.text().c_str());
+    if (take) weights.resize(setup.shapeCount() * setup.regionCount(), take->frameCount());
+  }
+};
+
+void BM_StudioSolveBefore(benchmark::State& state) {
+  StudioSolve s(state);
+  if (!s.take) return;
+  const bool first_solve = state.range(0) == 0;
+  for (auto _ : state) {
+    engine::retargetTake(s.setup, *s.take, "bench", s.sink);
+    if (first_solve) {
+      engine::FrameTargets targets;
+      engine::frameTargets(s.setup, *s.take, "bench", targets);
+      benchmark::DoNotOptimize(targets.T.data());
+    }
+  }
+}
+BENCHMARK(BM_StudioSolveBefore)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+
+void BM_StudioSolveAfter(benchmark::State& state) {
+  StudioSolve s(state);
+  if (!s.take) return;
+  const bool first_solve = state.range(0) == 0;
+  engine::FrameTargets kept;
+  engine::frameTargets(s.setup, *s.take, "bench", kept);
+  for (auto _ : state) {
+    engine::FrameTargets targets;
+    if (first_solve) engine::frameTargets(s.setup, *s.take, "bench", targets);
+    engine::retargetTargets(s.setup, first_solve ? targets : kept, "bench", s.sink);
+  }
+}
+BENCHMARK(BM_StudioSolveAfter)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+
+// Stabilizing the whole take alone (engine::frameTargets), what the studio no longer does twice.
+void BM_StabilizeTake(benchmark::State& state) {
+  StudioSolve s(state);
+  if (!s.take) return;
+  for (auto _ : state) {
+    engine::FrameTargets targets;
+    engine::frameTargets(s.setup, *s.take, "bench", targets);
+    benchmark::DoNotOptimize(targets.T.data());
+  }
+}
+BENCHMARK(BM_StabilizeTake)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 
 } // namespace
 

@@ -1,10 +1,8 @@
 // Studio project handling: the unsaved-changes guard, recent projects, mask autosave and recovery, basis edits and
 // Place markers. The panels and dialogs for them are in studio_project_panels.cpp.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <system_error>
-#include <thread>
 
 #include "config_directory.h"
 #include "engine/mask/mask_recovery.h"
@@ -12,14 +10,16 @@
 
 namespace studio {
 
-std::string ProjectUiState::loadConfig() {
-  if (config_loaded) return {};
+engine::Status ProjectUiState::loadConfig() {
+  if (config_loaded) return engine::Status::success();
   config_loaded = true;
   config_dir = configDirectory();
-  if (config_dir.empty()) return {}; // no HOME: nothing is remembered, nothing to complain about
+  if (config_dir.empty()) return engine::Status::success(); // no HOME: nothing is remembered, nothing to complain about
   recent = RecentProjects(config_dir / "recent.json");
-  const engine::Status status = recent.load();
-  return status ? std::string() : "the recent projects list is ignored: " + status.text();
+  // the consequence first, then the list's "file: problem"
+  if (const engine::Status status = recent.load(); !status)
+    return engine::Status::failure("", "the recent projects list is ignored: " + status.text());
+  return engine::Status::success();
 }
 
 // [SECTION] Open, save, guard
@@ -92,7 +92,7 @@ void Studio::showExportDialog() {
 void Studio::rememberRecent(const std::filesystem::path& path) {
   ProjectUiState& ui = project_ui_;
   if (!options_.keep_user_state) ui.config_loaded = true; // leaves config_dir empty: nothing is kept
-  if (const std::string problem = ui.loadConfig(); !problem.empty()) setError(problem);
+  if (const engine::Status s = ui.loadConfig(); !s) setError(s.text());
   if (ui.config_dir.empty()) return;
   ui.recent.add(path);
   if (const engine::Status status = ui.recent.save(); !status)
@@ -206,10 +206,7 @@ void Studio::tickAutosave(double seconds) {
 }
 
 bool Studio::waitForAutosave(double seconds) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (project_ui_.autosave.running() && std::chrono::steady_clock::now() < end)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  return !project_ui_.autosave.running();
+  return project_ui_.autosave.wait(seconds);
 }
 
 bool Studio::recoverMasks() {
@@ -261,7 +258,7 @@ void Studio::discardRecovery() {
 
 void Studio::tickProjectHandling(double seconds) {
   if (!options_.keep_user_state) project_ui_.config_loaded = true; // leaves config_dir empty: nothing is kept
-  if (const std::string problem = project_ui_.loadConfig(); !problem.empty()) setError(problem);
+  if (const engine::Status s = project_ui_.loadConfig(); !s) setError(s.text());
   if (!document_) return;
   ProjectUiState& ui = project_ui_;
   Document& doc = *document_;

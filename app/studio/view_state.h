@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/mask/live_mask_weights.h"
 #include "engine/project/mesh_ray_cast.h"
 #include "engine/solve/frame_resolve.h"
 #include "engine/solve/localized_blend.h"
