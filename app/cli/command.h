@@ -1,27 +1,17 @@
 #pragma once
-// The subcommands of `mocapblend`. Each returns the process exit code: 0 on success, 1 on bad input (after printing
-// one line `mocapblend: error: <file>: <what is wrong>` to stderr).
+// The subcommands of `mocapblend`, one file each (command_<name>.cpp), each declared by a CommandSpec
+// (command_spec.h) that main.cpp looks up by name. A command's run returns the process exit code: 0 on success, 1 on
+// bad input (after printing one line `mocapblend: error: <file>: <what is wrong>` to stderr).
 #include <string>
-#include <vector>
 
+#include "command_spec.h"
 #include "engine/core/status.h"
 
 namespace cli {
 
-using Words = std::vector<std::string>;
-
-int runRetarget(const Words& args);
-int runMarkerWeights(const Words& args);
-int runConvert(const Words& args);
-int runPlaceMarkers(const Words& args);
-int runInfo(const Words& args);
-int runMakeSample(const Words& args);
-int runExportRig(const Words& args);
-int runExportMasks(const Words& args);
-int runImportMasks(const Words& args);
-int runBatch(const Words& args);
-int runSuggestBasis(const Words& args);
-int runSuggestMasks(const Words& args);
+// Each defined at the end of its command_<name>.cpp.
+extern const CommandSpec kRetarget, kMarkerWeights, kConvert, kPlaceMarkers, kInfo, kMakeSample, kExportRig,
+    kExportMasks, kImportMasks, kBatch, kSuggestBasis, kSuggestMasks;
 
 // Prints `mocapblend: error: <text>` and returns 1.
 int fail(const std::string& text);

@@ -14,8 +14,8 @@
 #include <thread>
 #include <vector>
 
-#include "arguments.h"
 #include "command.h"
+#include "command_spec.h"
 #include "engine/core/printable.h"
 #include "engine/export/take_output.h"
 #include "engine/io/file_transaction.h"
@@ -31,25 +31,6 @@
 
 namespace cli {
 namespace {
-
-constexpr const char* kHelp =
-    "usage: mocapblend batch PROJECT [TAKE...] --out DIR [-j N] [--format F,F,...] [--mode localized|global]\n"
-    "                        [--constraint simplex|box] [--damping X] [--smoothing X]\n"
-    "                        [--regularization relative|absolute] [--min-influence X] [--tolerance X]\n"
-    "\n"
-    "Retargets many takes in parallel (the project's basis and masks are set up once) and writes each take's\n"
-    "result to DIR/<take name>.<format>, one file per format. Without TAKE, every take the project lists.\n"
-    "  --out DIR       the output folder (created if needed)\n"
-    "  -j N            takes solved at the same time (default: the number of cores)\n"
-    "  --format F,...  csv (default), anim, json, livelink (a Live Link Face CSV, <take>.livelink.csv), and any\n"
-    "                  other extension `retarget --out` accepts (glb, gltf)\n"
-    "  --tolerance X   key reduction for anim and json (see mocapblend retarget --help)\n"
-    "%s"
-    "A take that cannot be read or solved is reported and skipped (its\n"
-    "files from this run are removed); the others go on. A table of frames, unsolved frames and mean marker\n"
-    "residual (mm, over the regions that weight a marker) per take ends the run, with each region's residual.\n"
-    "Exits 1 if any take failed. Takes whose file names share a stem (performance.c3d, performance.trc) are\n"
-    "written as <stem>_<ext> (performance_c3d.csv, ...).\n";
 
 struct Format {
   std::string name;      // as given: csv, anim, livelink, ...
@@ -89,21 +70,7 @@ std::vector<std::string> outputBases(const std::vector<std::filesystem::path>& t
   return bases;
 }
 
-} // namespace
-
-int runBatch(const Words& words) {
-  Arguments args;
-  std::set<std::string> option_names = solverOptionNames();
-  option_names.insert({"--out", "-j", "--format", "--tolerance"});
-  if (!args.parse(words, option_names, {})) return fail("batch: " + args.error());
-  if (args.help()) {
-    std::printf(kHelp, kSolverOptionsHelp);
-    return 0;
-  }
-  if (args.positionals().empty()) return fail("batch: expected a PROJECT (see mocapblend batch --help)");
-  const auto out = args.value("--out");
-  if (!out) return fail("batch: --out DIR is required");
-
+int runBatch(const Arguments& args) {
   // formats
   std::vector<Format> formats;
   {
@@ -141,7 +108,7 @@ int runBatch(const Words& words) {
   std::vector<std::filesystem::path> takes(args.positionals().begin() + 1, args.positionals().end());
   if (takes.empty()) takes = project.takes;
   if (takes.empty()) return fail(project.file.string() + ": takes: the project lists no takes; pass TAKE files");
-  const std::filesystem::path out_dir(*out);
+  const std::filesystem::path out_dir(*args.value("--out")); // required by the spec
   // every good take's outputs are one set, committed together at the end (engine::FileTransaction): a failed or
   // killed batch leaves the previous outputs, never some takes new and some old, and no empty output folder
   engine::FileTransaction tx;
@@ -314,5 +281,33 @@ int runBatch(const Words& words) {
               engine::printable(out_dir.string()).c_str());
   return failed > 0 ? 1 : 0;
 }
+
+} // namespace
+
+const CommandSpec kBatch{
+    .name = "batch",
+    .usage = R"(usage: mocapblend batch PROJECT [TAKE...] --out DIR [-j N] [--format F,F,...] [--mode localized|global]
+                        [--constraint simplex|box] [--damping X] [--smoothing X]
+                        [--regularization relative|absolute] [--min-influence X] [--tolerance X])",
+    .help = withSolverOptionsHelp(
+        R"(Retargets many takes in parallel (the project's basis and masks are set up once) and writes each take's
+result to DIR/<take name>.<format>, one file per format. Without TAKE, every take the project lists.
+  --out DIR       the output folder (created if needed)
+  -j N            takes solved at the same time (default: the number of cores)
+  --format F,...  csv (default), anim, json, livelink (a Live Link Face CSV, <take>.livelink.csv), and any
+                  other extension `retarget --out` accepts (glb, gltf)
+  --tolerance X   key reduction for anim and json (see mocapblend retarget --help)
+)",
+        R"(A take that cannot be read or solved is reported and skipped (its
+files from this run are removed); the others go on. A table of frames, unsolved frames and mean marker
+residual (mm, over the regions that weight a marker) per take ends the run, with each region's residual.
+Exits 1 if any take failed. Takes whose file names share a stem (performance.c3d, performance.trc) are
+written as <stem>_<ext> (performance_c3d.csv, ...).
+)"),
+    .positionals = {.max = kAnyCount, .label = "a PROJECT", .points_to_help = true},
+    .with_value = withSolverOptions({"-j", "--format", "--tolerance"}),
+    .required = {"--out DIR"},
+    .run = runBatch,
+};
 
 } // namespace cli

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "arguments.h"
 #include "command.h"
+#include "command_spec.h"
 #include "engine/core/printable.h"
 #include "engine/export/take_output.h"
 #include "engine/io/take_io.h"
@@ -201,23 +201,21 @@ int projectInfo(const std::string& path) {
   return fail(path + ": " + std::to_string(unique.size()) + " problem" + (unique.size() == 1 ? "" : "s") + " found");
 }
 
-} // namespace
-
-int runInfo(const Words& words) {
-  Arguments args;
-  if (!args.parse(words, {}, {})) return fail("info: " + args.error());
-  if (args.help()) {
-    std::fputs(
-        "usage: mocapblend info PROJECT|TAKE\n"
-        "\n"
-        "Prints a readable summary (shapes, markers, regions, frames, rate, gaps per marker) and every validation\n"
-        "problem found. Exits 1 when there are problems.\n",
-        stdout);
-    return 0;
-  }
-  if (args.positionals().size() != 1) return fail("info: expected one PROJECT or TAKE");
+int runInfo(const Arguments& args) {
   const std::string path = args.positionals()[0];
   return engine::lowerExtension(path) == ".json" ? projectInfo(path) : takeInfo(path);
 }
+
+} // namespace
+
+const CommandSpec kInfo{
+    .name = "info",
+    .usage = "usage: mocapblend info PROJECT|TAKE",
+    .help = R"(Prints a readable summary (shapes, markers, regions, frames, rate, gaps per marker) and every validation
+problem found. Exits 1 when there are problems.
+)",
+    .positionals = {.label = "one PROJECT or TAKE"},
+    .run = runInfo,
+};
 
 } // namespace cli

@@ -1,26 +1,14 @@
 // mocapblend make-sample DIR
 #include <cstdio>
 
-#include "arguments.h"
 #include "command.h"
+#include "command_spec.h"
 #include "engine/sample/sample_project.h"
 
 namespace cli {
+namespace {
 
-int runMakeSample(const Words& words) {
-  Arguments args;
-  if (!args.parse(words, {}, {})) return fail("make-sample: " + args.error());
-  if (args.help()) {
-    std::fputs(
-        "usage: mocapblend make-sample DIR\n"
-        "\n"
-        "Writes the bundled sample into DIR: a procedural head with symmetric blendshapes (OBJ), a training take\n"
-        "(one frame per pose) and a 10 s, 60 fps performance take with asymmetric expressions, head motion, noise\n"
-        "and occlusions (C3D and TRC), left/right and upper/lower masks (PNG), and project.json.\n",
-        stdout);
-    return 0;
-  }
-  if (args.positionals().size() != 1) return fail("make-sample: expected one DIR");
+int runMakeSample(const Arguments& args) {
   engine::SampleProjectSummary summary;
   if (auto s = engine::writeSampleProject(args.positionals()[0], &summary); !s) return fail(s);
   std::printf("wrote %s: %d vertices, %d shapes, %d face + %d head markers, %d performance frames\n",
@@ -28,5 +16,18 @@ int runMakeSample(const Words& words) {
               summary.performance_frames);
   return 0;
 }
+
+} // namespace
+
+const CommandSpec kMakeSample{
+    .name = "make-sample",
+    .usage = "usage: mocapblend make-sample DIR",
+    .help = R"(Writes the bundled sample into DIR: a procedural head with symmetric blendshapes (OBJ), a training take
+(one frame per pose) and a 10 s, 60 fps performance take with asymmetric expressions, head motion, noise
+and occlusions (C3D and TRC), left/right and upper/lower masks (PNG), and project.json.
+)",
+    .positionals = {.label = "one DIR"},
+    .run = runMakeSample,
+};
 
 } // namespace cli

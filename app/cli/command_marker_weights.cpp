@@ -1,35 +1,23 @@
 // mocapblend marker-weights PROJECT --out FILE.csv
 #include <charconv>
-#include <cstdio>
 
-#include "arguments.h"
 #include "command.h"
+#include "command_spec.h"
 #include "engine/io/atomic_file.h"
 #include "engine/project/project.h"
 #include "engine/solve/retarget.h"
 
 namespace cli {
+namespace {
 
-int runMarkerWeights(const Words& words) {
-  Arguments args;
-  if (!args.parse(words, {"--out"}, {})) return fail("marker-weights: " + args.error());
-  if (args.help()) {
-    std::fputs("usage: mocapblend marker-weights PROJECT --out FILE.csv\n"
-               "\n"
-               "Writes m_k(q), the mean of each region mask over each face marker's UV Voronoi cell:\n"
-               "header marker,u,v,<region>..., one row per face marker in project order.\n",
-               stdout);
-    return 0;
-  }
-  if (args.positionals().size() != 1) return fail("marker-weights: expected one PROJECT");
-  const auto out = args.value("--out");
-  if (!out) return fail("marker-weights: --out FILE.csv is required");
+int runMarkerWeights(const Arguments& args) {
   engine::Project project;
   if (auto s = engine::readProject(args.positionals()[0], project); !s) return fail(s);
   Eigen::MatrixXd weights;
   if (auto s = engine::projectMarkerWeights(project, weights); !s) return fail(s);
   std::vector<Eigen::Vector2d> uvs;
   project.faceMarkerUvs(uvs);
+  const auto out = args.value("--out"); // required by the spec
   auto status = engine::writeFileAtomically(*out, [&](std::ostream& stream) {
     stream << "marker,u,v";
     for (const auto& m : project.masks)
@@ -52,5 +40,18 @@ int runMarkerWeights(const Words& words) {
   });
   return status ? 0 : fail(status);
 }
+
+} // namespace
+
+const CommandSpec kMarkerWeights{
+    .name = "marker-weights",
+    .usage = "usage: mocapblend marker-weights PROJECT --out FILE.csv",
+    .help = R"(Writes m_k(q), the mean of each region mask over each face marker's UV Voronoi cell:
+header marker,u,v,<region>..., one row per face marker in project order.
+)",
+    .positionals = {.label = "one PROJECT"},
+    .required = {"--out FILE.csv"},
+    .run = runMarkerWeights,
+};
 
 } // namespace cli

@@ -5,8 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "arguments.h"
 #include "command.h"
+#include "command_spec.h"
 #include "engine/io/input_file.h"
 #include "engine/io/obj_mesh_reader.h"
 #include "engine/project/paintable_faces.h"
@@ -58,25 +58,7 @@ engine::Status readLandmarks(const std::string& path, const engine::Project& pro
   return engine::Status::success();
 }
 
-} // namespace
-
-int runPlaceMarkers(const Words& words) {
-  Arguments args;
-  if (!args.parse(words, {"--landmarks", "--out"}, {})) return fail("place-markers: " + args.error());
-  if (args.help()) {
-    std::fputs(
-        "usage: mocapblend place-markers PROJECT [--landmarks FILE.json] [--out PROJECT2]\n"
-        "\n"
-        "Aligns the basis neutral frame's face markers to the neutral mesh (a similarity transform from\n"
-        "landmarks, or from the markers' principal axes when none are given, refined by ICP), projects each\n"
-        "marker to the closest paintable surface point, and writes that point's UV into the project\n"
-        "(PROJECT itself, atomically, unless --out names another file).\n"
-        "  --landmarks FILE.json   {\"<marker>\": <vertex index>, ...}, at least 3 pairs; head markers may be\n"
-        "                          named too: they help the similarity start, ICP and the UVs use the face markers\n",
-        stdout);
-    return 0;
-  }
-  if (args.positionals().size() != 1) return fail("place-markers: expected one PROJECT");
+int runPlaceMarkers(const Arguments& args) {
   engine::Project project;
   if (auto s = engine::readProject(args.positionals()[0], project); !s) return fail(s);
   std::vector<std::pair<int, int>> landmarks;
@@ -108,5 +90,22 @@ int runPlaceMarkers(const Words& words) {
               placement.transform.scale, placement.rms);
   return 0;
 }
+
+} // namespace
+
+const CommandSpec kPlaceMarkers{
+    .name = "place-markers",
+    .usage = "usage: mocapblend place-markers PROJECT [--landmarks FILE.json] [--out PROJECT2]",
+    .help = R"(Aligns the basis neutral frame's face markers to the neutral mesh (a similarity transform from
+landmarks, or from the markers' principal axes when none are given, refined by ICP), projects each
+marker to the closest paintable surface point, and writes that point's UV into the project
+(PROJECT itself, atomically, unless --out names another file).
+  --landmarks FILE.json   {"<marker>": <vertex index>, ...}, at least 3 pairs; head markers may be
+                          named too: they help the similarity start, ICP and the UVs use the face markers
+)",
+    .positionals = {.label = "one PROJECT"},
+    .with_value = {"--landmarks", "--out"},
+    .run = runPlaceMarkers,
+};
 
 } // namespace cli

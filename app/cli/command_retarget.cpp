@@ -1,12 +1,11 @@
 // mocapblend retarget PROJECT [--take PATH] [solver options] [--tolerance X] [--livelink] --out FILE
 #include <cstdio>
 #include <filesystem>
-#include <set>
 #include <string>
 #include <vector>
 
-#include "arguments.h"
 #include "command.h"
+#include "command_spec.h"
 #include "engine/export/take_output.h"
 #include "engine/project/project.h"
 #include "engine/solve/fit_report.h"
@@ -19,43 +18,7 @@
 namespace cli {
 namespace {
 
-constexpr const char* kHelp =
-    "usage: mocapblend retarget PROJECT [--take PATH] [--mode localized|global] [--constraint simplex|box]\n"
-    "                           [--damping X] [--smoothing X] [--regularization relative|absolute]\n"
-    "                           [--min-influence X] [--tolerance X] [--livelink] --out FILE\n"
-    "\n"
-    "Solves the take's blendshape weights, per region (localized) or for the whole face (global).\n"
-    "  --take PATH         the take to solve (default: the project's first take)\n"
-    "%s"
-    "  --out FILE          the format follows the extension:\n"
-    "      .csv            frame,time,<region>/<shape>,... one row per take frame\n"
-    "      .csv --livelink the Live Link Face layout: Timecode,BlendShapeCount,<52 ARKit names>,<9 rotations>;\n"
-    "                      rig shapes are matched to ARKit names without regard to case, Left/Right columns of a\n"
-    "                      side-less shape come from the regions whose names say left/right\n"
-    "      .anim           Maya animation (animImportExport), one curve per region/shape on blendShape1.weight,\n"
-    "                      named <shape>_<region> like the OBJ targets of `mocapblend export-rig`\n"
-    "      .json           the weights with their metadata (docs/EXPORT_FORMATS.md)\n"
-    "      .glb, .gltf     a glTF rig (the neutral with region-split morph targets) and the take's animation,\n"
-    "                      binary or JSON with an external .bin (docs/GLTF_EXPORT.md)\n"
-    "  --tolerance X       .anim and .json: drop keys that linear interpolation between the kept ones\n"
-    "                      reproduces to within X (weight units); prints the kept/total ratio\n"
-    "Options override the project's solver block.\n";
-
-} // namespace
-
-int runRetarget(const Words& words) {
-  Arguments args;
-  std::set<std::string> option_names = solverOptionNames();
-  option_names.insert({"--take", "--out", "--tolerance"});
-  if (!args.parse(words, option_names, {"--livelink"})) return fail("retarget: " + args.error());
-  if (args.help()) {
-    std::printf(kHelp, kSolverOptionsHelp);
-    return 0;
-  }
-  if (args.positionals().size() != 1) return fail("retarget: expected one PROJECT (see mocapblend retarget --help)");
-  const auto out = args.value("--out");
-  if (!out) return fail("retarget: --out FILE is required");
-
+int runRetarget(const Arguments& args) {
   engine::RetargetOverrides overrides;
   std::string problem;
   if (!parseSolverOptions(args, overrides, problem)) return fail("retarget: " + problem);
@@ -63,7 +26,7 @@ int runRetarget(const Words& words) {
   output.livelink = args.flag("--livelink");
   if (!args.number("--tolerance", output.tolerance, problem)) return fail("retarget: " + problem);
   if (output.tolerance && *output.tolerance < 0.0) return fail("retarget: --tolerance must be >= 0");
-  const std::filesystem::path out_path(*out);
+  const std::filesystem::path out_path(*args.value("--out")); // required by the spec
   if (const engine::Status s = engine::checkOutput(out_path, output); !s) return fail(s);
 
   engine::Project project;
@@ -136,5 +99,37 @@ int runRetarget(const Words& words) {
          " region-frames stopped at the solver's iteration limit");
   return 0;
 }
+
+} // namespace
+
+const CommandSpec kRetarget{
+    .name = "retarget",
+    .usage = R"(usage: mocapblend retarget PROJECT [--take PATH] [--mode localized|global] [--constraint simplex|box]
+                           [--damping X] [--smoothing X] [--regularization relative|absolute]
+                           [--min-influence X] [--tolerance X] [--livelink] --out FILE)",
+    .help = withSolverOptionsHelp(
+        R"(Solves the take's blendshape weights, per region (localized) or for the whole face (global).
+  --take PATH         the take to solve (default: the project's first take)
+)",
+        R"(  --out FILE          the format follows the extension:
+      .csv            frame,time,<region>/<shape>,... one row per take frame
+      .csv --livelink the Live Link Face layout: Timecode,BlendShapeCount,<52 ARKit names>,<9 rotations>;
+                      rig shapes are matched to ARKit names without regard to case, Left/Right columns of a
+                      side-less shape come from the regions whose names say left/right
+      .anim           Maya animation (animImportExport), one curve per region/shape on blendShape1.weight,
+                      named <shape>_<region> like the OBJ targets of `mocapblend export-rig`
+      .json           the weights with their metadata (docs/EXPORT_FORMATS.md)
+      .glb, .gltf     a glTF rig (the neutral with region-split morph targets) and the take's animation,
+                      binary or JSON with an external .bin (docs/GLTF_EXPORT.md)
+  --tolerance X       .anim and .json: drop keys that linear interpolation between the kept ones
+                      reproduces to within X (weight units); prints the kept/total ratio
+Options override the project's solver block.
+)"),
+    .positionals = {.label = "one PROJECT", .points_to_help = true},
+    .with_value = withSolverOptions({"--take", "--tolerance"}),
+    .flags = {"--livelink"},
+    .required = {"--out FILE"},
+    .run = runRetarget,
+};
 
 } // namespace cli

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "arguments.h"
 #include "command.h"
+#include "command_spec.h"
 #include "engine/project/project.h"
 #include "engine/project/rig.h"
 #include "engine/solve/head_fit.h"
@@ -101,37 +101,7 @@ std::vector<std::string> suggestionWarnings(const engine::TakeBasisSuggestion& s
   return warnings;
 }
 
-} // namespace
-
-int runSuggestBasis(const Words& words) {
-  Arguments args;
-  if (!args.parse(words, {"--take", "--shapes", "--min-score"}, {"--write", "--rest-from-rig"}))
-    return fail("suggest-basis: " + args.error());
-  if (args.help()) {
-    std::fputs(
-        "usage: mocapblend suggest-basis PROJECT --take TAKE[,TAKE...]|all [--shapes a,b,...] [--min-score X]\n"
-        "                                [--write [--rest-from-rig]]\n"
-        "\n"
-        "Finds where the actor holds each rig shape in a range-of-motion take. Each shape's marker displacement is\n"
-        "predicted from the rig (its delta at each face marker's surface point, mapped by the similarity that\n"
-        "aligns the rig's neutral to the basis neutral frame) and matched against every stabilized frame's\n"
-        "displacement from the neutral, whatever the actor's amplitude; held frames win over ramps.\n"
-        "Prints per shape the frames (a hold), a score in [0, 1] (the mean cosine between the frames' motion\n"
-        "and the shape's), the actor's amplitude relative to the rig, and the runner-up frames; warns when a\n"
-        "shape has no confident match or two shapes land on overlapping frames. Frames are 0-based.\n"
-        "  --take TAKES     the takes to search, comma-separated: paths, or file names of the project's takes\n"
-        "                   (or of its basis takes);\n"
-        "                   \"all\" searches every take of the project. Each shape takes its best hold.\n"
-        "  --shapes LIST    only these rig shapes (comma-separated); default every shape\n"
-        "  --min-score X    a match scoring below X is not confident (default 0.7)\n"
-        "  --write          store the confident matches in basis.shapes (a \"frames\" range for a hold),\n"
-        "                   atomically, keeping every other key of the project\n"
-        "  --rest-from-rig  with --write: shapes still without a pose get \"rig\" (their pose from the rig)\n"
-        "Needs basis.neutral and every face marker's UV (place-markers); basis.shapes may be missing.\n",
-        stdout);
-    return 0;
-  }
-  if (args.positionals().size() != 1) return fail("suggest-basis: expected one PROJECT");
+int runSuggestBasis(const Arguments& args) {
   const auto take_text = args.value("--take");
   if (!take_text) return fail("suggest-basis: --take TAKE is required (the range-of-motion take to search)");
   std::optional<double> min_score;
@@ -194,5 +164,34 @@ int runSuggestBasis(const Words& words) {
   }
   return 0;
 }
+
+} // namespace
+
+const CommandSpec kSuggestBasis{
+    .name = "suggest-basis",
+    .usage = R"(usage: mocapblend suggest-basis PROJECT --take TAKE[,TAKE...]|all [--shapes a,b,...] [--min-score X]
+                                [--write [--rest-from-rig]])",
+    .help = R"(Finds where the actor holds each rig shape in a range-of-motion take. Each shape's marker displacement is
+predicted from the rig (its delta at each face marker's surface point, mapped by the similarity that
+aligns the rig's neutral to the basis neutral frame) and matched against every stabilized frame's
+displacement from the neutral, whatever the actor's amplitude; held frames win over ramps.
+Prints per shape the frames (a hold), a score in [0, 1] (the mean cosine between the frames' motion
+and the shape's), the actor's amplitude relative to the rig, and the runner-up frames; warns when a
+shape has no confident match or two shapes land on overlapping frames. Frames are 0-based.
+  --take TAKES     the takes to search, comma-separated: paths, or file names of the project's takes
+                   (or of its basis takes);
+                   "all" searches every take of the project. Each shape takes its best hold.
+  --shapes LIST    only these rig shapes (comma-separated); default every shape
+  --min-score X    a match scoring below X is not confident (default 0.7)
+  --write          store the confident matches in basis.shapes (a "frames" range for a hold),
+                   atomically, keeping every other key of the project
+  --rest-from-rig  with --write: shapes still without a pose get "rig" (their pose from the rig)
+Needs basis.neutral and every face marker's UV (place-markers); basis.shapes may be missing.
+)",
+    .positionals = {.label = "one PROJECT"},
+    .with_value = {"--take", "--shapes", "--min-score"},
+    .flags = {"--write", "--rest-from-rig"},
+    .run = runSuggestBasis,
+};
 
 } // namespace cli

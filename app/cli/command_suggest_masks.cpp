@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "arguments.h"
 #include "command.h"
+#include "command_spec.h"
 #include "engine/core/printable.h"
 #include "engine/io/mask_png_reader.h"
 #include "engine/mask/mask_set_export.h"
@@ -18,30 +18,6 @@ namespace cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr const char* kHelp =
-    "usage: mocapblend suggest-masks PROJECT --regions K [--sides auto|split|none] [--feather X] [--size N|WxH]\n"
-    "                                [--out DIR] [--preview FILE.png] [--write]\n"
-    "\n"
-    "Suggests a first set of K region masks from the rig's own deformation, to paint over: the paintable surface\n"
-    "is segmented by how the shapes move it (each vertex's motion under every shape), into regions connected on\n"
-    "the surface, split into left/right pairs along the face's mirror plane (found from the neutral mesh), and\n"
-    "rasterized into UV as soft 16-bit masks that sum to 1 per texel. Regions are named after what moves most in\n"
-    "them and their side (brow_left, mouth_right, ...). Prints the mirror plane, the regions, and per region the\n"
-    "shapes it solves (region influence >= the project's min influence), the markers it weights and a warning\n"
-    "where it weights fewer markers than it solves shapes. See docs/SUGGESTED_MASKS.md.\n"
-    "  --regions K      how many regions, 1 to 32\n"
-    "  --sides S        auto (default): left/right pairs when K is even; split: always (an odd K keeps one\n"
-    "                   region across the middle); none: cluster the whole face\n"
-    "  --feather X      blend width across region boundaries, a share of the UV layout's size (default 0.08)\n"
-    "  --size N|WxH     mask resolution (default: the project's masks', else 1024)\n"
-    "  --out DIR        write the masks as a mask set (16-bit PNGs + masks.json, as export-masks writes)\n"
-    "  --preview FILE   write a colour picture of the regions in UV (8-bit PNG)\n"
-    "  --write          make them the project's masks: the set is written to masks/suggested-K beside the\n"
-    "                   project (or to --out), the previous masks are kept as a mask set in\n"
-    "                   masks/before-suggest-N (restore with `mocapblend import-masks PROJECT DIR`), and the\n"
-    "                   project's \"masks\" list is replaced atomically\n"
-    "Without --out, --preview or --write nothing is written.\n";
 
 bool parseSize(const std::string& text, int& width, int& height) {
   int w = 0, h = 0;
@@ -84,17 +60,7 @@ void printSuggestion(const engine::MaskSuggestion& suggestion, const engine::Mas
     std::printf("note: %s\n", note.c_str());
 }
 
-} // namespace
-
-int runSuggestMasks(const Words& words) {
-  Arguments args;
-  if (!args.parse(words, {"--regions", "--sides", "--feather", "--size", "--out", "--preview"}, {"--write"}))
-    return fail("suggest-masks: " + args.error());
-  if (args.help()) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  if (args.positionals().size() != 1) return fail("suggest-masks: expected one PROJECT");
+int runSuggestMasks(const Arguments& args) {
   engine::MaskSuggestionOptions options;
   std::optional<double> regions, feather;
   std::string error;
@@ -190,5 +156,39 @@ int runSuggestMasks(const Words& words) {
   }
   return 0;
 }
+
+} // namespace
+
+const CommandSpec kSuggestMasks{
+    .name = "suggest-masks",
+    .usage =
+        R"(usage: mocapblend suggest-masks PROJECT --regions K [--sides auto|split|none] [--feather X] [--size N|WxH]
+                                [--out DIR] [--preview FILE.png] [--write])",
+    .help =
+        R"(Suggests a first set of K region masks from the rig's own deformation, to paint over: the paintable surface
+is segmented by how the shapes move it (each vertex's motion under every shape), into regions connected on
+the surface, split into left/right pairs along the face's mirror plane (found from the neutral mesh), and
+rasterized into UV as soft 16-bit masks that sum to 1 per texel. Regions are named after what moves most in
+them and their side (brow_left, mouth_right, ...). Prints the mirror plane, the regions, and per region the
+shapes it solves (region influence >= the project's min influence), the markers it weights and a warning
+where it weights fewer markers than it solves shapes. See docs/SUGGESTED_MASKS.md.
+  --regions K      how many regions, 1 to 32
+  --sides S        auto (default): left/right pairs when K is even; split: always (an odd K keeps one
+                   region across the middle); none: cluster the whole face
+  --feather X      blend width across region boundaries, a share of the UV layout's size (default 0.08)
+  --size N|WxH     mask resolution (default: the project's masks', else 1024)
+  --out DIR        write the masks as a mask set (16-bit PNGs + masks.json, as export-masks writes)
+  --preview FILE   write a colour picture of the regions in UV (8-bit PNG)
+  --write          make them the project's masks: the set is written to masks/suggested-K beside the
+                   project (or to --out), the previous masks are kept as a mask set in
+                   masks/before-suggest-N (restore with `mocapblend import-masks PROJECT DIR`), and the
+                   project's "masks" list is replaced atomically
+Without --out, --preview or --write nothing is written.
+)",
+    .positionals = {.label = "one PROJECT"},
+    .with_value = {"--regions", "--sides", "--feather", "--size", "--out", "--preview"},
+    .flags = {"--write"},
+    .run = runSuggestMasks,
+};
 
 } // namespace cli

@@ -56,6 +56,13 @@ constexpr const char* kUsage =
     "  mocapblend <command> --help         options of one command\n"
     "  mocapblend --version\n";
 
+// Every subcommand, found by its spec's name.
+const cli::CommandSpec* const kCommands[] = {
+    &cli::kRetarget,    &cli::kMarkerWeights, &cli::kConvert,      &cli::kPlaceMarkers,
+    &cli::kInfo,        &cli::kMakeSample,    &cli::kExportRig,    &cli::kExportMasks,
+    &cli::kImportMasks, &cli::kBatch,         &cli::kSuggestBasis, &cli::kSuggestMasks,
+};
+
 int runCommand(int argc, char** argv);
 
 } // namespace
@@ -92,19 +99,11 @@ int runCommand(int argc, char** argv) {
   }
   const cli::Words args(argv + 2, argv + argc);
   cli::testFault("main");
-  if (command == "retarget") return cli::runRetarget(args);
-  if (command == "marker-weights") return cli::runMarkerWeights(args);
-  if (command == "convert") return cli::runConvert(args);
-  if (command == "place-markers") return cli::runPlaceMarkers(args);
-  if (command == "info") return cli::runInfo(args);
-  if (command == "make-sample") return cli::runMakeSample(args);
-  if (command == "export-rig") return cli::runExportRig(args);
-  if (command == "export-masks") return cli::runExportMasks(args);
-  if (command == "import-masks") return cli::runImportMasks(args);
-  if (command == "batch") return cli::runBatch(args);
-  if (command == "suggest-basis") return cli::runSuggestBasis(args);
-  if (command == "suggest-masks") return cli::runSuggestMasks(args);
-
+  for (const cli::CommandSpec* spec : kCommands)
+    if (command == spec->name) {
+      const cli::ParsedCommand parsed = cli::parseCommand(*spec, args);
+      return parsed.args ? spec->run(*parsed.args) : parsed.exit_code;
+    }
   return cli::fail("unknown command \"" + command + "\" (see mocapblend --help)");
 }
 

@@ -2,10 +2,9 @@
 
 namespace cli {
 
-const std::set<std::string>& solverOptionNames() {
-  static const std::set<std::string> kNames = {"--mode",      "--constraint",     "--damping",
-                                               "--smoothing", "--regularization", "--min-influence"};
-  return kNames;
+std::set<std::string> withSolverOptions(std::set<std::string> names) {
+  names.insert({"--mode", "--constraint", "--damping", "--smoothing", "--regularization", "--min-influence"});
+  return names;
 }
 
 const char* const kSolverOptionsHelp =
@@ -21,6 +20,10 @@ const char* const kSolverOptionsHelp =
     "                      absolute: in mm^2 summed over the region's weighted markers (projects without the key)\n"
     "  --min-influence X   a region solves only the shapes whose deformation its mask covers at least this share\n"
     "                      of (0 to 1, default the project's solver.min_influence, 0.05); 0 solves every shape\n";
+
+std::string withSolverOptionsHelp(const std::string& before, const std::string& after) {
+  return before + kSolverOptionsHelp + after;
+}
 
 bool parseSolverOptions(const Arguments& args, engine::RetargetOverrides& overrides, std::string& problem) {
   if (!args.number("--damping", overrides.damping, problem) ||

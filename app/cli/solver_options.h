@@ -8,11 +8,15 @@
 
 namespace cli {
 
-// The options that take a value: --mode, --constraint, --damping, --smoothing, --regularization, --min-influence.
-const std::set<std::string>& solverOptionNames();
+// `names` and the solver options that take a value: --mode, --constraint, --damping, --smoothing,
+// --regularization, --min-influence (for CommandSpec::with_value).
+std::set<std::string> withSolverOptions(std::set<std::string> names);
 
 // The help lines of those options (each starting with two spaces, ending with a newline).
 extern const char* const kSolverOptionsHelp;
+
+// A command's help text with the solver options' lines between `before` and `after` (for CommandSpec::help).
+std::string withSolverOptionsHelp(const std::string& before, const std::string& after);
 
 // Reads the solver options into `overrides`; false with `problem` set (naming the option) when one is invalid.
 bool parseSolverOptions(const Arguments& args, engine::RetargetOverrides& overrides, std::string& problem);

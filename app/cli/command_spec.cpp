@@ -1,0 +1,45 @@
+#include "command_spec.h"
+
+#include <cassert>
+#include <cstdio>
+#include <utility>
+
+#include "command.h"
+
+namespace cli {
+namespace {
+
+// "--out" of "--out DIR".
+std::string optionName(const std::string& required) {
+  return required.substr(0, required.find(' '));
+}
+
+} // namespace
+
+ParsedCommand parseCommand(const CommandSpec& spec, const Words& words) {
+  assert(spec.positionals.min <= spec.positionals.max && "a positional count the command can be given");
+  assert(!spec.help.empty() && spec.help.back() == '\n' && "the help text ends its last line");
+  // a required option is known like any other that takes a value; only its absence is checked apart, last
+  std::set<std::string> with_value = spec.with_value;
+  for (const std::string& required : spec.required)
+    with_value.insert(optionName(required));
+  Arguments args;
+  if (!args.parse(words, with_value, spec.flags)) return {std::nullopt, fail(spec.name + ": " + args.error())};
+  // --help before the count: `mocapblend convert --help` needs no TAKE
+  if (args.help()) {
+    std::printf("%s\n\n%s", spec.usage.c_str(), spec.help.c_str());
+    return {std::nullopt, 0};
+  }
+  const size_t count = args.positionals().size();
+  if (count < spec.positionals.min || count > spec.positionals.max) {
+    std::string error = spec.name + ": expected ";
+    error += spec.positionals.label;
+    if (spec.positionals.points_to_help) error += " (see mocapblend " + spec.name + " --help)";
+    return {std::nullopt, fail(error)};
+  }
+  for (const std::string& required : spec.required)
+    if (!args.value(optionName(required))) return {std::nullopt, fail(spec.name + ": " + required + " is required")};
+  return {std::move(args), 0};
+}
+
+} // namespace cli
