@@ -146,7 +146,7 @@ void BM_RetargetSolveOnly(benchmark::State& state) {
   engine::Status status;
   const engine::Take* take = cache.get(project.takes.front(), status);
   for (auto _ : state) {
-    engine::retargetTake(setup, *take, "bench", [](int, const Eigen::MatrixXd&) { return std::string(); });
+    engine::retargetTake(setup, *take, "bench", [](int, const Eigen::MatrixXd&) { return engine::Status::success(); });
   }
   state.counters["region_frames"] =
       benchmark::Counter(static_cast<double>(kFrames) * kRegions, benchmark::Counter::kIsIterationInvariantRate);
@@ -166,7 +166,7 @@ struct StudioSolve {
   Eigen::MatrixXf weights;
   engine::WeightSink sink = [this](int first, const Eigen::MatrixXd& W) {
     weights.middleCols(first, W.cols()) = W.cast<float>();
-    return std::string();
+    return engine::Status::success();
   };
 
   explicit StudioSolve(benchmark::State& state) {

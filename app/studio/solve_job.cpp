@@ -113,10 +113,10 @@ void solveTake(const SolveRequest& request, Context& context, SolveResult& resul
   }
   context.setProgress(kStabilizedProgress);
   result.weights.setZero(static_cast<Eigen::Index>(setup.regionCount()) * setup.shapeCount(), take->frameCount());
-  const engine::WeightSink sink = [&](int first, const Eigen::MatrixXd& W) -> std::string {
-    if (context.cancelled()) return "cancelled";
+  const engine::WeightSink sink = [&](int first, const Eigen::MatrixXd& W) {
+    if (context.cancelled()) return engine::Status::failure(take_file, "cancelled");
     result.weights.middleCols(first, W.cols()) = W.cast<float>();
-    return {};
+    return engine::Status::success();
   };
   const engine::Progress progress = [&](double f) {
     context.setProgress(kStabilizedProgress + (1.0 - kStabilizedProgress) * f);

@@ -330,8 +330,7 @@ Status solveChunks(const RetargetSetup& setup, int frames, const std::string& fi
       }
       W.col(j) = last;
     }
-    if (const std::string problem = sink(begin, W.leftCols(count)); !problem.empty())
-      return Status::failure(file, problem);
+    if (Status s = sink(begin, W.leftCols(count)); !s) return s;
     if (progress) progress(static_cast<double>(begin + count) / frames);
   }
   totals.mean_fit_rms = fit_count ? fit_sum / static_cast<double>(fit_count) : 0.0;
@@ -385,21 +384,20 @@ Status retargetTargets(const RetargetSetup& setup, const FrameTargets& targets, 
 Status retargetToCsv(const RetargetSetup& setup, const Take& take, const std::string& take_file,
                      const std::filesystem::path& out, RetargetSummary* summary, const Progress& progress) {
   Status solve_status;
-  bool write_failed = false;
   Status write_status = writeFileAtomically(out, [&](std::ostream& stream) -> std::string {
     WeightsCsvStream csv(stream, setup.region_names, setup.shape_names, take.rate);
+    // a failed write is the output's problem (full disk, file size limit), not the take's: the sink names the output
     solve_status = retargetTake(
         setup, take, take_file,
         [&](int first, const Eigen::MatrixXd& W) {
-          if (csv.write(first, W)) return std::string();
-          write_failed = true;
-          return writeFailure();
+          if (csv.write(first, W)) return Status::success();
+          const std::string reason = writeFailure(); // while errno still holds it
+          return Status::failure(out.string(), reason);
         },
         summary, progress);
-    return solve_status ? std::string() : solve_status.message;
+    return solve_status.message; // empty when it went on to the end
   });
-  // a failed write is the output's problem (full disk, file size limit), not the take's: name the output
-  if (write_failed) return write_status;
+  // the solve's own Status names the take, or the output a row could not be written to
   if (!solve_status) return solve_status;
   return write_status;
 }

@@ -19,7 +19,7 @@ Status solveTakeWeights(const RetargetSetup& setup, const Project& project, cons
       setup, take, take_file,
       [&](int first, const Eigen::MatrixXd& W) {
         result.W.middleCols(first, W.cols()) = W;
-        return std::string();
+        return Status::success();
       },
       &result.summary, progress, threads);
   if (!status) return status;

@@ -159,7 +159,7 @@ TEST(RigBasis, SameIdentityRetargetsLikeTheCapturedPoses) {
                     setup, take, "performance",
                     [&](int first, const Eigen::MatrixXd& W) {
                       all.middleCols(first, W.cols()) = W;
-                      return std::string();
+                      return engine::Status::success();
                     },
                     &summary)
                     .ok());

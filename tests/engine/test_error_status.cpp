@@ -1,13 +1,19 @@
 // One error convention: the functions that used to return "" or false-plus-a-string now return an engine::Status,
 // and where a file is involved its failure names the file (and, as before, the object and the values).
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+
+#include <csignal>
+#include <filesystem>
 
 #include "engine/export/take_output.h"
 #include "engine/io/csv_take_reader.h"
 #include "engine/io/csv_take_writer.h"
 #include "engine/io/trc_writer.h"
 #include "engine/project/project.h"
+#include "engine/sample/sample_project.h"
 #include "engine/solve/frame_resolve.h"
+#include "engine/solve/retarget.h"
 #include "temp_dir.h"
 
 namespace {
@@ -91,6 +97,60 @@ TEST(ErrorStatus, FrameResolveHasTheSolversMessageAndNoFile) {
   EXPECT_EQ(status.file, "");
   EXPECT_NE(status.message.find("marker 1 in region 0"), std::string::npos) << status.message;
   EXPECT_TRUE(resolve.ready()) << "the previous weights stay in use";
+}
+
+// While it lives, files this process writes are cut at `bytes` and a write past that fails with EFBIG ("File too
+// large") instead of raising SIGXFSZ, as `ulimit -f` does to the CLI in tests/cli/test_cli_hostile.cpp.
+class FileSizeLimit {
+public:
+  explicit FileSizeLimit(rlim_t bytes) {
+    previous_handler_ = std::signal(SIGXFSZ, SIG_IGN);
+    getrlimit(RLIMIT_FSIZE, &previous_);
+    rlimit limited = previous_;
+    limited.rlim_cur = bytes;
+    EXPECT_EQ(setrlimit(RLIMIT_FSIZE, &limited), 0);
+  }
+  ~FileSizeLimit() {
+    setrlimit(RLIMIT_FSIZE, &previous_);
+    std::signal(SIGXFSZ, previous_handler_);
+  }
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+
+private:
+  rlimit previous_{};
+  void (*previous_handler_)(int) = SIG_DFL;
+};
+
+TEST(ErrorStatus, WeightCsvNamesTheOutputWhenARowCannotBeWritten) {
+  // the weight sink's failure is a Status that names the output, not the take the rows came from
+  TempDir dir;
+  engine::SampleProjectSummary summary;
+  ASSERT_TRUE(engine::writeSampleProject(dir / "sample", &summary).ok());
+  engine::Project project;
+  ASSERT_TRUE(engine::readProject(summary.project, project).ok());
+  engine::TakeCache cache;
+  engine::RetargetSetup setup;
+  ASSERT_TRUE(engine::prepareRetarget(project, {}, cache, setup).ok());
+  engine::Status read;
+  const engine::Take* take = cache.get(project.takes.front(), read);
+  ASSERT_NE(take, nullptr) << read.text();
+
+  const std::filesystem::path out = dir / "weights.csv";
+  engine::Status status;
+  double done = 0.0;
+  {
+    const FileSizeLimit limit(4096); // the header fits, the first chunk of rows does not
+    status = engine::retargetToCsv(setup, *take, project.takes.front().string(), out, nullptr,
+                                   [&](double fraction) { done = fraction; });
+  }
+  ASSERT_GT(take->frameCount(), 512) << "more than one chunk of rows";
+  EXPECT_EQ(done, 0.0) << "the sink stopped the solve at its first chunk, not the file's close after the last";
+  EXPECT_EQ(status.file, out.string());
+  EXPECT_EQ(status.message, "write failed: File too large") << status.text();
+  EXPECT_FALSE(std::filesystem::exists(out));
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
 }
 
 } // namespace

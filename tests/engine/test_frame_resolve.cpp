@@ -34,9 +34,9 @@ struct SampleSolve {
   }
   Eigen::MatrixXd solveTake() {
     Eigen::MatrixXd W(setup.shapeCount() * setup.regionCount(), take->frameCount());
-    const engine::WeightSink sink = [&](int first, const Eigen::MatrixXd& chunk) -> std::string {
+    const engine::WeightSink sink = [&](int first, const Eigen::MatrixXd& chunk) {
       W.middleCols(first, chunk.cols()) = chunk;
-      return {};
+      return engine::Status::success();
     };
     EXPECT_TRUE(engine::retargetTake(setup, *take, take_file, sink).ok());
     return W;

@@ -38,7 +38,7 @@ TEST(IctIntegration, LocalizedRecoversOneSidedExpressionsOnTheRealRig) {
     Eigen::MatrixXd W(setup.shapeCount() * setup.regionCount(), frames);
     EXPECT_TRUE(engine::retargetTake(setup, *take, "performance", [&](int first, const Eigen::MatrixXd& chunk) {
                   W.middleCols(first, chunk.cols()) = chunk;
-                  return std::string();
+                  return engine::Status::success();
                 }).ok());
     return W;
   };

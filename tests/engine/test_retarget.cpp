@@ -160,7 +160,7 @@ TEST(Retarget, LocalizedRecoversAsymmetricWeightsAndGlobalCannot) {
         s, take, "synthetic",
         [&](int, const Eigen::MatrixXd& W) {
           last = W.rightCols(1);
-          return std::string();
+          return engine::Status::success();
         },
         &summary);
     EXPECT_TRUE(status.ok()) << status.text();
@@ -229,7 +229,7 @@ TEST(Retarget, FramesWithTooFewHeadMarkersRepeatThePreviousWeights) {
                   setup, take, "t",
                   [&](int first, const Eigen::MatrixXd& W) {
                     all.middleCols(first, W.cols()) = W;
-                    return std::string();
+                    return engine::Status::success();
                   },
                   &summary)
                   .ok());

@@ -25,7 +25,7 @@ engine::WeightSink collect(Eigen::MatrixXd& W) {
   return [&W](int first, const Eigen::MatrixXd& chunk) {
     if (W.cols() < first + chunk.cols()) W.conservativeResize(chunk.rows(), first + chunk.cols());
     W.middleCols(first, chunk.cols()) = chunk;
-    return std::string();
+    return engine::Status::success();
   };
 }
 
@@ -192,12 +192,13 @@ TEST(RetargetTargets, RefusesWhatRetargetTakeRefuses) {
   // no frame rate
   take.rate = 0.0;
   expectIdentical(streamed(setup, take), fromTargets(setup, take), "no rate");
-  // a sink that stops: its message, naming the take
+  // a sink that stops: its Status as it is, naming the output it could not write, from both solves
   take.rate = 60.0;
   engine::FrameTargets targets;
   ASSERT_TRUE(engine::frameTargets(setup, take, "take.c3d", targets).ok());
-  const auto stop = [](int, const Eigen::MatrixXd&) { return std::string("disk full"); };
-  EXPECT_EQ(engine::retargetTargets(setup, targets, "take.c3d", stop).text(), "take.c3d: disk full");
+  const auto stop = [](int, const Eigen::MatrixXd&) { return engine::Status::failure("weights.csv", "disk full"); };
+  EXPECT_EQ(engine::retargetTargets(setup, targets, "take.c3d", stop).text(), "weights.csv: disk full");
+  EXPECT_EQ(engine::retargetTake(setup, take, "take.c3d", stop).text(), "weights.csv: disk full");
 }
 
 TEST(RetargetTargets, TargetsOfAnotherSetUpAreAnErrorNamingTheTake) {

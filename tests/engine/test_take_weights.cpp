@@ -37,7 +37,7 @@ TEST(TakeWeights, EqualsTheStreamedSolveWithItsMetadata) {
   Eigen::MatrixXd streamed(s.setup.shapeCount() * s.setup.regionCount(), s.take->frameCount());
   ASSERT_TRUE(engine::retargetTake(s.setup, *s.take, "take", [&](int first, const Eigen::MatrixXd& W) {
                 streamed.middleCols(first, W.cols()) = W;
-                return std::string();
+                return engine::Status::success();
               }).ok());
 
   engine::TakeWeights weights;

@@ -121,7 +121,7 @@ TEST(SolveJob, SolvesTheTakeAsRetargetTakeDoesAndKeepsItsTargets) {
                   [&](int first, const Eigen::MatrixXd& W) {
                     expected.conservativeResize(W.rows(), first + W.cols());
                     expected.middleCols(first, W.cols()) = W;
-                    return std::string();
+                    return engine::Status::success();
                   },
                   &expected_summary)
                   .ok());

@@ -120,8 +120,9 @@ struct RetargetSummary {
 };
 
 // Receives solved frames in order: W is (#shapes*#regions) by count, region-major (rows k*#shapes.. for region k);
-// frame `first` is W's column 0. Returns an empty string to go on, or a message to stop with.
-using WeightSink = std::function<std::string(int first, const Eigen::MatrixXd& W)>;
+// frame `first` is W's column 0. Returns ok to go on, or the Status to stop with, naming the file it is about (the
+// output a write failed on, the take a cancelled solve was for): the solve returns it as it is.
+using WeightSink = std::function<Status(int first, const Eigen::MatrixXd& W)>;
 // Told the fraction done, from 0 to 1.
 using Progress = std::function<void(double)>;
 
@@ -131,7 +132,7 @@ using Progress = std::function<void(double)>;
 // @param[in] take   the take (markers matched by label)
 // @param[in] file   the take's file, for messages
 // @param[in] sink   receives the weights, chunk by chunk
-// @return ok, or an error naming the file (a marker the take lacks entirely, or what the sink said).
+// @return ok, or an error naming the file (a marker the take lacks entirely), or the sink's Status.
 Status retargetTake(const RetargetSetup& setup, const Take& take, const std::string& file, const WeightSink& sink,
                     RetargetSummary* summary = nullptr, const Progress& progress = {}, int threads = 0);
 
@@ -144,7 +145,7 @@ struct FrameTargets; // frame_targets.h
 // @param[in] file     the take's file, for messages
 // @param[in] sink     receives the weights, chunk by chunk
 // @return ok, or an error naming the file (targets that do not fit the set-up's markers or stabilizer, the solver
-//         set-up, or what the sink said)
+//         set-up), or the sink's Status
 Status retargetTargets(const RetargetSetup& setup, const FrameTargets& targets, const std::string& file,
                        const WeightSink& sink, RetargetSummary* summary = nullptr, const Progress& progress = {},
                        int threads = 0);
