@@ -11,10 +11,11 @@
 #include "engine/io/csv_take_writer.h"
 #include "engine/io/trc_writer.h"
 #include "engine/project/project.h"
-#include "engine/sample/sample_project.h"
 #include "engine/solve/frame_resolve.h"
 #include "engine/solve/retarget.h"
 #include "temp_dir.h"
+#include "write_leftovers.h"
+#include "written_sample.h"
 
 namespace {
 
@@ -124,33 +125,24 @@ private:
 
 TEST(ErrorStatus, WeightCsvNamesTheOutputWhenARowCannotBeWritten) {
   // the weight sink's failure is a Status that names the output, not the take the rows came from
-  TempDir dir;
-  engine::SampleProjectSummary summary;
-  ASSERT_TRUE(engine::writeSampleProject(dir / "sample", &summary).ok());
-  engine::Project project;
-  ASSERT_TRUE(engine::readProject(summary.project, project).ok());
-  engine::TakeCache cache;
-  engine::RetargetSetup setup;
-  ASSERT_TRUE(engine::prepareRetarget(project, {}, cache, setup).ok());
-  engine::Status read;
-  const engine::Take* take = cache.get(project.takes.front(), read);
-  ASSERT_NE(take, nullptr) << read.text();
-
-  const std::filesystem::path out = dir / "weights.csv";
+  test_support::WrittenSample sample;
+  const engine::RetargetSetup setup = sample.setup();
+  const std::filesystem::path take_file = sample.project.takes.front();
+  const engine::Take& take = sample.take(take_file);
+  const std::filesystem::path out = sample.dir / "weights.csv";
   engine::Status status;
   double done = 0.0;
   {
     const FileSizeLimit limit(4096); // the header fits, the first chunk of rows does not
-    status = engine::retargetToCsv(setup, *take, project.takes.front().string(), out, nullptr,
-                                   [&](double fraction) { done = fraction; });
+    status =
+        engine::retargetToCsv(setup, take, take_file.string(), out, nullptr, [&](double fraction) { done = fraction; });
   }
-  ASSERT_GT(take->frameCount(), 512) << "more than one chunk of rows";
+  ASSERT_GT(take.frameCount(), 512) << "more than one chunk of rows";
   EXPECT_EQ(done, 0.0) << "the sink stopped the solve at its first chunk, not the file's close after the last";
   EXPECT_EQ(status.file, out.string());
   EXPECT_EQ(status.message, "write failed: File too large") << status.text();
   EXPECT_FALSE(std::filesystem::exists(out));
-  for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
-    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+  EXPECT_EQ(test_support::writeLeftovers(sample.dir.path()), std::vector<std::string>{});
 }
 
 } // namespace

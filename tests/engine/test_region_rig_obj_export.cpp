@@ -5,26 +5,15 @@
 #include "engine/export/region_rig_obj_export.h"
 #include "engine/io/obj_mesh_reader.h"
 #include "engine/project/project.h"
-#include "engine/sample/sample_project.h"
 #include "engine/solve/region_rig.h"
-#include "temp_dir.h"
+#include "written_sample.h"
 
 namespace {
 
-using test_support::TempDir;
-
-struct Sample {
-  TempDir dir;
-  engine::Project project;
-  Sample() {
-    engine::SampleProjectSummary summary;
-    EXPECT_TRUE(engine::writeSampleProject(dir / "sample", &summary).ok());
-    EXPECT_TRUE(engine::readProject(summary.project, project).ok());
-  }
-};
+using test_support::WrittenSample;
 
 TEST(ExportRig, WritesTheNeutralAndEveryNonZeroRegionSplitShapeExactly) {
-  Sample s;
+  WrittenSample s;
   s.project.min_influence = 0.0; // every pair is solved, so the targets of a shape sum to it
   engine::RegionRig rig;
   ASSERT_TRUE(engine::loadRegionRig(s.project, engine::SolveMode::localized, rig).ok());
@@ -68,7 +57,7 @@ TEST(ExportRig, WritesTheNeutralAndEveryNonZeroRegionSplitShapeExactly) {
 }
 
 TEST(ExportRig, LeavesOutThePairsARegionDoesNotSolve) {
-  Sample s;
+  WrittenSample s;
   engine::RegionRig rig;
   ASSERT_TRUE(engine::loadRegionRig(s.project, engine::SolveMode::localized, rig).ok());
   std::vector<engine::RegionShapeTarget> written;
@@ -85,7 +74,7 @@ TEST(ExportRig, LeavesOutThePairsARegionDoesNotSolve) {
 }
 
 TEST(ExportRig, SkipsZeroTargetsAndNamesGlobalShapesPlainly) {
-  Sample s;
+  WrittenSample s;
   engine::RegionRig rig;
   ASSERT_TRUE(engine::loadRegionRig(s.project, engine::SolveMode::localized, rig).ok());
   // a region that covers no vertex at all: none of its pairs is a target, and the others keep their names
@@ -108,7 +97,7 @@ TEST(ExportRig, SkipsZeroTargetsAndNamesGlobalShapesPlainly) {
 }
 
 TEST(ExportRig, AFolderThatCannotBeMadeIsAnError) {
-  Sample s;
+  WrittenSample s;
   engine::RegionRig rig;
   ASSERT_TRUE(engine::loadRegionRig(s.project, engine::SolveMode::global, rig).ok());
   const auto file = s.dir.write("not a folder", "x");

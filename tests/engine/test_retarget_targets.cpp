@@ -8,12 +8,13 @@
 #include <limits>
 
 #include "engine/project/project.h"
-#include "engine/sample/sample_project.h"
 #include "engine/solve/frame_targets.h"
 #include "engine/solve/retarget.h"
-#include "temp_dir.h"
+#include "written_sample.h"
 
 namespace {
+
+using test_support::WrittenSample;
 
 struct Solved {
   engine::Status status;
@@ -69,29 +70,6 @@ void expectIdentical(const Solved& a, const Solved& b, const std::string& what) 
   EXPECT_TRUE(sameBits(x.head_rms, y.head_rms));
 }
 
-struct Sample {
-  test_support::TempDir dir;
-  engine::Project project;
-  engine::TakeCache cache;
-
-  Sample() {
-    engine::SampleProjectSummary summary;
-    EXPECT_TRUE(engine::writeSampleProject(dir / "sample", &summary).ok());
-    EXPECT_TRUE(engine::readProject(summary.project, project).ok());
-  }
-  engine::RetargetSetup setup(const engine::RetargetOverrides& overrides = {}) {
-    engine::RetargetSetup out;
-    EXPECT_TRUE(engine::prepareRetarget(project, overrides, cache, out).ok());
-    return out;
-  }
-  const engine::Take& take(const std::filesystem::path& path) {
-    engine::Status status;
-    const engine::Take* read = cache.get(path, status);
-    EXPECT_NE(read, nullptr) << status.text();
-    return *read;
-  }
-};
-
 // Face marker q of frame f, missing (all three coordinates), as the readers store an occlusion.
 void occlude(engine::Take& take, int frame, int marker) {
   take.positions.block<3, 1>(3 * marker, frame).setConstant(engine::Take::kMissing);
@@ -139,7 +117,7 @@ engine::Take brokenTake(const engine::Take& performance, const engine::Project& 
 }
 
 TEST(RetargetTargets, EqualsRetargetTakeOnTheSamplesTakes) {
-  Sample s;
+  WrittenSample s;
   engine::RetargetOverrides global;
   global.mode = engine::SolveMode::global;
   std::vector<std::filesystem::path> takes = s.project.takes;
@@ -157,7 +135,7 @@ TEST(RetargetTargets, EqualsRetargetTakeOnTheSamplesTakes) {
 }
 
 TEST(RetargetTargets, EqualsRetargetTakeWhereFramesCannotBeStabilizedOrLackMarkers) {
-  Sample s;
+  WrittenSample s;
   const engine::RetargetSetup setup = s.setup();
   const engine::Take take = brokenTake(s.take(s.project.takes.front()), s.project);
   ASSERT_GT(take.frameCount(), 1024) << "three chunks";
@@ -181,7 +159,7 @@ TEST(RetargetTargets, EqualsRetargetTakeWhereFramesCannotBeStabilizedOrLackMarke
 }
 
 TEST(RetargetTargets, RefusesWhatRetargetTakeRefuses) {
-  Sample s;
+  WrittenSample s;
   const engine::RetargetSetup setup = s.setup();
   engine::Take take = s.take(s.project.takes.front());
   // a marker the take lacks entirely: the same error, naming the take, from frameTargets
@@ -202,7 +180,7 @@ TEST(RetargetTargets, RefusesWhatRetargetTakeRefuses) {
 }
 
 TEST(RetargetTargets, TargetsOfAnotherSetUpAreAnErrorNamingTheTake) {
-  Sample s;
+  WrittenSample s;
   const engine::RetargetSetup setup = s.setup();
   const engine::Take& take = s.take(s.project.takes.front());
   engine::FrameTargets targets;
@@ -223,7 +201,7 @@ TEST(RetargetTargets, TargetsOfAnotherSetUpAreAnErrorNamingTheTake) {
 }
 
 TEST(FrameTargets, ReportsProgressAndStopsWhenCancelled) {
-  Sample s;
+  WrittenSample s;
   const engine::RetargetSetup setup = s.setup();
   const engine::Take& take = s.take(s.project.takes.front());
   ASSERT_GT(take.frameCount(), 512);
