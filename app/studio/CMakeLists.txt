@@ -5,8 +5,10 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)
 pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET GLOBAL glfw3)  # the window; only the studio links it
 find_package(nlohmann_json REQUIRED) # studio.json (studio_settings.cpp)
 
-# Every .cpp here except the window's own files (main.cpp, studio_window.cpp) is window-independent logic.
-file(GLOB STUDIO_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Every .cpp here except the window's own files (main.cpp, studio_window.cpp) is window-independent logic: the
+# studio, its panels (panels/: free functions over a context) and its tools (tools/: paint, markers, camera).
+file(GLOB STUDIO_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/panels/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
 list(REMOVE_ITEM STUDIO_LIB_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/studio_window.cpp)
 add_library(mocapblend_studio_lib STATIC ${STUDIO_LIB_SOURCES})
 target_include_directories(mocapblend_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${IMGUI_INCLUDEDIR}/backends)

@@ -15,12 +15,9 @@
 #include "marker_placement_job.h"
 #include "mask_autosave.h"
 #include "take_preview.h"
+#include "unsaved_changes_guard.h"
 
 namespace studio {
-
-// What waits for the user's answer to "unsaved changes".
-enum class GuardAction { kNone, kQuit, kOpen };
-enum class GuardChoice { kSave, kDiscard, kCancel };
 
 struct ProjectUiState {
   FileBrowser browser;
@@ -48,7 +45,7 @@ struct ProjectUiState {
   // [SECTION] Basis panel
   int selected_pose = -2; // -1 the neutral, 0.. rig shapes, -2 none
   int edit_first = 0, edit_last = 0, edit_take = 0;
-  std::string basis_error; // shown in the panel
+  std::string basis_error;       // shown in the panel
   bool open_basis_panel = false; // open the panel's header at the next frame (shapes without a pose at open)
   TakePreview takes;
 

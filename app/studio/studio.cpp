@@ -2,24 +2,16 @@
 
 #include "engine/add_mask_region.h"
 #include "engine/config_directory.h"
-#include "engine/region_palette.h"
 #include "engine/remove_mask_region.h"
 #include "region_edit_command.h"
 
 #include <GLFW/glfw3.h> // key codes only: the GLFW backend fills io.KeysDown[] with them
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <imgui.h>
 
 namespace studio {
-
-glm::vec3 regionPaletteColour(int index) {
-  // One palette for the view and the exported masks.json: the engine's.
-  const std::array<float, 3> colour = engine::regionPaletteColour(index);
-  return {colour[0], colour[1], colour[2]};
-}
 
 Studio::Studio(render::Renderer& renderer, StudioOptions options) : renderer_(renderer), options_(options) {
   // The brush, mirror and playback settings of the last session (or the defaults).
@@ -68,7 +60,7 @@ void Studio::saveSettingsIfChanged() {
 }
 
 Studio::~Studio() {
-  endStroke(true);
+  paint_.cancel();
   solve_job_.cancel();
 }
 
@@ -78,7 +70,7 @@ void Studio::setError(const std::string& text) {
 }
 
 void Studio::closeDocument() {
-  endStroke(true);
+  paint_.cancel();
   solve_job_.cancel();
   stopProjectJobs();
   stopRegionSuggestion();
@@ -87,7 +79,6 @@ void Studio::closeDocument() {
   document_.reset();
   warnings_.clear();
   updateSolveReports(); // nothing to report without a document
-  rig_uploaded_ = false;
   frame_weights_.resize(0, 0);
 }
 
@@ -112,18 +103,12 @@ bool Studio::openProject(const std::filesystem::path& path) {
   for (int k = 0; k < regions; ++k)
     region_colours_.push_back(regionPaletteColour(k));
   solo_region_ = -1;
-  selected_marker_ = -1;
   brush_.region = 0;
   camera_ = OrbitCamera{};
   camera_.frame(glm::vec3(document_->bounds_min.x(), document_->bounds_min.y(), document_->bounds_min.z()),
                 glm::vec3(document_->bounds_max.x(), document_->bounds_max.y(), document_->bounds_max.z()));
-  uv_zoom_ = 0.0f;
-  seen_paint_revision_ = document_->painter->revision();
-  seen_undo_revision_ = document_->undo.revision();
-  styles_dirty_ = markers_dirty_ = frame_weights_dirty_ = true;
-  mask_realloc_ = true;
-  uploaded_mask_weights_revision_ = 0;
-  uploaded_frame_ = -1;
+  uv_camera_.zoom = 0.0f;
+  ++document_generation_; // the renderer's caches start over (RendererSync::rig)
   frame_weights_.setZero(regions, document_->rig.shapeCount());
   take_index_ = 0;
   const double speed = clock_.speed;
@@ -146,7 +131,7 @@ void Studio::selectTake(int index) {
   take_index_ = index;
   timeline_take_ = takes[index];
   solve_.reset();
-  frame_weights_dirty_ = true;
+  ++solve_revision_;
   startSolve(true);
 }
 
@@ -212,8 +197,8 @@ void Studio::pollSolve() {
   if (!result.status && result.shapes_without_pose.empty()) setError(result.status.text());
   if (result.status) solved_mask_revision_ = result.mask_revision;
   solve_ = std::move(result);
+  ++solve_revision_;
   updateSolveReports();
-  frame_weights_dirty_ = true;
 }
 
 void Studio::updateFrameWeights() {
@@ -245,11 +230,11 @@ void Studio::syncRegionUi() {
   if (solo_region_ >= regions) solo_region_ = -1;
   brush_.region = std::clamp(brush_.region, 0, std::max(regions - 1, 0));
   rename_region_ = -1;
-  styles_dirty_ = true;
+  ++styles_revision_;
 }
 
 bool Studio::addRegion(const std::string& name_in) {
-  if (!document_ || stroke_ || document_->regionCount() >= 16) return false;
+  if (!document_ || paint_.stroking() || document_->regionCount() >= 16) return false;
   Document& doc = *document_;
   std::string name = name_in;
   for (int n = doc.regionCount() + 1; name.empty(); ++n) {
@@ -275,7 +260,8 @@ bool Studio::addRegion(const std::string& name_in) {
 }
 
 bool Studio::removeRegion(int region) {
-  if (!document_ || stroke_ || region < 0 || region >= document_->regionCount() || document_->regionCount() < 2)
+  if (!document_ || paint_.stroking() || region < 0 || region >= document_->regionCount() ||
+      document_->regionCount() < 2)
     return false;
   Document& doc = *document_;
   engine::MaskImage before = doc.masks.image;
@@ -300,7 +286,7 @@ bool Studio::removeRegion(int region) {
     --solo_region_;
   rename_region_ = -1; // the rename field shows the selected region's name again
   syncRegionUi();
-  styles_dirty_ = true;
+  ++styles_revision_;
   return true;
 }
 
@@ -327,70 +313,39 @@ void Studio::syncRenderer() {
   if (!document_) return;
   syncRegionUi();
   Document& doc = *document_;
-  if (!rig_uploaded_) {
-    std::string error;
-    if (!renderer_.setRig(doc.rig, doc.normals, doc.shape_normals, &error))
-      setError(doc.project.file.string() + ": " + error);
-    rig_uploaded_ = true;
-    mask_realloc_ = true;
-    uploaded_mask_weights_revision_ = 0;
-    frame_weights_dirty_ = styles_dirty_ = markers_dirty_ = true;
-  }
+  RendererSync& sync = renderer_sync_;
+  if (std::string error; !sync.rig(renderer_, doc, document_generation_, &error))
+    setError(doc.project.file.string() + ": " + error);
   // The masks changed (paint, undo, redo): derived weights first, then the partial texture upload.
-  mask_dirty_.unite(doc.painter->takeDirtyRect());
-  mask_dirty_.unite(doc.undo.takeDirtyRect());
-  if (doc.painter->revision() != seen_paint_revision_ || doc.undo.revision() != seen_undo_revision_) {
-    const bool step_done = doc.undo.revision() != seen_undo_revision_;
-    seen_paint_revision_ = doc.painter->revision();
-    seen_undo_revision_ = doc.undo.revision();
-    refreshMaskWeightsLive(); // incremental over the painted texels during a stroke, then the current frame re-solved
-    markers_dirty_ = true;
+  const MaskEdits edits = sync.takeMaskEdits(doc);
+  if (edits.changed) {
+    refreshMaskWeightsLive(edits.rect); // incremental over the painted texels during a stroke, then the frame re-solved
     // Re-solve after a finished step (stroke end, undo, redo), not during a stroke.
-    if (step_done) resolve_pending_ = true;
+    if (edits.step_done) resolve_pending_ = true;
   }
-  if (resolve_pending_ && !stroke_) startSolve(true);
+  if (resolve_pending_ && !paint_.stroking()) startSolve(true);
   // A suggested-regions preview shows its masks in place of the document's, until it is accepted or cancelled.
   const MaskSuggestionResult* preview = regionSuggestion();
   const std::uint64_t shown = preview ? preview->generation : 0;
-  if (shown != uploaded_preview_) {
-    mask_realloc_ = styles_dirty_ = markers_dirty_ = true;
-    uploaded_preview_ = shown;
-  }
   const engine::MaskImage& masks = preview ? preview->suggestion.masks : doc.masks.image;
-  // A region edit (or its undo) changes the number of planes: reallocate the texture.
-  mask_realloc_ = mask_realloc_ || masks.regions != uploaded_mask_regions_;
-  uploaded_mask_regions_ = masks.regions;
-  if (mask_realloc_) {
-    renderer_.updateMask(masks, {0, 0, masks.width, masks.height});
-    mask_realloc_ = false;
-    mask_dirty_ = {};
-  } else if (preview) {
-    // (the document's painted texels are uploaded with the whole image when the preview ends)
-  } else if (!mask_dirty_.empty()) {
-    renderer_.updateMask(doc.masks.image, mask_dirty_);
-    mask_dirty_ = {};
-  }
-  if (uploaded_mask_weights_revision_ != doc.mask_weights_revision) {
-    renderer_.setRegionWeights(doc.vertex_weights);
-    uploaded_mask_weights_revision_ = doc.mask_weights_revision;
-    frame_weights_dirty_ = true;
-  }
-  if (frame_weights_dirty_ || uploaded_frame_ != clock_.frame()) {
+  sync.masks(renderer_, masks, {shown, mask_swaps_, masks.regions}, doc.masks.image, edits.rect);
+  sync.regionWeights(renderer_, doc.vertex_weights, doc.mask_weights_revision);
+  const FrameWeightsRevision frame{solve_revision_, views_.live_solves, doc.mask_weights_revision, clock_.frame()};
+  if (sync.frameWeightsStale(frame)) {
     updateFrameWeights();
-    renderer_.setFrameWeights(frame_weights_);
-    uploaded_frame_ = clock_.frame();
-    frame_weights_dirty_ = false;
+    sync.frameWeights(renderer_, frame_weights_, frame);
   }
-  syncViewCaches(); // cells, cell values, compare weights, residual heat (may dirty the markers)
-  if (styles_dirty_) {
-    renderer_.setRegionStyles(regionStyles());
-    styles_dirty_ = false;
-    markers_dirty_ = true;
-  }
-  if (markers_dirty_) {
-    renderer_.setMarkers(markerDots());
-    markers_dirty_ = false;
-  }
+  syncViewCaches(); // cells, cell values, compare weights, residual heat
+  const RegionStylesRevision styles{styles_revision_, shown};
+  sync.regionStyles(renderer_, styles, [this] { return regionStyles(); });
+  const MarkerDotsRevision dots{.project = doc.project_revision,
+                                .moves = marker_tool_.revision(),
+                                .mask_weights = doc.mask_weights_revision,
+                                .styles = styles,
+                                .heat = views_.residuals_revision,
+                                .heat_shown = display_.residual_heat,
+                                .heat_side_by_side = display_.side_by_side};
+  sync.markerDots(renderer_, dots, [this] { return markerDots(); });
   // Offscreen views at the sizes the layout gave them last frame.
   if (viewport_rect_.valid()) {
     render::ViewportRequest request;
@@ -408,14 +363,14 @@ void Studio::syncRenderer() {
     request.marker_size_px = 9.0f * options_.ui_scale;
     viewport_texture_ = renderer_.renderViewport(request);
   }
-  if (uv_rect_.valid() && uv_zoom_ > 0.0f) {
+  if (uv_camera_.rect.valid() && uv_camera_.zoom > 0.0f) {
     render::UvViewRequest request;
-    const glm::vec2 size = uv_rect_.size();
+    const glm::vec2 size = uv_camera_.rect.size();
     request.width = std::max(1, static_cast<int>(size.x));
     request.height = std::max(1, static_cast<int>(size.y));
     // ndc = (uv - centre) * zoom / (size / 2)
-    request.uv_to_ndc_scale = glm::vec2(2.0f * uv_zoom_ / size.x, 2.0f * uv_zoom_ / size.y);
-    request.uv_to_ndc_offset = -uv_centre_ * request.uv_to_ndc_scale;
+    request.uv_to_ndc_scale = glm::vec2(2.0f * uv_camera_.zoom / size.x, 2.0f * uv_camera_.zoom / size.y);
+    request.uv_to_ndc_offset = -uv_camera_.centre * request.uv_to_ndc_scale;
     request.mask_opacity = display_.mask_opacity;
     request.show_wireframe = display_.uv_wireframe;
     request.show_markers = display_.show_markers;
@@ -478,7 +433,7 @@ std::vector<render::MarkerDot> Studio::markerDots() const {
       dot.compare_colour = views_.compare_residuals.size() == markers
                                ? heatColour(views_.compare_residuals[static_cast<Eigen::Index>(q)])
                                : glm::vec3(0.45f); // the global solve has not landed: no fit to show
-    dot.highlighted = static_cast<int>(q) == selected_marker_;
+    dot.highlighted = static_cast<int>(q) == marker_tool_.selected();
     dots.push_back(dot);
   }
   return dots;
@@ -491,26 +446,19 @@ void Studio::handleShortcuts() {
   if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) show_help_ = !show_help_;
   // A stroke cancelled with Esc stays cancelled until the button is released (the held button must not start
   // another stroke and paint a dab at the next frame).
-  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) stroke_cancelled_ = false;
-  if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
-    if (stroke_) {
-      endStroke(true);
-      stroke_cancelled_ = true;
-    } else {
-      show_help_ = false;
-    }
-  }
+  paint_.trackButton(ImGui::IsMouseDown(ImGuiMouseButton_Left));
+  if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) && !paint_.cancel()) show_help_ = false;
   if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) showOpenDialog();
   if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) requestQuit();
   if (!document_) return;
   Document& doc = *document_;
-  for (int n = stroke_ || !ctrl ? 0 : keyPresses(GLFW_KEY_Z); n > 0; --n) {
+  for (int n = paint_.stroking() || !ctrl ? 0 : keyPresses(GLFW_KEY_Z); n > 0; --n) {
     if (shift)
       doc.undo.redo();
     else
       doc.undo.undo();
   }
-  for (int n = stroke_ || !ctrl ? 0 : keyPresses(GLFW_KEY_Y); n > 0; --n)
+  for (int n = paint_.stroking() || !ctrl ? 0 : keyPresses(GLFW_KEY_Y); n > 0; --n)
     doc.undo.redo();
   syncRegionUi(); // undo/redo may have added or removed a region
   if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
@@ -546,14 +494,14 @@ int Studio::keyPresses(int key) const {
 }
 
 bool Studio::busy() const {
-  return clock_.playing() || stroke_.has_value() || views_.drag_marker >= 0 || views_.orbiting ||
+  return clock_.playing() || paint_.stroking() || marker_tool_.dragged() >= 0 || camera_tool_.orbiting() ||
          pending_open_.has_value() || solving() || exporting() || views_.compare_job.running() || placingMarkers() ||
          suggestingBasis() || readingBasisTake() || project_ui_.autosave.running() || suggestingRegions();
 }
 
 double Studio::idleSeconds() const {
-  if (quit_ || settle_frames_ > 0 || !input_.empty() || clock_.playing() || stroke_ || views_.drag_marker >= 0 ||
-      views_.orbiting || pending_open_)
+  if (quit_ || settle_frames_ > 0 || !input_.empty() || clock_.playing() || paint_.stroking() ||
+      marker_tool_.dragged() >= 0 || camera_tool_.orbiting() || pending_open_)
     return 0.0;
   if (busy()) return 0.25; // a job's progress bar; its end wakes the loop at once
   double wait = kIdleForever;
@@ -621,20 +569,15 @@ void Studio::requestQuit() {
 }
 
 glm::vec2 Studio::uvToScreen(const glm::vec2& uv) const {
-  const glm::vec2 centre = 0.5f * (uv_rect_.min + uv_rect_.max);
-  return centre + glm::vec2(uv.x - uv_centre_.x, -(uv.y - uv_centre_.y)) * uv_zoom_;
+  return uv_camera_.uvToScreen(uv);
 }
 
 glm::vec2 Studio::screenToUv(const glm::vec2& screen) const {
-  const glm::vec2 centre = 0.5f * (uv_rect_.min + uv_rect_.max);
-  const glm::vec2 d = (screen - centre) / std::max(uv_zoom_, 1e-6f);
-  return uv_centre_ + glm::vec2(d.x, -d.y);
+  return uv_camera_.screenToUv(screen);
 }
 
 void Studio::fitUvView() {
-  uv_centre_ = glm::vec2(0.5f);
-  const glm::vec2 size = uv_rect_.size();
-  uv_zoom_ = uv_rect_.valid() ? 0.96f * std::min(size.x, size.y) : 0.0f;
+  uv_camera_.fit();
 }
 
 } // namespace studio

@@ -1,12 +1,14 @@
 #pragma once
 // Studio: the application logic of mocapblend-studio, independent of the window. It owns the open Document, the
-// playback clock, the background solve and the UI state; frameTick() runs one whole UI frame (sync the renderer's
-// caches from dirty flags, NewFrame, panels and input, Render), so tests can run N frames with a mock or a real
-// renderer and an injected clock. The window (GLFW, ImGui backends) lives in the executable.
+// playback clock, the background solve and the UI state; frameTick() runs one whole UI frame (upload to the
+// renderer what changed by revision - RendererSync -, NewFrame, panels and input, Render), so tests can run N frames
+// with a mock or a real renderer and an injected clock. The window (GLFW, ImGui backends) lives in the executable.
 //
-// Input: the 3D viewport and the UV view are ImGui items (an image under an invisible button), so mouse input reaches
-// them only when ImGui routes it there - the same gate as WantCaptureMouse for an app drawn behind the UI. The app
-// turns that input into engine::StrokeSamples; the engine paints.
+// Panels are free functions (panels/) over a context the studio hands them each frame; they trigger edits through
+// StudioActions, which the studio implements. Input: the 3D viewport and the UV view are ImGui items (an image under
+// an invisible button), so mouse input reaches them only when ImGui routes it there - the same gate as
+// WantCaptureMouse for an app drawn behind the UI. The views hand it to the tools (tools/: camera, marker, paint);
+// the paint tool turns it into engine::StrokeSamples; the engine paints.
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
@@ -18,18 +20,26 @@
 
 #include <glm/glm.hpp>
 
+#include "display_settings.h"
 #include "document.h"
 #include "engine/brush.h"
-#include "engine/stroke_undo_scope.h"
 #include "export_job.h"
 #include "input_queue.h"
 #include "orbit_camera.h"
+#include "panels/studio_actions.h"
+#include "panels/suggest_regions_panel.h"
 #include "playback_clock.h"
 #include "project_ui_state.h"
+#include "region_palette_colour.h"
 #include "render/renderer.h"
+#include "renderer_sync.h"
+#include "screen_rect.h"
 #include "solve_job.h"
 #include "studio_settings.h"
-#include "suggest_regions_panel.h"
+#include "tools/camera_tool.h"
+#include "tools/marker_tool.h"
+#include "tools/paint_tool.h"
+#include "uv_view_camera.h"
 #include "view_state.h"
 
 namespace studio {
@@ -42,29 +52,9 @@ struct StudioOptions {
   float ui_scale = 1.0f;          // HiDPI content scale: sizes in the layout are multiplied by it
 };
 
-// What the views show (the Display panel).
-struct DisplaySettings {
-  float mask_opacity = 0.65f; // [0, 1] region-colour overlay
-  bool wireframe = false;     // triangle edges in the 3D view
-  bool show_markers = true;   // marker dots in both views
-  bool uv_wireframe = true;   // UV layout edges in the UV view
-  bool marker_cells = false;  // the markers' Voronoi cells in the UV view, coloured by m_k(q) of the brush region
-  bool residual_heat = false; // marker dots coloured by |S w - t| of the current frame instead of their regions
-  float heat_max_mm = 0.0f;   // residual shown at full heat (mm); 0 = automatic (the frame's 95th percentile)
-  bool side_by_side = false;  // the 3D view split: global solve (left) | localized solve (right), one camera
-  // The marker tool: click-drag a marker dot in the UV view moves its UV. Off (the default), a stroke that starts on
-  // a marker paints; Shift+drag moves the marker either way.
-  bool drag_markers = false;
-};
-
-// A screen rectangle in ImGui pixels (origin top-left).
-struct ScreenRect {
-  glm::vec2 min{0.0f}, max{0.0f};
-  glm::vec2 size() const { return max - min; }
-  bool valid() const { return max.x > min.x && max.y > min.y; }
-};
-
-class Studio {
+// The panels (panels/) reach the studio through StudioActions: the public edits below that override it are what they
+// can trigger.
+class Studio : public StudioActions {
 public:
   // @param[in] renderer  must outlive the studio
   explicit Studio(render::Renderer& renderer, StudioOptions options = {});
@@ -77,7 +67,7 @@ public:
   // @return true when it opened
   bool openProject(const std::filesystem::path& path);
   // Asks to open `path` at the start of the next frame (file drop, the Open dialog).
-  void requestOpen(const std::filesystem::path& path) { pending_open_ = path; }
+  void requestOpen(const std::filesystem::path& path) override { pending_open_ = path; }
 
   // One UI frame. Needs a current ImGui context with DisplaySize and the font atlas set (the window's backend, or a
   // test). Does not call ImGui's renderer backend: the caller draws ImGui::GetDrawData() afterwards.
@@ -85,14 +75,14 @@ public:
   void frameTick(double seconds);
 
   // Saves to the project's own file / to `path` (masks first, then the project, atomically).
-  bool save();
-  bool saveAs(const std::filesystem::path& path);
+  bool save() override;
+  bool saveAs(const std::filesystem::path& path) override;
 
   // [SECTION] Export (File > Export...): the current take, solved with the masks as painted, through the same
   // engine::writeTakeOutput() as `mocapblend retarget --out`. The extension picks the format (.glb, .gltf, .anim,
   // .json, .csv); it runs on a worker thread with a progress bar.
   // @return false (and shows why) without a solved take or while an export runs
-  bool exportTake(const std::filesystem::path& out);
+  bool exportTake(const std::filesystem::path& out) override;
   bool exporting() const { return export_job_.running(); }
   // Waits for the running export (the next frameTick picks its result up). @return true if it finished in time
   bool waitForExport(double seconds) { return export_job_.wait(seconds); }
@@ -118,7 +108,7 @@ public:
   // The take on the timeline ("" without a project or takes); takeIndex() is its index in timelineTakes().
   const std::filesystem::path& timelineTake() const { return timeline_take_; }
   // Switches the take and starts its solve.
-  void selectTake(int index);
+  void selectTake(int index) override;
   bool solving() const { return solve_job_.running(); }
   std::uint64_t solvesStarted() const { return solve_job_.started(); }
   bool hasSolve() const { return solve_.has_value() && solve_->status.ok(); }
@@ -137,7 +127,7 @@ public:
   double idleSeconds() const;
   static constexpr double kIdleForever = 3600.0;
   // Asks to quit; with unsaved changes and popups on, asks first.
-  void requestQuit();
+  void requestQuit() override;
   bool helpVisible() const { return show_help_; }
 
   // [SECTION] Project handling (studio_project.cpp)
@@ -145,14 +135,14 @@ public:
   GuardAction pendingGuard() const { return project_ui_.guard; }
   // The guard's question, naming the open project and, for an open, the project to open by their full paths
   // (both are often "project.json"). "" when no guard waits.
-  std::string guardQuestion() const;
+  std::string guardQuestion() const override;
   // Save (then go on, unless saving fails), Discard (drop the changes and their recovery file, go on) or Cancel.
-  void resolveGuard(GuardChoice choice);
+  void resolveGuard(GuardChoice choice) override;
   // The Open and Save As file dialogs (also File menu, Ctrl+O, Ctrl+Shift+S).
-  void showOpenDialog();
-  void showSaveAsDialog();
+  void showOpenDialog() override;
+  void showSaveAsDialog() override;
   // File > Export...: the file browser in export mode, at "<take>.glb" beside the project (needs a solved take).
-  void showExportDialog();
+  void showExportDialog() override;
   FileBrowser& fileBrowser() { return project_ui_.browser; }
   // File > Open Recent, most recent first (kept in <config>/recent.json).
   const engine::RecentProjects& recentProjects() const { return project_ui_.recent; }
@@ -160,27 +150,27 @@ public:
   bool recoveryOffered() const { return project_ui_.recovery_offered; }
   const std::filesystem::path& recoveryFile() const { return project_ui_.recovery_file; }
   // Replaces the masks with the recovered ones (one undo step; the document stays unsaved). @return false on error
-  bool recoverMasks();
+  bool recoverMasks() override;
   // Deletes the recovery file and keeps the masks as saved.
-  void discardRecovery();
+  void discardRecovery() override;
   // Waits for a running autosave write. @return true when none runs
   bool waitForAutosave(double seconds);
   // Basis poses: kNeutralPose, or the index of a rig shape.
   static constexpr int kNeutralPose = -1;
   // @return the pose's take and frames (an empty take if the project has none for it)
-  engine::BasisFrames basisPose(int pose) const;
+  engine::BasisFrames basisPose(int pose) const override;
   // Maps a pose to a take frame range, or a shape to the rig (BasisFrames::rig()) (one undo step; re-solves).
   // @param[in] label  the undo step's name ("" = "Basis <pose>")
   // @return false (error() says why) for a bad pose, first > last, a frame beyond the take's length when the take's
   //         length is known, or the neutral from the rig
-  bool setBasisPose(int pose, const engine::BasisFrames& frames, const std::string& label = "");
+  bool setBasisPose(int pose, const engine::BasisFrames& frames, const std::string& label = "") override;
   // Gives a rig shape its pose from the rig itself (the "From rig" button; one undo step).
-  bool usePoseFromRig(int pose) { return setBasisPose(pose, engine::BasisFrames::rig(), ""); }
+  bool usePoseFromRig(int pose) override { return setBasisPose(pose, engine::BasisFrames::rig(), ""); }
   // Assigns the current timeline frame of the current take to the pose. @return false without a playing take
-  bool useCurrentFrame(int pose);
+  bool useCurrentFrame(int pose) override;
   // Selects a pose in the Basis panel; if its take is the timeline's take the timeline seeks to its first frame,
   // otherwise the panel previews that frame's markers.
-  void selectBasisPose(int pose);
+  void selectBasisPose(int pose) override;
   int selectedBasisPose() const { return project_ui_.selected_pose; }
   // What the Basis editor's "first" and "last" fields hold for the selected pose.
   std::pair<int, int> basisEditFrames() const { return {project_ui_.edit_first, project_ui_.edit_last}; }
@@ -189,7 +179,7 @@ public:
   // [SECTION] Basis suggestions and diagnostics (studio_basis.cpp, studio_basis_panels.cpp)
   // "Suggest from take": engine::suggestBasisFromTakes on the timeline's take (or every take of the project) in the
   // background; the "Suggested basis" window lists the result. @return false (error() says why) if it cannot start
-  bool suggestBasis(bool all_takes);
+  bool suggestBasis(bool all_takes) override;
   bool suggestingBasis() const { return project_ui_.suggestion_job.running(); }
   // Waits for the search (the next frameTick shows it). @return true if it finished in time
   bool waitForSuggestion(double seconds) { return project_ui_.suggestion_job.wait(seconds); }
@@ -197,18 +187,18 @@ public:
   const std::optional<engine::TakeBasisSuggestion>& basisSuggestion() const { return project_ui_.suggestion; }
   const std::string& suggestionError() const { return project_ui_.suggestion_error; }
   // Row `row` of the suggestion: accepted when the project holds exactly its suggested pose (so undo un-accepts it).
-  bool suggestionAccepted(int row) const;
-  bool suggestionRejected(int row) const;
+  bool suggestionAccepted(int row) const override;
+  bool suggestionRejected(int row) const override;
   // Accepts a row's best hold as the shape's pose (one undo step, "Accept suggested <shape>"). @return false for a
   // bad row or a row without a match
-  bool acceptSuggestion(int row);
+  bool acceptSuggestion(int row) override;
   // Rejects a row: "Accept all confident" skips it.
-  void rejectSuggestion(int row);
+  void rejectSuggestion(int row) override;
   // Accepts every confident row not rejected nor accepted yet, as one undo step. @return how many it accepted
-  int acceptConfidentSuggestions();
+  int acceptConfidentSuggestions() override;
   // Moves the timeline to a row's hold (runner_up -1) or to one of its runner-ups, switching the timeline's take
   // when the hold is in another take (the seek happens once that take is read). @return false for a bad row
-  bool jumpToSuggestion(int row, int runner_up = -1);
+  bool jumpToSuggestion(int row, int runner_up = -1) override;
   // The basis diagnostics of the last solve's set-up (engine::setupWarnings and engine::observationReport),
   // recomputed with each solve, so after every basis or mask edit. Empty until the basis is complete and solved.
   bool basisDiagnosticsReady() const { return project_ui_.diagnostics_ready; }
@@ -221,7 +211,7 @@ public:
 
   // Starts "Place markers" in the background (the result is one undo step and re-solves). @return false if it
   // cannot start (no project, already running)
-  bool placeMarkers();
+  bool placeMarkers() override;
   bool placingMarkers() const { return project_ui_.placement.running(); }
   // The last placement's result line in the Markers panel ("" before one).
   const std::string& placementSummary() const { return project_ui_.placement_summary; }
@@ -230,12 +220,12 @@ public:
 
   // Where the views were drawn in the last frame.
   const ScreenRect& viewportRect() const { return viewport_rect_; }
-  const ScreenRect& uvViewRect() const { return uv_rect_; }
+  const ScreenRect& uvViewRect() const { return uv_camera_.rect; }
   // UV view mapping (u right, v up) <-> screen pixels of the last frame.
   glm::vec2 uvToScreen(const glm::vec2& uv) const;
   glm::vec2 screenToUv(const glm::vec2& screen) const;
   // Fits the unit UV square into the UV view.
-  void fitUvView();
+  void fitUvView() override;
 
   // [SECTION] Views: 3D painting, cells, marker drag, residual heat, side by side (studio_views.cpp, studio_live.cpp)
   // The pane of the 3D view under a screen point: the whole view, or with side_by_side the left (0, global) or right
@@ -248,7 +238,7 @@ public:
   // The cell under the mouse in the UV view in the last frame (cell view on): marker -1 when none.
   const CellHover& cellHover() const { return views_.cell_hover; }
   // The marker being dragged in the UV view (-1 when none).
-  int draggedMarker() const { return views_.drag_marker; }
+  int draggedMarker() const { return marker_tool_.dragged(); }
   // |fit - target| per face marker for the current frame, mm (NaN: not seen); empty before a solve.
   const Eigen::VectorXf& markerResiduals() const { return views_.residuals; }
   // The same for the global solve shown in the side-by-side view's left pane (empty unless heat and side by side
@@ -267,17 +257,17 @@ public:
 
   // [SECTION] Region edits, each one undo step (the masks and the names together)
   // Appends an empty region named `name` (or "region N"). @return false if 16 regions exist or a stroke is open
-  bool addRegion(const std::string& name = "");
+  bool addRegion(const std::string& name = "") override;
   // Removes region `region`, giving its share to the others. @return false for the last region or a bad index
-  bool removeRegion(int region);
+  bool removeRegion(int region) override;
   // Renames a region. @return false (and shows why) for an empty or duplicate name
-  bool renameRegion(int region, const std::string& name);
+  bool renameRegion(int region, const std::string& name) override;
   // What the Regions panel's rename field holds (the selected region's name unless the user is typing).
   std::string renameFieldText() const { return rename_buffer_; }
 
   // [SECTION] Suggested regions (studio_suggest.cpp; the window is suggest_regions_panel.cpp)
   // Opens the "Suggest regions" window (the Regions panel's "Suggest regions..." button).
-  void showSuggestRegions();
+  void showSuggestRegions() override;
   bool suggestRegionsWindowOpen() const { return suggest_regions_.window; }
   // Starts engine::suggestMasks (K regions, sides, feather) at the document's mask resolution in the background,
   // with the per-region report on the document's markers; when it lands, the views preview it (regionSuggestion).
@@ -322,51 +312,35 @@ private:
   void tickAutosave(double seconds);
   void removeRecoveryFile();
   void rememberRecent(const std::filesystem::path& path);
-  void drawFileMenuItems();
-  void drawBasis();
-  void drawBasisPreview(const engine::BasisFrames& frames);
-  void drawBasisEditor();
-  void drawBasisSuggestionControls();
-  void drawSuggestionWindow();
-  void drawBasisDiagnostics();
-  void drawHeadFitStrip(const glm::vec2& size);
   void pollSuggestion();
   void updateSolveReports(); // the basis diagnostics and the head fit of a solve that landed
-  void drawMarkers();
-  void drawProjectDialogs();
 
-  // [SECTION] Panels (studio_panels.cpp)
+  // [SECTION] Panels: the layout and each panel's context (studio_panels.cpp; the panels are in panels/)
   void drawUi();
-  void drawMenuBar();
   void drawSidebar(const ScreenRect& rect);
-  void drawRegions();
-  void drawRegionShapes(); // the brush region's shapes with their region influence, the unsolved ones greyed
-  void drawBrush();
-  void drawTimeline(const ScreenRect& rect);
-  void drawWeightCurves(const glm::vec2& size);
-  void drawHelp();
   void drawDialogs();
+  // The actions only the panels take (StudioActions)
+  void undo() override;
+  void redo() override;
+  void removeMissingRecent() override;
   // [SECTION] Suggested regions (studio_suggest.cpp)
   void pollRegionSuggestion();
   void stopRegionSuggestion(); // waits for a running suggestion and drops it (closing the document)
   void drawSuggestRegions();
 
-  // [SECTION] Views and their input (studio_views.cpp)
+  // [SECTION] Views; they hand their input to the tools (studio_views.cpp)
   void drawViewport(const ScreenRect& rect);
   void drawUvView(const ScreenRect& rect);
-  // Feeds the open stroke (opening it on the first call while down); `uv` null = the pointer is off the layout.
-  void paintInput(bool down, const std::optional<glm::vec2>& uv);
-  void endStroke(bool cancel);
   void viewportInput();
-  void markerDragInput(bool hovered, bool active, const glm::vec2& mouse);
+  // Hands the pointer to the paint tool (a failure to open or paint is shown).
+  void paintInput(const PaintPointer& pointer);
+  MarkerToolSettings markerToolSettings() const;
   void drawUvOverlays(bool hovered, const glm::vec2& mouse);
-  void drawViewSettings();
-  int markerAt(const glm::vec2& screen) const;
   void prepareRayCast(int pane);
   // [SECTION] Live feedback and comparison (studio_live.cpp)
   void resetViewState();
   void pollCompareSolve();
-  void refreshMaskWeightsLive();
+  void refreshMaskWeightsLive(const engine::TexelRect& painted);
   void liveResolve();
   void updateResiduals();
   void syncViewCaches();
@@ -398,48 +372,42 @@ private:
   std::optional<SolveResult> solve_;
   int take_index_ = 0;                  // into timelineTakes(document_->project)
   std::filesystem::path timeline_take_; // that take
-  bool resolve_pending_ = false; // the masks changed while a stroke was open or a solve ran
+  bool resolve_pending_ = false;        // the masks changed while a stroke was open or a solve ran
   std::uint64_t solved_mask_revision_ = 0;
   Eigen::MatrixXf frame_weights_;
 
   // [SECTION] Painting
   engine::Brush brush_;
   bool mirror_ = false;
-  std::optional<engine::StrokeUndoScope> stroke_;
-  double stroke_time_ = 0.0;
-  bool stroke_cancelled_ = false; // Esc cancelled the stroke; no new one until the button is released
-  std::uint64_t seen_paint_revision_ = 0, seen_undo_revision_ = 0;
+
+  // [SECTION] Tools: what the views hand the pointer to (tools/)
+  PaintTool paint_;
+  MarkerTool marker_tool_;
+  CameraTool camera_tool_;
 
   // [SECTION] Regions UI state (colours are presentation only; the project stores the masks)
+  std::uint64_t styles_revision_ = 0; // bumped when the colours, visibility or solo below change
   std::vector<glm::vec3> region_colours_;
   std::vector<bool> region_visible_;
   int solo_region_ = -1;
   int rename_region_ = -1;
   char rename_buffer_[128] = {};
-  bool rename_typing_ = false; // the rename field had the keyboard in the last frame
+  bool rename_typing_ = false;       // the rename field had the keyboard in the last frame
   SuggestRegionsUi suggest_regions_; // "Suggest regions...": its window, job and previewed suggestion
-  int selected_marker_ = -1;
 
   // [SECTION] Views
   OrbitCamera camera_;
-  ScreenRect viewport_rect_, uv_rect_;
-  glm::vec2 uv_centre_{0.5f, 0.5f};
-  float uv_zoom_ = 0.0f; // pixels per UV unit; 0 = fit at the next frame
+  ScreenRect viewport_rect_;
+  UvViewCamera uv_camera_;
   DisplaySettings display_;
   std::uintptr_t viewport_texture_ = 0, uv_texture_ = 0;
   ViewState views_; // studio_views.cpp, studio_live.cpp
 
-  // [SECTION] Renderer sync (dirty flags)
-  bool rig_uploaded_ = false, styles_dirty_ = true, markers_dirty_ = true, frame_weights_dirty_ = true;
-  std::uint64_t uploaded_mask_weights_revision_ = 0;
-  engine::TexelRect mask_dirty_;
-  bool mask_realloc_ = true;
-  int uploaded_mask_regions_ = -1;
-  std::uint64_t uploaded_preview_ = 0; // generation of the suggestion whose masks the renderer has (0: the document's)
-  int uploaded_frame_ = -1;
+  // [SECTION] Renderer sync: what the renderer's caches were last uploaded from (renderer_sync.h)
+  RendererSync renderer_sync_;
+  std::uint64_t document_generation_ = 0; // bumped at each open: a new rig
+  std::uint64_t solve_revision_ = 0;      // bumped when a take solve lands or is dropped
+  std::uint64_t mask_swaps_ = 0; // bumped when the document's mask image is replaced whole (no dirty rect says so)
 };
-
-// Colour of region `index` in the default palette (distinct, readable on dark grey).
-glm::vec3 regionPaletteColour(int index);
 
 } // namespace studio

@@ -18,24 +18,20 @@ void Studio::resetViewState() {
   views_.ray_cast_built = false;
   views_.ray_surface_key.clear();
   views_.cpu_blend.reset();
-  views_.stroke_pane = -1;
-  views_.orbiting = false;
+  camera_tool_.reset();
   views_.live_weights = engine::LiveMaskWeights{};
-  views_.live_weights_valid = false;
   views_.frame_resolve = engine::FrameResolve{};
   views_.frame_resolve_setup.reset();
   views_.live_frame = -1;
   views_.residuals.resize(0);
   views_.residuals_dirty = true;
-  views_.drag_marker = -1;
-  views_.drag_before.reset();
+  marker_tool_.reset();
   views_.cell_hover = CellHover{};
-  views_.cells_uploaded = false;
   views_.compare_job.cancel();
   views_.compare.reset();
   views_.compare_started = false;
   views_.compare_weights.resize(0, 0);
-  views_.compare_dirty = true;
+  ++views_.compare_revision;
 }
 
 // [SECTION] Global solve (side by side)
@@ -48,7 +44,7 @@ void Studio::pollCompareSolve() {
     // (shapes without a pose: the Basis panel says so already)
     if (!result.status && result.shapes_without_pose.empty()) setError("global solve: " + result.status.text());
     views_.compare = std::move(result);
-    views_.compare_dirty = true;
+    ++views_.compare_revision;
   }
   // The comparison follows the take and the basis (not the masks: the global solve does not use them).
   const bool stale = views_.compare_started &&
@@ -57,7 +53,7 @@ void Studio::pollCompareSolve() {
     views_.compare_job.cancel();
     views_.compare.reset();
     views_.compare_started = false;
-    views_.compare_dirty = true;
+    ++views_.compare_revision;
   }
   if (!display_.side_by_side || views_.compare_started || timeline_take_.empty()) return;
   engine::RetargetOverrides global;
@@ -72,14 +68,15 @@ void Studio::pollCompareSolve() {
 
 // [SECTION] Live feedback while painting
 
-void Studio::refreshMaskWeightsLive() {
+void Studio::refreshMaskWeightsLive(const engine::TexelRect& painted) {
   Document& doc = *document_;
-  const bool incremental = stroke_ && views_.live_weights_valid &&
+  // The live weights follow one stroke, from its first frame's full refresh.
+  const bool incremental = paint_.stroking() && views_.live_weights_stroke == paint_.strokes() &&
                            views_.live_weights.vertexWeights().cols() == doc.regionCount() &&
                            views_.live_weights.markerWeights().rows() == doc.marker_uv.rows();
   if (incremental) {
     // Only the texels painted since the last frame: the vertices sampling them and the cell runs crossing them.
-    views_.live_weights.update(doc.masks.image, mask_dirty_);
+    views_.live_weights.update(doc.masks.image, painted);
     doc.vertex_weights = views_.live_weights.vertexWeights();
     doc.marker_weights = views_.live_weights.markerWeights();
     refreshInfluence(doc);
@@ -88,13 +85,13 @@ void Studio::refreshMaskWeightsLive() {
     refreshMaskWeights(doc);
     const bool cells_match = doc.markers_complete && doc.cells.width == doc.masks.width() &&
                              doc.cells.height == doc.masks.height() && doc.cells.marker_count == doc.marker_uv.rows();
-    if (stroke_ && cells_match) {
+    if (paint_.stroking() && cells_match) {
       views_.live_weights.reset(doc.sampling, doc.cells, doc.masks.image, doc.marker_uv);
-      views_.live_weights_valid = true;
+      views_.live_weights_stroke = paint_.strokes();
     }
   }
   views_.residuals_dirty = true;
-  if (stroke_) liveResolve();
+  if (paint_.stroking()) liveResolve();
 }
 
 void Studio::liveResolve() {
@@ -132,7 +129,6 @@ void Studio::liveResolve() {
   views_.live_mask_revision = doc.mask_weights_revision;
   ++views_.live_solves;
   views_.live_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
-  frame_weights_dirty_ = true;
 }
 
 // [SECTION] Residual heat
@@ -162,7 +158,7 @@ void Studio::updateResiduals() {
   if (!ready) {
     views_.residuals.resize(0);
     views_.compare_residuals.resize(0);
-    markers_dirty_ = true;
+    ++views_.residuals_revision;
     return;
   }
   Eigen::VectorXd t;
@@ -199,34 +195,28 @@ void Studio::updateResiduals() {
     }
     views_.heat_scale = scale;
   }
-  markers_dirty_ = true;
+  ++views_.residuals_revision;
 }
 
 // [SECTION] Renderer caches of the views
 
 void Studio::syncViewCaches() {
   Document& doc = *document_;
-  // Cells: when the markers moved (a project edit) or at the first frame.
-  if (!views_.cells_uploaded || views_.cells_project_revision != doc.project_revision) {
-    renderer_.setCells(doc.markers_complete ? doc.cells : engine::MarkerCells{});
-    views_.cells_uploaded = true;
-    views_.cells_project_revision = doc.project_revision;
-    views_.cell_values.clear();
-  }
+  RendererSync& sync = renderer_sync_;
+  // Cells: when the markers moved (a project edit) or for a new document.
+  sync.cells(renderer_, doc.markers_complete ? doc.cells : engine::MarkerCells{}, doc.project_revision);
   if (display_.marker_cells && doc.marker_weights.cols() > 0) {
     const int region = std::clamp(brush_.region, 0, static_cast<int>(doc.marker_weights.cols()) - 1);
     std::vector<float> values(static_cast<size_t>(doc.marker_weights.rows()));
     for (Eigen::Index q = 0; q < doc.marker_weights.rows(); ++q)
       values[static_cast<size_t>(q)] = doc.marker_weights(q, region);
-    if (values != views_.cell_values) {
-      renderer_.setCellValues(values);
-      views_.cell_values = std::move(values);
-    }
+    sync.cellValues(renderer_, std::move(values));
   }
   // Compare weights: the global solve's frame in every region row (r_k(v) sums to 1, so the blend is global).
   if (display_.side_by_side) {
     const int regions = doc.regionCount(), shapes = doc.rig.shapeCount(), frame = clock_.frame();
-    if (views_.compare_dirty || views_.compare_uploaded_frame != frame || views_.compare_weights.rows() != regions) {
+    const CompareWeightsRevision revision{views_.compare_revision, frame, regions};
+    if (sync.compareWeightsStale(revision)) {
       views_.compare_weights.setZero(regions, shapes);
       if (hasCompareSolve() && views_.compare->shape_count == shapes && views_.compare->frame_count > 0) {
         const int f = std::clamp(frame, 0, views_.compare->frame_count - 1);
@@ -234,9 +224,7 @@ void Studio::syncViewCaches() {
           for (int i = 0; i < shapes; ++i)
             views_.compare_weights(k, i) = views_.compare->weights(i, f);
       }
-      renderer_.setCompareFrameWeights(views_.compare_weights);
-      views_.compare_uploaded_frame = frame;
-      views_.compare_dirty = false;
+      sync.compareWeights(renderer_, views_.compare_weights, revision);
       views_.residuals_dirty = true; // the global pane's heat follows its weights
     }
   }
@@ -244,7 +232,7 @@ void Studio::syncViewCaches() {
   if (views_.heat_shown != display_.residual_heat || views_.heat_side_by_side != display_.side_by_side) {
     views_.heat_shown = display_.residual_heat;
     views_.heat_side_by_side = display_.side_by_side;
-    views_.residuals_dirty = markers_dirty_ = true;
+    views_.residuals_dirty = true;
   }
   if (views_.residual_frame != clock_.frame() || views_.residual_solves != views_.live_solves ||
       views_.residual_solve != (solve_ ? solve_->mask_revision + 1 : 0)) {

@@ -199,7 +199,7 @@ void Studio::tickAutosave(double seconds) {
   }
   ui.dirty_seconds += seconds;
   // Only between strokes, a consistent state; the timer keeps running until the stroke ends.
-  if (ui.dirty_seconds < options_.autosave_seconds || stroke_ || ui.autosave.running()) return;
+  if (ui.dirty_seconds < options_.autosave_seconds || paint_.stroking() || ui.autosave.running()) return;
   if (ui.autosave.start(ui.recovery_file, doc.project.file, doc.masks)) {
     ui.autosaved_revision = doc.undo.revision();
     ui.recovery_written = true;
@@ -216,7 +216,7 @@ bool Studio::waitForAutosave(double seconds) {
 
 bool Studio::recoverMasks() {
   ProjectUiState& ui = project_ui_;
-  if (!document_ || !ui.recovery_offered || stroke_) return false;
+  if (!document_ || !ui.recovery_offered || paint_.stroking()) return false;
   Document& doc = *document_;
   std::filesystem::path project;
   engine::MaskSet masks;
@@ -247,7 +247,7 @@ bool Studio::recoverMasks() {
   doc.masks.region_names = std::move(masks.region_names);
   doc.undo.pushCommand(std::make_unique<RegionEditCommand>(&doc.masks.image, std::move(before), &doc.masks.region_names,
                                                            std::move(names_before), "Recover masks"));
-  mask_realloc_ = true;
+  ++mask_swaps_;
   syncRegionUi();
   ui.recovery_offered = false;
   ui.recovery_written = true;
@@ -311,7 +311,6 @@ void Studio::tickProjectHandling(double seconds) {
       ui.edit_last = frames.last;
     }
     refreshMarkers(doc);
-    markers_dirty_ = true;
     ui.setup_stale = true;
     resolve_pending_ = true;
   }

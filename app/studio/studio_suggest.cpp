@@ -64,7 +64,7 @@ const MaskSuggestionResult* Studio::regionSuggestion() const {
 
 bool Studio::acceptRegionSuggestion() {
   const MaskSuggestionResult* shown = regionSuggestion();
-  if (shown == nullptr || stroke_) return false;
+  if (shown == nullptr || paint_.stroking()) return false;
   Document& doc = *document_;
   const engine::MaskSuggestion& s = shown->suggestion;
   const int regions = static_cast<int>(s.regions.size());
@@ -92,8 +92,8 @@ bool Studio::acceptRegionSuggestion() {
   solo_region_ = -1;
   brush_.region = 0;
   rename_region_ = -1;
-  styles_dirty_ = true;
-  mask_realloc_ = true;
+  ++styles_revision_;
+  ++mask_swaps_;
   suggest_regions_.result.reset();
   suggest_regions_.window = false;
   return true;

@@ -1,6 +1,11 @@
-// Studio views: the 3D viewport and the UV view (images of the renderer's offscreen framebuffers) and the mouse
-// input they receive - camera moves, paint strokes (in the UV view, or on the mesh through a ray cast) turned into
-// engine::StrokeSamples, marker drags - and their overlays (brush, cell tooltip, residual legend, pane labels).
+// Studio views: the 3D viewport and the UV view (images of the renderer's offscreen framebuffers), which hand the
+// mouse to the tools (tools/: CameraTool, then MarkerTool in the UV view, then PaintTool with the UV under the
+// pointer - in the UV view from the screen, on the mesh through a ray cast), and their overlays (brush, cell tooltip,
+// residual legend, pane labels).
+//
+// [SECTION] 3D viewport
+// [SECTION] UV view
+// [SECTION] Strokes
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -9,6 +14,7 @@
 #include <imgui.h>
 
 #include "engine/surface_uv.h"
+#include "panels/panel_widgets.h"
 #include "studio.h"
 
 namespace studio {
@@ -43,10 +49,6 @@ ScreenRect canvas(const char* id, std::uintptr_t texture) {
 void overlayText(ImDrawList* draw, const ImVec2& at, ImU32 colour, const char* text) {
   draw->AddText(ImVec2(at.x + 1, at.y + 1), IM_COL32(0, 0, 0, 160), text);
   draw->AddText(at, colour, text);
-}
-
-ImU32 toU32(const glm::vec3& c, float alpha = 1.0f) {
-  return ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, alpha));
 }
 
 // The ray through a screen point of a pane: origin on the near plane, direction towards the far plane (model space).
@@ -123,10 +125,10 @@ void Studio::prepareRayCast(int pane) {
 
 std::optional<glm::vec2> Studio::viewportSurfaceUv(const glm::vec2& screen) {
   if (!document_) return std::nullopt;
-  const int pane = stroke_ && views_.stroke_pane >= 0 ? views_.stroke_pane : viewportPaneAt(screen);
+  const int pane = paint_.pane() >= 0 ? paint_.pane() : viewportPaneAt(screen);
   if (pane < 0) return std::nullopt;
   // During a stroke the surface stays as it was at the stroke's start (the live re-solve moves the face under it).
-  if (!stroke_) prepareRayCast(pane);
+  if (!paint_.stroking()) prepareRayCast(pane);
   glm::vec3 origin, direction;
   paneRay(camera_, viewportPane(pane), screen, origin, direction);
   const engine::RayHit hit = views_.ray_cast.cast(Eigen::Vector3f(origin.x, origin.y, origin.z),
@@ -141,34 +143,22 @@ void Studio::viewportInput() {
   const ImGuiIO& io = ImGui::GetIO();
   const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
   const bool hovered = ImGui::IsItemHovered(), active = ImGui::IsItemActive();
-  if (hovered && io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel);
-  const bool owns_stroke = stroke_ && views_.stroke_pane >= 0;
-  if (!active) {
-    views_.orbiting = false;
-    if (owns_stroke) paintInput(false, std::nullopt);
-    return;
-  }
-  const ImVec2 d = io.MouseDelta;
-  const bool left = ImGui::IsMouseDown(ImGuiMouseButton_Left);
-  // Camera first: Alt+LMB / RMB orbit, MMB pan, Alt+RMB zoom (Maya); a drag that began as a camera move stays one.
-  if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && io.KeyAlt) views_.orbiting = true;
-  if (ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
-    camera_.pan(d.x, d.y, viewport_rect_.size().y);
-  } else if (io.KeyAlt && ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
-    camera_.zoom((d.x + d.y) * 0.02f);
-  } else if (ImGui::IsMouseDown(ImGuiMouseButton_Right) || (left && views_.orbiting)) {
-    camera_.orbit(d.x, d.y);
-  } else if (left && (owns_stroke || !stroke_)) {
+  // The camera first: what it takes does not paint.
+  const bool camera = camera_tool_.viewportInput(camera_, hovered, active, viewport_rect_.size().y);
+  const bool owns_stroke = paint_.pane() >= 0;
+  const bool left = active && ImGui::IsMouseDown(ImGuiMouseButton_Left);
+  if (!camera && left && (owns_stroke || !paint_.stroking())) {
     // LMB on the head paints: the ray through the cursor gives the surface point, its triangle a UV.
-    if (!stroke_) {
-      views_.stroke_pane = viewportPaneAt(mouse);
-      if (views_.stroke_pane < 0) return;
-      prepareRayCast(views_.stroke_pane);
+    int pane = paint_.pane();
+    if (!paint_.stroking()) {
+      pane = viewportPaneAt(mouse);
+      if (pane < 0) return;
+      prepareRayCast(pane);
     }
-    paintInput(true, viewportSurfaceUv(mouse));
+    paintInput({true, viewportSurfaceUv(mouse), pane, io.DeltaTime});
     return;
   }
-  if (owns_stroke && !left) paintInput(false, std::nullopt);
+  if (owns_stroke && !left) paintInput({});
 }
 
 void Studio::drawViewport(const ScreenRect& rect) {
@@ -200,7 +190,7 @@ void Studio::drawViewport(const ScreenRect& rect) {
       std::snprintf(text, sizeof text, "Perspective  |  localized blend (GPU)  |  frame %d", clock_.frame());
       overlayText(draw, corner, IM_COL32(200, 205, 215, 255), text);
     }
-    if (ImGui::IsItemHovered() && !ImGui::GetIO().KeyAlt && !views_.orbiting) {
+    if (ImGui::IsItemHovered() && !ImGui::GetIO().KeyAlt && !camera_tool_.orbiting()) {
       // The brush as a screen circle of its UV radius at the UV view's scale would mislead here: show the cursor.
       const ImVec2 m = ImGui::GetIO().MousePos;
       draw->AddCircle(m, 5.0f * options_.ui_scale, IM_COL32(255, 255, 255, 200), 16, 1.5f);
@@ -250,68 +240,13 @@ void Studio::drawViewport(const ScreenRect& rect) {
 
 // [SECTION] UV view
 
-int Studio::markerAt(const glm::vec2& screen) const {
-  const Document& doc = *document_;
-  int nearest = -1;
-  float best = 7.0f * options_.ui_scale;
-  for (int q = 0; q < static_cast<int>(doc.marker_points.size()) && q < doc.marker_uv.rows(); ++q) {
-    if (doc.marker_points[q].face < 0) continue;
-    const float d = glm::length(uvToScreen({doc.marker_uv(q, 0), doc.marker_uv(q, 1)}) - screen);
-    if (d < best) best = d, nearest = q;
-  }
-  return nearest;
-}
-
-void Studio::markerDragInput(bool hovered, bool active, const glm::vec2& mouse) {
-  Document& doc = *document_;
-  const ImGuiIO& io = ImGui::GetIO();
-  if (views_.drag_marker < 0) {
-    // A click on a marker dot (not Alt, no stroke) grabs it, with the marker tool on or Shift held.
-    if (!hovered || stroke_ || io.KeyAlt || !(display_.drag_markers || io.KeyShift) || !display_.show_markers ||
-        !ImGui::IsMouseClicked(ImGuiMouseButton_Left))
-      return;
-    const int q = markerAt(mouse);
-    if (q < 0) return;
-    views_.drag_marker = q;
-    views_.drag_before = ProjectPoses::of(doc.project);
-    views_.drag_offset = glm::vec2(doc.marker_uv(q, 0), doc.marker_uv(q, 1)) - screenToUv(mouse);
-    selected_marker_ = q;
-    markers_dirty_ = true;
-    return;
-  }
-  const int q = views_.drag_marker;
-  const std::string& name = doc.project.face_markers[q];
-  if (active && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-    // Follow the mouse, but only over the paintable layout: a marker off it would have no cell and no surface point.
-    const glm::vec2 uv = screenToUv(mouse) + views_.drag_offset;
-    const engine::UvCoverage& coverage = doc.coverage;
-    if (uv.x < 0.0f || uv.x >= 1.0f || uv.y <= 0.0f || uv.y > 1.0f || coverage.covered.empty()) return;
-    const int x = std::min(static_cast<int>(uv.x * coverage.width), coverage.width - 1);
-    const int y = std::min(static_cast<int>((1.0f - uv.y) * coverage.height), coverage.height - 1);
-    if (!coverage.at(x, y)) return;
-    doc.project.marker_uv[name] = Eigen::Vector2d(uv.x, uv.y);
-    doc.marker_uv.row(q) << uv.x, uv.y;
-    markers_dirty_ = true;
-    return;
-  }
-  // Released: one undo step (ProjectEditCommand bumps project_revision, so the cells, m_k(q) and the solve follow).
-  const Eigen::Vector2d before =
-      views_.drag_before->marker_uv.count(name) ? views_.drag_before->marker_uv.at(name) : Eigen::Vector2d(-1.0, -1.0);
-  const auto now = doc.project.marker_uv.find(name);
-  if (now != doc.project.marker_uv.end() && now->second != before)
-    doc.undo.pushCommand(std::make_unique<ProjectEditCommand>(&doc, std::move(*views_.drag_before), "Move " + name));
-  views_.drag_before.reset();
-  views_.drag_marker = -1;
-  markers_dirty_ = true;
-}
-
 void Studio::drawUvView(const ScreenRect& rect) {
   ImGui::SetNextWindowPos(ImVec2(rect.min.x, rect.min.y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(rect.size().x, rect.size().y), ImGuiCond_Always);
   ImGui::Begin("UV / Masks", nullptr, kViewFlags);
   if (!document_) {
     ImGui::TextDisabled("no project");
-    uv_rect_ = {};
+    uv_camera_.rect = {};
     ImGui::End();
     return;
   }
@@ -321,7 +256,7 @@ void Studio::drawUvView(const ScreenRect& rect) {
   ImGui::Checkbox("Cells", &display_.marker_cells);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Voronoi cells of the markers, coloured by m_k(q) of the brush region");
   ImGui::SameLine();
-  if (ImGui::Checkbox("Heat", &display_.residual_heat)) markers_dirty_ = views_.residuals_dirty = true;
+  if (ImGui::Checkbox("Heat", &display_.residual_heat)) views_.residuals_dirty = true;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Marker dots coloured by the current frame's fit |S w - t| (mm)");
   ImGui::SameLine();
   const int region = std::clamp(brush_.region, 0, doc.regionCount() - 1);
@@ -332,26 +267,18 @@ void Studio::drawUvView(const ScreenRect& rect) {
   const char* modes[] = {"Paint", "Erase", "Smooth", "Fill"};
   ImGui::Text("%s %s  r %.3f  %s", modes[static_cast<int>(brush_.mode)], doc.masks.region_names[region].c_str(),
               brush_.radius, mirror_ ? "mirror" : "");
-  uv_rect_ = canvas("##uvview", uv_zoom_ > 0.0f ? uv_texture_ : 0);
-  if (uv_zoom_ <= 0.0f) fitUvView();
+  uv_camera_.rect = canvas("##uvview", uv_camera_.zoom > 0.0f ? uv_texture_ : 0);
+  if (uv_camera_.zoom <= 0.0f) uv_camera_.fit();
   const ImGuiIO& io = ImGui::GetIO();
   const glm::vec2 mouse(io.MousePos.x, io.MousePos.y);
   const bool hovered = ImGui::IsItemHovered(), active = ImGui::IsItemActive();
-  if (hovered && io.MouseWheel != 0.0f) {
-    // Zoom about the cursor: the UV under it stays put.
-    const glm::vec2 before = screenToUv(mouse);
-    uv_zoom_ = std::clamp(uv_zoom_ * std::exp(io.MouseWheel * 0.15f), 20.0f, 200000.0f);
-    uv_centre_ += before - screenToUv(mouse);
-  }
-  const bool pan = active && (ImGui::IsMouseDown(ImGuiMouseButton_Middle) ||
-                              (io.KeyAlt && ImGui::IsMouseDown(ImGuiMouseButton_Left)));
-  if (pan) uv_centre_ -= glm::vec2(io.MouseDelta.x, -io.MouseDelta.y) / uv_zoom_;
-  markerDragInput(hovered, active, mouse);
+  // The camera, then the marker tool, then the brush.
+  const bool pan = camera_tool_.uvViewInput(uv_camera_, hovered, active, mouse);
+  marker_tool_.input(doc, uv_camera_, markerToolSettings(), hovered, active, mouse, paint_.stroking());
   // The UV view paints unless the 3D view owns the open stroke or a marker is being dragged.
-  if (views_.drag_marker < 0 && !(stroke_ && views_.stroke_pane >= 0)) {
+  if (marker_tool_.dragged() < 0 && paint_.pane() < 0) {
     const bool down = active && !pan && ImGui::IsMouseDown(ImGuiMouseButton_Left);
-    if (down && !stroke_) views_.stroke_pane = -1;
-    paintInput(down, screenToUv(mouse));
+    paintInput({down, uv_camera_.screenToUv(mouse), -1, io.DeltaTime});
   }
   drawUvOverlays(hovered, mouse);
   ImGui::End();
@@ -361,21 +288,26 @@ void Studio::drawUvOverlays(bool hovered, const glm::vec2& mouse) {
   Document& doc = *document_;
   const ImGuiIO& io = ImGui::GetIO();
   ImDrawList* draw = ImGui::GetWindowDrawList();
-  draw->PushClipRect(ImVec2(uv_rect_.min.x, uv_rect_.min.y), ImVec2(uv_rect_.max.x, uv_rect_.max.y), true);
+  draw->PushClipRect(ImVec2(uv_camera_.rect.min.x, uv_camera_.rect.min.y),
+                     ImVec2(uv_camera_.rect.max.x, uv_camera_.rect.max.y), true);
   if (mirror_) {
-    const glm::vec2 top = uvToScreen({0.5f, 1.0f}), bottom = uvToScreen({0.5f, 0.0f});
+    const glm::vec2 top = uv_camera_.uvToScreen({0.5f, 1.0f}), bottom = uv_camera_.uvToScreen({0.5f, 0.0f});
     draw->AddLine(ImVec2(top.x, top.y), ImVec2(bottom.x, bottom.y), IM_COL32(255, 200, 80, 110), 1.0f);
   }
-  const int grab = hovered && !stroke_ && views_.drag_marker < 0 && display_.show_markers ? markerAt(mouse) : -1;
-  if (views_.drag_marker >= 0 || (grab >= 0 && (display_.drag_markers || io.KeyShift) && !io.KeyAlt)) {
+  const bool stroking = paint_.stroking();
+  const int dragged = marker_tool_.dragged();
+  const int grab = hovered && !stroking && dragged < 0 && display_.show_markers
+                       ? MarkerTool::markerAt(doc, uv_camera_, mouse, options_.ui_scale)
+                       : -1;
+  if (dragged >= 0 || (grab >= 0 && (display_.drag_markers || io.KeyShift) && !io.KeyAlt)) {
     ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
-  } else if ((hovered || stroke_) && !(stroke_ && views_.stroke_pane >= 0)) {
-    const float radius = brush_.radius * uv_zoom_;
+  } else if ((hovered || stroking) && paint_.pane() < 0) {
+    const float radius = brush_.radius * uv_camera_.zoom;
     draw->AddCircle(ImVec2(mouse.x, mouse.y), radius, IM_COL32(255, 255, 255, 200), 48, 1.5f);
     draw->AddCircle(ImVec2(mouse.x, mouse.y), radius * brush_.hardness, IM_COL32(255, 255, 255, 70), 48, 1.0f);
     if (mirror_) {
-      const glm::vec2 uv = screenToUv(mouse);
-      const glm::vec2 m = uvToScreen({1.0f - uv.x, uv.y});
+      const glm::vec2 uv = uv_camera_.screenToUv(mouse);
+      const glm::vec2 m = uv_camera_.uvToScreen({1.0f - uv.x, uv.y});
       draw->AddCircle(ImVec2(m.x, m.y), radius, IM_COL32(255, 200, 80, 160), 48, 1.0f);
     }
   }
@@ -383,10 +315,10 @@ void Studio::drawUvOverlays(bool hovered, const glm::vec2& mouse) {
   const int region = std::clamp(brush_.region, 0, doc.regionCount() - 1);
   views_.cell_hover = CellHover{};
   views_.cell_hover.region = region;
-  const int shown = views_.drag_marker >= 0 ? views_.drag_marker : grab;
+  const int shown = dragged >= 0 ? dragged : grab;
   int cell = -1;
-  if (hovered && !stroke_ && shown < 0 && display_.marker_cells && doc.markers_complete && !doc.cells.label.empty()) {
-    const glm::vec2 uv = screenToUv(mouse);
+  if (hovered && !stroking && shown < 0 && display_.marker_cells && doc.markers_complete && !doc.cells.label.empty()) {
+    const glm::vec2 uv = uv_camera_.screenToUv(mouse);
     const int x = static_cast<int>(std::floor(uv.x * doc.cells.width));
     const int y = static_cast<int>(std::floor((1.0f - uv.y) * doc.cells.height));
     if (x >= 0 && x < doc.cells.width && y >= 0 && y < doc.cells.height) cell = doc.cells.at(x, y);
@@ -411,7 +343,7 @@ void Studio::drawUvOverlays(bool hovered, const glm::vec2& mouse) {
   // Legend for the heat: the colour ramp from 0 to the full-heat residual.
   if (display_.residual_heat) {
     const float s = options_.ui_scale, w = 150.0f * s, h = 10.0f * s;
-    const ImVec2 at(uv_rect_.min.x + 10.0f * s, uv_rect_.max.y - 30.0f * s);
+    const ImVec2 at(uv_camera_.rect.min.x + 10.0f * s, uv_camera_.rect.max.y - 30.0f * s);
     const int steps = 16;
     for (int i = 0; i < steps; ++i) {
       const float t0 = static_cast<float>(i) / steps, t1 = static_cast<float>(i + 1) / steps;
@@ -433,72 +365,16 @@ void Studio::drawUvOverlays(bool hovered, const glm::vec2& mouse) {
   draw->PopClipRect();
 }
 
-// [SECTION] Display settings of these views (drawn in the sidebar's Display section)
-
-void Studio::drawViewSettings() {
-  ImGui::Checkbox("Marker cells", &display_.marker_cells);
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("The markers' UV Voronoi cells, coloured by m_k(q) of the brush region; hover for the values");
-  ImGui::SameLine();
-  ImGui::Checkbox("Residual heat", &display_.residual_heat);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Marker dots coloured by how well the current frame fits them (mm)");
-  if (display_.residual_heat) {
-    ImGui::SetNextItemWidth(120.0f * options_.ui_scale);
-    ImGui::SliderFloat("Heat max", &display_.heat_max_mm, 0.0f, 10.0f,
-                       display_.heat_max_mm > 0.0f ? "%.2f mm" : "auto");
-  }
-  ImGui::Checkbox("Global | localized", &display_.side_by_side);
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Split the 3D view: the global solve (one region) left, the localized solve right");
-  ImGui::SameLine();
-  ImGui::Checkbox("Move markers", &display_.drag_markers);
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Click-drag a marker dot in the UV view to move its UV (Shift+drag does it with this off; "
-                      "off, strokes paint over the markers)");
-}
-
 // [SECTION] Strokes
 
-void Studio::paintInput(bool down, const std::optional<glm::vec2>& uv) {
-  Document& doc = *document_;
-  if (!down) {
-    if (stroke_) endStroke(false);
-    return;
-  }
-  if (!stroke_) {
-    if (stroke_cancelled_) return; // Esc cancelled the stroke this button press belongs to
-    if (regionSuggestion()) return; // the views preview suggested masks: paint after Accept or Cancel
-    doc.painter->setMirror(mirror_, 0.5f);
-    stroke_.emplace(*doc.painter, &doc.undo, brush_);
-    if (!stroke_->status()) {
-      setError(stroke_->status().text());
-      stroke_.reset();
-      return;
-    }
-    stroke_time_ = 0.0;
-    views_.live_weights_valid = false;
-    // Painting a region whose file could not be read makes it the user's: the next save writes it.
-    if (brush_.mode != engine::BrushMode::kSmooth && brush_.region < doc.regionCount())
-      std::erase(doc.unreadable_masks, doc.masks.region_names[brush_.region]);
-  }
-  stroke_time_ += ImGui::GetIO().DeltaTime;
-  if (!uv) return; // off the head or on a face without the paintable layout: no dab
-  engine::StrokeSample sample;
-  sample.uv = Eigen::Vector2f(uv->x, uv->y);
-  sample.time = stroke_time_;
-  const engine::Status status = stroke_->addSamples({&sample, 1});
+void Studio::paintInput(const PaintPointer& pointer) {
+  // While the views preview suggested masks no stroke opens: paint after Accept or Cancel.
+  const engine::Status status = paint_.input(*document_, brush_, mirror_, regionSuggestion() == nullptr, pointer);
   if (!status) setError(status.text());
 }
 
-void Studio::endStroke(bool cancel) {
-  if (!stroke_) return;
-  if (cancel)
-    stroke_->cancelStroke();
-  else
-    stroke_->endStroke();
-  stroke_.reset();
-  views_.stroke_pane = -1;
-  views_.live_weights_valid = false;
+MarkerToolSettings Studio::markerToolSettings() const {
+  return {display_.drag_markers, display_.show_markers, options_.ui_scale};
 }
 
 } // namespace studio

@@ -1,7 +1,7 @@
 #pragma once
-// ViewState: the studio's state for its views beyond painting in the UV view - the ray cast for painting on the 3D
-// mesh, the live single-frame re-solve while painting, residual heat, marker dragging, the cell view's hover and the
-// global solve for the side-by-side comparison. Caches of engine data; the Document stays the source of truth.
+// ViewState: the studio's state for its views beyond the tools' own - the ray cast for painting on the 3D mesh, the
+// live single-frame re-solve while painting, residual heat, the cell view's hover and the global solve for the
+// side-by-side comparison. Caches of engine data; the Document stays the source of truth.
 #include <Eigen/Core>
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -14,7 +14,6 @@
 #include "engine/live_mask_weights.h"
 #include "engine/localized_blend.h"
 #include "engine/mesh_ray_cast.h"
-#include "project_edit_command.h"
 #include "solve_job.h"
 
 namespace studio {
@@ -35,12 +34,10 @@ struct ViewState {
   std::unique_ptr<engine::LocalizedBlend> cpu_blend; // the blended surface on the CPU (the GPU draws it)
   std::uint64_t cpu_blend_revision = 0;
   engine::Mesh::RowsX3f blended;
-  int stroke_pane = -1; // the 3D pane a stroke started in (-1: the stroke is in the UV view)
-  bool orbiting = false;
 
   // [SECTION] Live feedback while painting
   engine::LiveMaskWeights live_weights;
-  bool live_weights_valid = false; // reset() ran for the open stroke
+  std::uint64_t live_weights_stroke = 0; // the stroke (PaintTool::strokes) live_weights was reset() for; 0 = none
   engine::FrameResolve frame_resolve;
   // The setup frame_resolve was built from (held, so a later setup can never reuse its address).
   std::shared_ptr<const engine::RetargetSetup> frame_resolve_setup;
@@ -63,17 +60,10 @@ struct ViewState {
   bool heat_side_by_side = false;                // ... with the global pane's own heat
   int residual_frame = -1, residual_solves = -1; // what the residuals were computed for
   std::uint64_t residual_solve = 0;
-
-  // [SECTION] Marker drag (UV view)
-  int drag_marker = -1;
-  std::optional<ProjectPoses> drag_before;
-  glm::vec2 drag_offset{0.0f}; // marker UV minus the UV under the mouse at the grab
+  std::uint64_t residuals_revision = 0; // bumped whenever the residuals (and so the heat colours) are recomputed
 
   // [SECTION] Cell view
   CellHover cell_hover;
-  bool cells_uploaded = false;
-  std::uint64_t cells_project_revision = 0;
-  std::vector<float> cell_values;
 
   // [SECTION] Global solve for the side-by-side view
   SolveJob compare_job;
@@ -81,9 +71,8 @@ struct ViewState {
   bool compare_started = false;
   int compare_take = -1;
   std::uint64_t compare_project_revision = 0;
-  Eigen::MatrixXf compare_weights; // #K by #S
-  int compare_uploaded_frame = -1;
-  bool compare_dirty = true;
+  Eigen::MatrixXf compare_weights;    // #K by #S, of the global solve's current frame
+  std::uint64_t compare_revision = 0; // bumped when the global solve lands or is dropped
 };
 
 } // namespace studio

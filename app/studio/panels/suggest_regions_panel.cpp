@@ -3,20 +3,18 @@
 // [SECTION] Parameters
 // [SECTION] Regions
 // [SECTION] Report
-#include "suggest_regions_panel.h"
+#include "panels/suggest_regions_panel.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <imgui.h>
 #include <string>
 
-#include "studio.h"
+#include "panels/panel_widgets.h"
+#include "region_palette_colour.h"
 
 namespace studio {
 namespace {
-
-const ImVec4 kErrorColour(1.0f, 0.45f, 0.4f, 1.0f);
-const ImVec4 kWarningColour(1.0f, 0.75f, 0.3f, 1.0f);
 
 const char* sideName(engine::FaceSide side) {
   switch (side) {
@@ -59,11 +57,7 @@ bool drawParameters(SuggestRegionsUi& ui, const Document& doc) {
   } else {
     compute = ImGui::Button("Compute");
   }
-  if (!ui.error.empty()) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextColored(kErrorColour, "%s", ui.error.c_str());
-    ImGui::PopTextWrapPos();
-  }
+  if (!ui.error.empty()) wrappedText(kErrorColour, ui.error);
   return compute;
 }
 
