@@ -2,6 +2,8 @@
 // hands it, edits only its own UI state, and asks for everything else through StudioActions (here a recorder).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <imgui_internal.h> // the items' ids, to find where to click
 #include <map>
 #include <memory>
@@ -320,6 +322,19 @@ TEST(StudioPanels, TimelineScrubsTheClockAndPicksATakeThroughTheActions) {
   frame(ImVec2(450.0f, scrub->y), false, draw);
   EXPECT_NEAR(clock.frame(), 150, 10);
   EXPECT_TRUE(f.actions.calls.empty()) << "the transport is the clock's, not the studio's";
+}
+
+TEST(StudioPanels, NoPanelOrToolSeesTheStudio) {
+  // The panels and tools get what they need through their contexts and arguments, never the Studio class.
+  int files = 0;
+  for (const char* folder : {"app/studio/panels", "app/studio/tools"})
+    for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(MOCAPBLEND_SOURCE_DIR) / folder)) {
+      std::ifstream in(entry.path());
+      for (std::string line; std::getline(in, line);)
+        EXPECT_EQ(line.find("#include \"studio.h\""), std::string::npos) << entry.path() << ": " << line;
+      ++files;
+    }
+  EXPECT_GE(files, 10);
 }
 
 } // namespace
