@@ -7,13 +7,13 @@
 #include <map>
 
 #include "bench_markers.h"
-#include "engine/c3d_writer.h"
-#include "engine/paintable_faces.h"
-#include "engine/project.h"
-#include "engine/sample_head.h"
-#include "engine/sample_markers.h"
-#include "engine/synthetic_take.h"
-#include "engine/take_basis_suggestion.h"
+#include "engine/io/c3d_writer.h"
+#include "engine/project/paintable_faces.h"
+#include "engine/project/project.h"
+#include "engine/sample/sample_head.h"
+#include "engine/sample/sample_markers.h"
+#include "engine/sample/synthetic_take.h"
+#include "engine/suggest/take_basis_suggestion.h"
 
 namespace {
 

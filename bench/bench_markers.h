@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/sample_head.h"
-#include "engine/sample_markers.h"
-#include "engine/synthetic_take.h"
+#include "engine/sample/sample_head.h"
+#include "engine/sample/sample_markers.h"
+#include "engine/sample/synthetic_take.h"
 
 namespace bench {
 

@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "engine/localized_blend.h"
-#include "engine/marker_cells.h"
-#include "engine/marker_region_weights.h"
-#include "engine/rig.h"
-#include "engine/uv_coverage.h"
-#include "engine/vertex_region_weights.h"
+#include "engine/mask/marker_cells.h"
+#include "engine/mask/marker_region_weights.h"
+#include "engine/mask/uv_coverage.h"
+#include "engine/mask/vertex_region_weights.h"
+#include "engine/project/rig.h"
+#include "engine/solve/localized_blend.h"
 
 namespace {
 

@@ -20,14 +20,14 @@
 #include <string>
 #include <vector>
 
-#include "engine/c3d_writer.h"
-#include "engine/gltf_writer.h"
-#include "engine/mask_png_writer.h"
-#include "engine/project.h"
-#include "engine/region_rig.h"
-#include "engine/retarget.h"
-#include "engine/synthetic_take.h"
-#include "engine/take_weights.h"
+#include "engine/export/gltf_writer.h"
+#include "engine/io/c3d_writer.h"
+#include "engine/io/mask_png_writer.h"
+#include "engine/project/project.h"
+#include "engine/sample/synthetic_take.h"
+#include "engine/solve/region_rig.h"
+#include "engine/solve/retarget.h"
+#include "engine/solve/take_weights.h"
 #include "ict_fixture.h"
 
 namespace {

@@ -14,12 +14,12 @@
 #include <string>
 #include <vector>
 
-#include "engine/livelink_csv_writer.h"
-#include "engine/livelink_mapping.h"
-#include "engine/maya_anim_writer.h"
-#include "engine/region_shape_targets.h"
-#include "engine/take_weights.h"
-#include "engine/weights_json_writer.h"
+#include "engine/export/livelink_csv_writer.h"
+#include "engine/export/livelink_mapping.h"
+#include "engine/export/maya_anim_writer.h"
+#include "engine/export/region_shape_targets.h"
+#include "engine/export/weights_json_writer.h"
+#include "engine/solve/take_weights.h"
 
 namespace {
 

@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <memory>
 
-#include "engine/mask_suggestion.h"
-#include "engine/mirror_plane.h"
-#include "engine/region_label_masks.h"
+#include "engine/suggest/mask_suggestion.h"
+#include "engine/suggest/mirror_plane.h"
+#include "engine/suggest/region_label_masks.h"
 #include "ict_fixture.h"
 
 namespace {

@@ -8,12 +8,12 @@
 #include <span>
 #include <vector>
 
-#include "engine/brush.h"
-#include "engine/mask_image.h"
-#include "engine/mask_painter.h"
-#include "engine/mask_undo_stack.h"
-#include "engine/paint_stroke.h"
-#include "engine/stroke_undo_scope.h"
+#include "engine/mask/mask_image.h"
+#include "engine/paint/brush.h"
+#include "engine/paint/mask_painter.h"
+#include "engine/paint/mask_undo_stack.h"
+#include "engine/paint/paint_stroke.h"
+#include "engine/paint/stroke_undo_scope.h"
 
 namespace {
 

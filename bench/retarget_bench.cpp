@@ -6,16 +6,16 @@
 #include <map>
 
 #include "bench_markers.h"
-#include "engine/c3d_writer.h"
-#include "engine/mask_png_writer.h"
-#include "engine/obj_mesh_writer.h"
-#include "engine/project.h"
-#include "engine/retarget.h"
-#include "engine/sample_head.h"
-#include "engine/sample_markers.h"
-#include "engine/sample_masks.h"
-#include "engine/synthetic_take.h"
-#include "engine/take_io.h"
+#include "engine/io/c3d_writer.h"
+#include "engine/io/mask_png_writer.h"
+#include "engine/io/obj_mesh_writer.h"
+#include "engine/io/take_io.h"
+#include "engine/project/project.h"
+#include "engine/sample/sample_head.h"
+#include "engine/sample/sample_markers.h"
+#include "engine/sample/sample_masks.h"
+#include "engine/sample/synthetic_take.h"
+#include "engine/solve/retarget.h"
 
 namespace {
 
@@ -63,27 +63,33 @@ fs::path benchProject() {
   project.rig.neutral = dir / "neutral.obj";
   engine::writeObjMesh(project.rig.neutral, mesh);
   // retargeting reads only the neutral's UV layout; the shapes' geometry comes from the training take
-  for (const auto& name : names) project.rig.shapes.push_back({name, {project.rig.neutral}});
+  for (const auto& name : names)
+    project.rig.shapes.push_back({name, {project.rig.neutral}});
   project.rig.mask_materials = {"M_Face"};
-  for (const auto& m : markers) project.face_markers.push_back(m.label);
-  for (const auto& m : head_markers) project.head_markers.push_back(m.label);
+  for (const auto& m : markers)
+    project.face_markers.push_back(m.label);
+  for (const auto& m : head_markers)
+    project.head_markers.push_back(m.label);
   project.marker_uv = uv;
 
   // training take: neutral then one frame per shape
   Eigen::MatrixXd training = Eigen::MatrixXd::Zero(kShapes, kShapes + 1);
-  for (int i = 0; i < kShapes; ++i) training(i, i + 1) = 1.0;
+  for (int i = 0; i < kShapes; ++i)
+    training(i, i + 1) = 1.0;
   engine::SyntheticTakeSpec spec;
   spec.rate = kRate;
   spec.noise_mm = 0.05;
   const fs::path training_path = dir / "training.c3d";
   engine::writeC3d(training_path, engine::synthesizeTake(mesh.V, deltas, training, all, spec));
   project.basis_neutral = {training_path, 0, 0};
-  for (int i = 0; i < kShapes; ++i) project.basis_shapes[names[i]] = {training_path, i + 1, i + 1};
+  for (int i = 0; i < kShapes; ++i)
+    project.basis_shapes[names[i]] = {training_path, i + 1, i + 1};
 
   // the performance: smoothly varying sparse weights, head motion, noise
   Eigen::MatrixXd weights = Eigen::MatrixXd::Zero(kShapes, kFrames);
   for (int f = 0; f < kFrames; ++f)
-    for (int i = 0; i < kShapes; i += 5) weights(i, f) = 0.1 * std::max(0.0, std::sin(0.002 * f * (i + 3) + i));
+    for (int i = 0; i < kShapes; i += 5)
+      weights(i, f) = 0.1 * std::max(0.0, std::sin(0.002 * f * (i + 3) + i));
   spec.noise_mm = 0.2;
   spec.head_motion = engine::wobblingHeadMotion(kFrames, kRate, Eigen::Vector3d(0, -80, -20), 6.0, 15.0);
   const fs::path take_path = dir / "performance.c3d";
@@ -140,11 +146,11 @@ void BM_RetargetSolveOnly(benchmark::State& state) {
   for (auto _ : state) {
     engine::retargetTake(setup, *take, "bench", [](int, const Eigen::MatrixXd&) { return std::string(); });
   }
-  state.counters["region_frames"] = benchmark::Counter(static_cast<double>(kFrames) * kRegions,
-                                                       benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["region_frames"] =
+      benchmark::Counter(static_cast<double>(kFrames) * kRegions, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_RetargetSolveOnly)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
 
-}  // namespace
+} // namespace
 
 BENCHMARK_MAIN();

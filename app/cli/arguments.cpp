@@ -64,4 +64,4 @@ bool Arguments::number(const std::string& name, std::optional<double>& out, std:
   return true;
 }
 
-}  // namespace cli
+} // namespace cli

@@ -9,7 +9,7 @@
 namespace cli {
 
 class Arguments {
- public:
+public:
   // @param[in] args          the words after the subcommand
   // @param[in] with_value    options that take a value ("--out")
   // @param[in] flags         options without a value ("--livelink")
@@ -26,11 +26,11 @@ class Arguments {
   // Parses a number option; false with `error` set when it is present but not a finite number.
   bool number(const std::string& name, std::optional<double>& out, std::string& error) const;
 
- private:
+private:
   std::vector<std::string> positionals_;
   std::map<std::string, std::string> values_;
   std::set<std::string> flags_;
   std::string error_;
 };
 
-}  // namespace cli
+} // namespace cli

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/status.h"
+#include "engine/core/status.h"
 
 namespace cli {
 
@@ -32,4 +32,4 @@ void warn(const std::string& text);
 // equals `where` ("main", or "batch:<take file name>"); does nothing otherwise (and in normal use).
 void testFault(const std::string& where);
 
-}  // namespace cli
+} // namespace cli

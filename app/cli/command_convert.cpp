@@ -3,8 +3,8 @@
 
 #include "arguments.h"
 #include "command.h"
-#include "engine/take_io.h"
-#include "engine/take_output.h"
+#include "engine/export/take_output.h"
+#include "engine/io/take_io.h"
 
 namespace cli {
 
@@ -12,12 +12,12 @@ int runConvert(const Words& words) {
   Arguments args;
   if (!args.parse(words, {"--out"}, {})) return fail("convert: " + args.error());
   if (args.help()) {
-    std::fputs(
-        "usage: mocapblend convert TAKE --out FILE.csv|FILE.trc\n"
-        "\n"
-        "Writes the take's marker trajectories (C3D, TRC or CSV in): every marker of the file, in file order,\n"
-        "in millimetres; missing samples are empty fields. CSV columns: frame,time,<marker>.x,<marker>.y,<marker>.z,...\n",
-        stdout);
+    std::fputs("usage: mocapblend convert TAKE --out FILE.csv|FILE.trc\n"
+               "\n"
+               "Writes the take's marker trajectories (C3D, TRC or CSV in): every marker of the file, in file order,\n"
+               "in millimetres; missing samples are empty fields. CSV columns: "
+               "frame,time,<marker>.x,<marker>.y,<marker>.z,...\n",
+               stdout);
     return 0;
   }
   if (args.positionals().size() != 1) return fail("convert: expected one TAKE");
@@ -32,4 +32,4 @@ int runConvert(const Words& words) {
   return 0;
 }
 
-}  // namespace cli
+} // namespace cli

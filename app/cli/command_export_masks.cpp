@@ -3,8 +3,8 @@
 
 #include "arguments.h"
 #include "command.h"
-#include "engine/mask_set_export.h"
-#include "engine/project.h"
+#include "engine/mask/mask_set_export.h"
+#include "engine/project/project.h"
 
 namespace cli {
 

@@ -4,9 +4,9 @@
 
 #include "arguments.h"
 #include "command.h"
-#include "engine/project.h"
-#include "engine/region_rig.h"
-#include "engine/region_rig_obj_export.h"
+#include "engine/export/region_rig_obj_export.h"
+#include "engine/project/project.h"
+#include "engine/solve/region_rig.h"
 
 namespace cli {
 namespace {

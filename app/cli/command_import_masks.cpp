@@ -3,7 +3,7 @@
 
 #include "arguments.h"
 #include "command.h"
-#include "engine/mask_set_import.h"
+#include "engine/mask/mask_set_import.h"
 
 namespace cli {
 

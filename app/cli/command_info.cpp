@@ -8,16 +8,16 @@
 
 #include "arguments.h"
 #include "command.h"
-#include "engine/mask_set.h"
-#include "engine/printable.h"
-#include "engine/project.h"
-#include "engine/region_influence.h"
-#include "engine/retarget.h"
-#include "engine/retarget_warnings.h"
-#include "engine/rig.h"
-#include "engine/take_io.h"
-#include "engine/take_output.h"
-#include "engine/vertex_region_weights.h"
+#include "engine/core/printable.h"
+#include "engine/export/take_output.h"
+#include "engine/io/take_io.h"
+#include "engine/mask/mask_set.h"
+#include "engine/mask/region_influence.h"
+#include "engine/mask/vertex_region_weights.h"
+#include "engine/project/project.h"
+#include "engine/project/rig.h"
+#include "engine/solve/retarget.h"
+#include "engine/solve/retarget_warnings.h"
 
 namespace cli {
 namespace {
@@ -201,7 +201,7 @@ int projectInfo(const std::string& path) {
   return fail(path + ": " + std::to_string(unique.size()) + " problem" + (unique.size() == 1 ? "" : "s") + " found");
 }
 
-}  // namespace
+} // namespace
 
 int runInfo(const Words& words) {
   Arguments args;
@@ -220,4 +220,4 @@ int runInfo(const Words& words) {
   return engine::lowerExtension(path) == ".json" ? projectInfo(path) : takeInfo(path);
 }
 
-}  // namespace cli
+} // namespace cli

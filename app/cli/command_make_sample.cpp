@@ -3,7 +3,7 @@
 
 #include "arguments.h"
 #include "command.h"
-#include "engine/sample_project.h"
+#include "engine/sample/sample_project.h"
 
 namespace cli {
 
@@ -29,4 +29,4 @@ int runMakeSample(const Words& words) {
   return 0;
 }
 
-}  // namespace cli
+} // namespace cli

@@ -4,9 +4,9 @@
 
 #include "arguments.h"
 #include "command.h"
-#include "engine/atomic_file.h"
-#include "engine/project.h"
-#include "engine/retarget.h"
+#include "engine/io/atomic_file.h"
+#include "engine/project/project.h"
+#include "engine/solve/retarget.h"
 
 namespace cli {
 
@@ -14,12 +14,11 @@ int runMarkerWeights(const Words& words) {
   Arguments args;
   if (!args.parse(words, {"--out"}, {})) return fail("marker-weights: " + args.error());
   if (args.help()) {
-    std::fputs(
-        "usage: mocapblend marker-weights PROJECT --out FILE.csv\n"
-        "\n"
-        "Writes m_k(q), the mean of each region mask over each face marker's UV Voronoi cell:\n"
-        "header marker,u,v,<region>..., one row per face marker in project order.\n",
-        stdout);
+    std::fputs("usage: mocapblend marker-weights PROJECT --out FILE.csv\n"
+               "\n"
+               "Writes m_k(q), the mean of each region mask over each face marker's UV Voronoi cell:\n"
+               "header marker,u,v,<region>..., one row per face marker in project order.\n",
+               stdout);
     return 0;
   }
   if (args.positionals().size() != 1) return fail("marker-weights: expected one PROJECT");
@@ -33,7 +32,8 @@ int runMarkerWeights(const Words& words) {
   project.faceMarkerUvs(uvs);
   auto status = engine::writeFileAtomically(*out, [&](std::ostream& stream) {
     stream << "marker,u,v";
-    for (const auto& m : project.masks) stream << ',' << m.region;
+    for (const auto& m : project.masks)
+      stream << ',' << m.region;
     stream << '\n';
     char buffer[64];
     auto number = [&](double value) {
@@ -44,7 +44,8 @@ int runMarkerWeights(const Words& words) {
       stream << project.face_markers[q];
       number(uvs[q].x());
       number(uvs[q].y());
-      for (Eigen::Index k = 0; k < weights.cols(); ++k) number(weights(static_cast<Eigen::Index>(q), k));
+      for (Eigen::Index k = 0; k < weights.cols(); ++k)
+        number(weights(static_cast<Eigen::Index>(q), k));
       stream << '\n';
     }
     return std::string();
@@ -52,4 +53,4 @@ int runMarkerWeights(const Words& words) {
   return status ? 0 : fail(status);
 }
 
-}  // namespace cli
+} // namespace cli

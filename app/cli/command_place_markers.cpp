@@ -7,12 +7,12 @@
 
 #include "arguments.h"
 #include "command.h"
-#include "engine/input_file.h"
-#include "engine/marker_placement.h"
-#include "engine/obj_mesh_reader.h"
-#include "engine/paintable_faces.h"
-#include "engine/project.h"
-#include "engine/retarget.h"
+#include "engine/io/input_file.h"
+#include "engine/io/obj_mesh_reader.h"
+#include "engine/project/paintable_faces.h"
+#include "engine/project/project.h"
+#include "engine/solve/retarget.h"
+#include "engine/suggest/marker_placement.h"
 
 namespace cli {
 namespace {
@@ -32,8 +32,7 @@ engine::Status readLandmarks(const std::string& path, const engine::Project& pro
   } catch (const nlohmann::json::exception& e) {
     return engine::Status::failure(path, std::string("not valid JSON: ") + e.what());
   }
-  if (!root.is_object())
-    return engine::Status::failure(path, "expected an object of marker name: vertex index");
+  if (!root.is_object()) return engine::Status::failure(path, "expected an object of marker name: vertex index");
   const auto index = [](const std::vector<std::string>& names, const std::string& name) {
     const auto it = std::find(names.begin(), names.end(), name);
     return it == names.end() ? -1 : static_cast<int>(it - names.begin());
@@ -60,7 +59,7 @@ engine::Status readLandmarks(const std::string& path, const engine::Project& pro
   return engine::Status::success();
 }
 
-}  // namespace
+} // namespace
 
 int runPlaceMarkers(const Words& words) {
   Arguments args;
@@ -119,4 +118,4 @@ int runPlaceMarkers(const Words& words) {
   return 0;
 }
 
-}  // namespace cli
+} // namespace cli

@@ -7,12 +7,12 @@
 
 #include "arguments.h"
 #include "command.h"
-#include "engine/fit_report.h"
-#include "engine/project.h"
-#include "engine/retarget.h"
-#include "engine/retarget_warnings.h"
-#include "engine/take_output.h"
-#include "engine/take_weights.h"
+#include "engine/export/take_output.h"
+#include "engine/project/project.h"
+#include "engine/solve/fit_report.h"
+#include "engine/solve/retarget.h"
+#include "engine/solve/retarget_warnings.h"
+#include "engine/solve/take_weights.h"
 #include "progress_bar.h"
 #include "solver_options.h"
 
@@ -41,7 +41,7 @@ constexpr const char* kHelp =
     "                      reproduces to within X (weight units); prints the kept/total ratio\n"
     "Options override the project's solver block.\n";
 
-}  // namespace
+} // namespace
 
 int runRetarget(const Words& words) {
   Arguments args;
@@ -64,7 +64,8 @@ int runRetarget(const Words& words) {
   if (!args.number("--tolerance", output.tolerance, problem)) return fail("retarget: " + problem);
   if (output.tolerance && *output.tolerance < 0.0) return fail("retarget: --tolerance must be >= 0");
   const std::filesystem::path out_path(*out);
-  if (const std::string bad = engine::checkOutput(out_path, output); !bad.empty()) return fail(out_path.string() + ": " + bad);
+  if (const std::string bad = engine::checkOutput(out_path, output); !bad.empty())
+    return fail(out_path.string() + ": " + bad);
 
   engine::Project project;
   if (auto s = engine::readProject(args.positionals()[0], project); !s) return fail(s);
@@ -111,7 +112,8 @@ int runRetarget(const Words& words) {
   if (!status) return fail(status);
   for (const auto& w : engine::setupWarnings(project, setup))
     warn(project.file.string() + ": " + w);
-  for (const auto& w : warnings) warn(w);
+  for (const auto& w : warnings)
+    warn(w);
   if (!report.empty()) std::printf("%s\n", report.c_str());
   std::printf("%s: %s\n", take_path.filename().c_str(), engine::fitReport(summary, setup.region_names).c_str());
   if (setup.stabilizer.enabled())
@@ -136,4 +138,4 @@ int runRetarget(const Words& words) {
   return 0;
 }
 
-}  // namespace cli
+} // namespace cli

@@ -6,10 +6,10 @@
 
 #include "arguments.h"
 #include "command.h"
-#include "engine/head_fit.h"
-#include "engine/project.h"
-#include "engine/rig.h"
-#include "engine/take_basis_suggestion.h"
+#include "engine/project/project.h"
+#include "engine/project/rig.h"
+#include "engine/solve/head_fit.h"
+#include "engine/suggest/take_basis_suggestion.h"
 
 namespace cli {
 namespace {

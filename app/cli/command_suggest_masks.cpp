@@ -5,14 +5,14 @@
 
 #include "arguments.h"
 #include "command.h"
-#include "engine/mask_png_reader.h"
-#include "engine/mask_set_export.h"
-#include "engine/mask_set_import.h"
-#include "engine/mask_suggestion.h"
-#include "engine/printable.h"
-#include "engine/project.h"
-#include "engine/region_preview.h"
-#include "engine/region_report.h"
+#include "engine/core/printable.h"
+#include "engine/io/mask_png_reader.h"
+#include "engine/mask/mask_set_export.h"
+#include "engine/mask/mask_set_import.h"
+#include "engine/project/project.h"
+#include "engine/suggest/mask_suggestion.h"
+#include "engine/suggest/region_preview.h"
+#include "engine/suggest/region_report.h"
 
 namespace cli {
 namespace {

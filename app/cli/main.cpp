@@ -8,7 +8,7 @@
 #include <string>
 
 #include "command.h"
-#include "engine/printable.h"
+#include "engine/core/printable.h"
 
 namespace cli {
 
@@ -17,7 +17,9 @@ int fail(const std::string& text) {
   std::fprintf(stderr, "mocapblend: error: %s\n", engine::printable(text).c_str());
   return 1;
 }
-int fail(const engine::Status& status) { return fail(status.text()); }
+int fail(const engine::Status& status) {
+  return fail(status.text());
+}
 void warn(const std::string& text) {
   std::fprintf(stderr, "mocapblend: warning: %s\n", engine::printable(text).c_str());
 }
@@ -27,7 +29,7 @@ void testFault(const std::string& where) {
   if (fault != nullptr && where == fault) throw std::runtime_error("test fault at " + where);
 }
 
-}  // namespace cli
+} // namespace cli
 
 namespace {
 
@@ -56,7 +58,7 @@ constexpr const char* kUsage =
 
 int runCommand(int argc, char** argv);
 
-}  // namespace
+} // namespace
 
 // No exception leaves main: whatever a command lets through (an allocation failure, a library's exception) ends as
 // one `mocapblend: error:` line and exit 1, never std::terminate.

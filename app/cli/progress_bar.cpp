@@ -28,4 +28,4 @@ void ProgressBar::update(double fraction) {
   std::fflush(stderr);
 }
 
-}  // namespace cli
+} // namespace cli

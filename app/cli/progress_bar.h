@@ -6,13 +6,13 @@
 namespace cli {
 
 class ProgressBar {
- public:
+public:
   explicit ProgressBar(std::string label);
   ~ProgressBar();
   // @param[in] fraction  0..1 done
   void update(double fraction);
 
- private:
+private:
   std::string label_;
   std::chrono::steady_clock::time_point start_;
   bool terminal_ = false;
@@ -20,4 +20,4 @@ class ProgressBar {
   int last_permille_ = -1;
 };
 
-}  // namespace cli
+} // namespace cli

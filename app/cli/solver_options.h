@@ -4,7 +4,7 @@
 #include <string>
 
 #include "arguments.h"
-#include "engine/retarget.h"
+#include "engine/solve/retarget.h"
 
 namespace cli {
 

@@ -3,8 +3,8 @@
 // (layer row 0 = the image's top row, as in MaskImage). Painting re-uploads only the dirty rectangle.
 #include <epoxy/gl.h>
 
-#include "engine/mask_image.h"
-#include "engine/texel_rect.h"
+#include "engine/core/texel_rect.h"
+#include "engine/mask/mask_image.h"
 
 namespace render {
 

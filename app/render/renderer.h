@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/marker_cells.h"
-#include "engine/mask_image.h"
-#include "engine/rig.h"
-#include "engine/texel_rect.h"
+#include "engine/core/texel_rect.h"
+#include "engine/mask/marker_cells.h"
+#include "engine/mask/mask_image.h"
+#include "engine/project/rig.h"
 
 namespace render {
 

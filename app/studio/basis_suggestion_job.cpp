@@ -1,6 +1,6 @@
 #include "basis_suggestion_job.h"
 
-#include "engine/retarget.h"
+#include "engine/solve/retarget.h"
 
 namespace studio {
 

@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "background_job.h"
-#include "engine/project.h"
-#include "engine/rig.h"
-#include "engine/status.h"
-#include "engine/take_basis_suggestion.h"
+#include "engine/core/status.h"
+#include "engine/project/project.h"
+#include "engine/project/rig.h"
+#include "engine/suggest/take_basis_suggestion.h"
 
 namespace studio {
 

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <system_error>
 
-#include "engine/file_transaction.h"
-#include "engine/marker_region_weights.h"
-#include "engine/mask_png_writer.h"
-#include "engine/vertex_normals.h"
+#include "engine/io/file_transaction.h"
+#include "engine/io/mask_png_writer.h"
+#include "engine/mask/marker_region_weights.h"
+#include "engine/project/vertex_normals.h"
 
 namespace studio {
 

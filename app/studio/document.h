@@ -8,16 +8,16 @@
 #include <string>
 #include <vector>
 
-#include "engine/marker_cells.h"
-#include "engine/mask_painter.h"
-#include "engine/mask_set.h"
-#include "engine/mask_undo_stack.h"
-#include "engine/project.h"
-#include "engine/region_influence.h"
-#include "engine/rig.h"
-#include "engine/status.h"
-#include "engine/uv_coverage.h"
-#include "engine/vertex_region_weights.h"
+#include "engine/core/status.h"
+#include "engine/mask/marker_cells.h"
+#include "engine/mask/mask_set.h"
+#include "engine/mask/region_influence.h"
+#include "engine/mask/uv_coverage.h"
+#include "engine/mask/vertex_region_weights.h"
+#include "engine/paint/mask_painter.h"
+#include "engine/paint/mask_undo_stack.h"
+#include "engine/project/project.h"
+#include "engine/project/rig.h"
 
 namespace studio {
 
@@ -39,7 +39,7 @@ struct Document {
   std::vector<engine::Mesh::RowsX3f> shape_normals; // #S normal deltas
   engine::VertexMaskSampling sampling;
   engine::ShapeMotion shape_motion; // |delta_i(v)| at the paintable vertices, for the region influence
-  engine::UvCoverage coverage; // at the masks' resolution
+  engine::UvCoverage coverage;      // at the masks' resolution
   Eigen::Vector3f bounds_min = Eigen::Vector3f::Zero(), bounds_max = Eigen::Vector3f::Zero();
 
   // [SECTION] Derived from the markers (recomputed when a marker's UV changes)

@@ -2,8 +2,8 @@
 
 #include <chrono>
 
-#include "engine/region_rig_cache.h"
-#include "engine/take_output.h"
+#include "engine/export/take_output.h"
+#include "engine/solve/region_rig_cache.h"
 #include "ui_wake.h"
 
 namespace studio {

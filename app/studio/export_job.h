@@ -10,10 +10,10 @@
 #include <string>
 #include <thread>
 
-#include "engine/project.h"
-#include "engine/region_rig.h"
-#include "engine/retarget.h"
-#include "engine/status.h"
+#include "engine/core/status.h"
+#include "engine/project/project.h"
+#include "engine/solve/region_rig.h"
+#include "engine/solve/retarget.h"
 
 namespace studio {
 

@@ -1,7 +1,7 @@
 #include "marker_placement_job.h"
 
-#include "engine/head_stabilizer.h"
-#include "engine/retarget.h"
+#include "engine/solve/head_stabilizer.h"
+#include "engine/solve/retarget.h"
 
 namespace studio {
 

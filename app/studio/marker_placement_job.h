@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "background_job.h"
-#include "engine/marker_placement.h"
-#include "engine/mesh.h"
-#include "engine/project.h"
-#include "engine/status.h"
+#include "engine/core/status.h"
+#include "engine/project/mesh.h"
+#include "engine/project/project.h"
+#include "engine/suggest/marker_placement.h"
 
 namespace studio {
 

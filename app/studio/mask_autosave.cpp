@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "engine/mask_recovery.h"
+#include "engine/mask/mask_recovery.h"
 #include "ui_wake.h"
 
 namespace studio {

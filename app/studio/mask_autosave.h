@@ -7,8 +7,8 @@
 #include <optional>
 #include <thread>
 
-#include "engine/mask_set.h"
-#include "engine/status.h"
+#include "engine/core/status.h"
+#include "engine/mask/mask_set.h"
 
 namespace studio {
 

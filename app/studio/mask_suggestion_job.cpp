@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <utility>
 
-#include "engine/marker_region_weights.h"
+#include "engine/mask/marker_region_weights.h"
 
 namespace studio {
 

@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "background_job.h"
-#include "engine/mask_suggestion.h"
-#include "engine/region_report.h"
-#include "engine/rig.h"
-#include "engine/status.h"
-#include "engine/vertex_region_weights.h"
+#include "engine/core/status.h"
+#include "engine/mask/vertex_region_weights.h"
+#include "engine/project/rig.h"
+#include "engine/suggest/mask_suggestion.h"
+#include "engine/suggest/region_report.h"
 
 namespace studio {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "document.h"
-#include "engine/undo_command.h"
+#include "engine/paint/undo_command.h"
 
 namespace studio {
 

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "basis_suggestion_job.h"
-#include "engine/head_fit.h"
 #include "engine/recent_projects.h"
+#include "engine/solve/head_fit.h"
 #include "file_browser.h"
 #include "marker_placement_job.h"
 #include "mask_autosave.h"

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/mask_swap_command.h"
-#include "engine/undo_command.h"
+#include "engine/paint/mask_swap_command.h"
+#include "engine/paint/undo_command.h"
 
 namespace studio {
 

@@ -2,7 +2,7 @@
 
 #include <array>
 
-#include "engine/region_palette.h"
+#include "engine/mask/region_palette.h"
 
 namespace studio {
 

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "document.h"
-#include "engine/marker_cells.h"
-#include "engine/texel_rect.h"
+#include "engine/core/texel_rect.h"
+#include "engine/mask/marker_cells.h"
 #include "render/renderer.h"
 
 namespace studio {

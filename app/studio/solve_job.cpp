@@ -2,8 +2,8 @@
 
 #include <chrono>
 
-#include "engine/retarget_warnings.h"
-#include "engine/take_io.h"
+#include "engine/io/take_io.h"
+#include "engine/solve/retarget_warnings.h"
 #include "ui_wake.h"
 
 namespace studio {

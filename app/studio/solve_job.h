@@ -12,10 +12,10 @@
 #include <thread>
 #include <vector>
 
-#include "engine/frame_targets.h"
-#include "engine/project.h"
-#include "engine/retarget.h"
-#include "engine/status.h"
+#include "engine/core/status.h"
+#include "engine/project/project.h"
+#include "engine/solve/frame_targets.h"
+#include "engine/solve/retarget.h"
 
 namespace studio {
 

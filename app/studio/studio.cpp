@@ -1,8 +1,8 @@
 #include "studio.h"
 
-#include "engine/add_mask_region.h"
 #include "engine/config_directory.h"
-#include "engine/remove_mask_region.h"
+#include "engine/mask/add_mask_region.h"
+#include "engine/mask/remove_mask_region.h"
 #include "region_edit_command.h"
 
 #include <GLFW/glfw3.h> // key codes only: the GLFW backend fills io.KeysDown[] with them

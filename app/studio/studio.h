@@ -22,7 +22,7 @@
 
 #include "display_settings.h"
 #include "document.h"
-#include "engine/brush.h"
+#include "engine/paint/brush.h"
 #include "export_job.h"
 #include "input_queue.h"
 #include "orbit_camera.h"

@@ -4,7 +4,7 @@
 // them are in studio_basis_panels.cpp.
 #include <algorithm>
 
-#include "engine/retarget_warnings.h"
+#include "engine/solve/retarget_warnings.h"
 #include "project_edit_command.h"
 #include "studio.h"
 

@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "engine/marker_residuals.h"
+#include "engine/solve/marker_residuals.h"
 #include "studio.h"
 
 namespace studio {

@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "engine/config_directory.h"
-#include "engine/mask_recovery.h"
+#include "engine/mask/mask_recovery.h"
 #include "project_edit_command.h"
 #include "region_edit_command.h"
 #include "studio.h"

@@ -5,7 +5,7 @@
 #include <system_error>
 #include <utility>
 
-#include "engine/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace studio {
 namespace {

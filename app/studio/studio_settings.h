@@ -4,8 +4,8 @@
 // <config folder>/studio.json: {"format": "mocapblend-studio-settings", "version": 1, "brush": {...}, ...}.
 #include <filesystem>
 
-#include "engine/brush.h"
-#include "engine/status.h"
+#include "engine/core/status.h"
+#include "engine/paint/brush.h"
 
 namespace studio {
 

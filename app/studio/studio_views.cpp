@@ -13,7 +13,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <imgui.h>
 
-#include "engine/surface_uv.h"
+#include "engine/project/surface_uv.h"
 #include "panels/panel_widgets.h"
 #include "studio.h"
 

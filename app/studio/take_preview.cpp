@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "engine/take_io.h"
+#include "engine/io/take_io.h"
 #include "ui_wake.h"
 
 namespace studio {

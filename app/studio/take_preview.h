@@ -8,8 +8,8 @@
 #include <mutex>
 #include <thread>
 
-#include "engine/status.h"
-#include "engine/take.h"
+#include "engine/core/status.h"
+#include "engine/io/take.h"
 
 namespace studio {
 

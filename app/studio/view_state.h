@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/frame_resolve.h"
-#include "engine/live_mask_weights.h"
-#include "engine/localized_blend.h"
-#include "engine/mesh_ray_cast.h"
+#include "engine/mask/live_mask_weights.h"
+#include "engine/project/mesh_ray_cast.h"
+#include "engine/solve/frame_resolve.h"
+#include "engine/solve/localized_blend.h"
 #include "solve_job.h"
 
 namespace studio {

@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "animface_project.h"
-#include "engine/project.h"
-#include "engine/retarget.h"
-#include "engine/take_weights.h"
+#include "engine/project/project.h"
+#include "engine/solve/retarget.h"
+#include "engine/solve/take_weights.h"
 #include "plot_png.h"
 #include "suggested_masks_project.h"
 

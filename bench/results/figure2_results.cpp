@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/project.h"
+#include "engine/project/project.h"
 #include "ict_one_sided_errors.h"
 #include "ict_one_sided_project.h"
 #include "plot_png.h"

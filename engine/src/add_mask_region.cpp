@@ -1,4 +1,4 @@
-#include "engine/add_mask_region.h"
+#include "engine/mask/add_mask_region.h"
 
 #include <cassert>
 #include <string>

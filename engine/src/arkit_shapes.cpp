@@ -1,4 +1,4 @@
-#include "engine/arkit_shapes.h"
+#include "engine/export/arkit_shapes.h"
 
 namespace engine {
 

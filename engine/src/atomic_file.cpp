@@ -1,12 +1,12 @@
-#include "engine/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 #include <cerrno>
 #include <fstream>
 #include <system_error>
 #include <unistd.h>
 
-#include "engine/file_transaction.h"
-#include "engine/input_file.h"
+#include "engine/io/file_transaction.h"
+#include "engine/io/input_file.h"
 
 namespace engine {
 
@@ -52,4 +52,4 @@ std::string writeFailure() {
   return "write failed: " + systemReason();
 }
 
-}  // namespace engine
+} // namespace engine

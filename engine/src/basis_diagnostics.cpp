@@ -1,4 +1,4 @@
-#include "engine/basis_diagnostics.h"
+#include "engine/suggest/basis_diagnostics.h"
 
 #include <algorithm>
 #include <cassert>

@@ -1,4 +1,4 @@
-#include "engine/basis_suggestion.h"
+#include "engine/suggest/basis_suggestion.h"
 
 #include <algorithm>
 #include <cassert>

@@ -1,4 +1,4 @@
-#include "engine/brush.h"
+#include "engine/paint/brush.h"
 
 #include <cassert>
 #include <cmath>

@@ -3,7 +3,7 @@
 #include <bit>
 #include <cstdint>
 
-#include "engine/c3d_processor.h"
+#include "engine/io/c3d_processor.h"
 
 namespace engine::detail {
 

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/c3d_processor.h"
+#include "engine/io/c3d_processor.h"
 
 namespace engine::detail {
 

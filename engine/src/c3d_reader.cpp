@@ -1,4 +1,4 @@
-#include "engine/c3d_reader.h"
+#include "engine/io/c3d_reader.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include "c3d_codec.h"
 #include "c3d_parameters.h"
-#include "engine/input_file.h"
+#include "engine/io/input_file.h"
 #include "take_labels.h"
 #include "take_units.h"
 

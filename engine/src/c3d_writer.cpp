@@ -1,4 +1,4 @@
-#include "engine/c3d_writer.h"
+#include "engine/io/c3d_writer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "c3d_codec.h"
-#include "engine/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace engine {
 

@@ -1,4 +1,4 @@
-#include "engine/csv_take_reader.h"
+#include "engine/io/csv_take_reader.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,8 @@
-#include "engine/csv_take_writer.h"
+#include "engine/io/csv_take_writer.h"
 
 #include <string>
 
-#include "engine/atomic_file.h"
+#include "engine/io/atomic_file.h"
 #include "take_text_numbers.h"
 #include "take_text_rows.h"
 

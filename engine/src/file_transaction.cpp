@@ -1,4 +1,4 @@
-#include "engine/file_transaction.h"
+#include "engine/io/file_transaction.h"
 
 #include <atomic>
 #include <cassert>
@@ -16,8 +16,8 @@
 #include <thread>
 #include <unistd.h>
 
-#include "engine/atomic_file.h"
-#include "engine/input_file.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/input_file.h"
 
 namespace engine {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "engine/fit_report.h"
+#include "engine/solve/fit_report.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "engine/frame_resolve.h"
+#include "engine/solve/frame_resolve.h"
 
 #include <cassert>
 

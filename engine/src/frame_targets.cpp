@@ -1,4 +1,4 @@
-#include "engine/frame_targets.h"
+#include "engine/solve/frame_targets.h"
 
 #include <cassert>
 #include <cmath>

@@ -5,8 +5,8 @@
 #include <cstring>
 #include <limits>
 
-#include "engine/gltf_vertex_split.h"
-#include "engine/vertex_normals.h"
+#include "engine/export/gltf_vertex_split.h"
+#include "engine/project/vertex_normals.h"
 
 namespace engine {
 namespace {

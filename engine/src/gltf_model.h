@@ -1,7 +1,7 @@
 #pragma once
 // The tinygltf model behind writeGltf(): built in memory, then serialized as .glb or .gltf + .bin.
-#include "engine/gltf_tinygltf.h"
-#include "engine/gltf_writer.h"
+#include "engine/export/gltf_tinygltf.h"
+#include "engine/export/gltf_writer.h"
 
 namespace engine {
 

@@ -1,3 +1,3 @@
 // The one translation unit that compiles tinygltf's implementation (see engine/gltf_tinygltf.h).
 #define TINYGLTF_IMPLEMENTATION
-#include "engine/gltf_tinygltf.h"
+#include "engine/export/gltf_tinygltf.h"

@@ -1,4 +1,4 @@
-#include "engine/gltf_vertex_split.h"
+#include "engine/export/gltf_vertex_split.h"
 
 #include <algorithm>
 #include <cassert>

@@ -1,4 +1,4 @@
-#include "engine/gltf_writer.h"
+#include "engine/export/gltf_writer.h"
 
 #include <cctype>
 #include <cmath>
@@ -9,8 +9,8 @@
 #include <system_error>
 #include <unistd.h>
 
-#include "engine/atomic_file.h"
-#include "engine/file_transaction.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/file_transaction.h"
 #include "gltf_model.h"
 
 namespace engine {

@@ -1,4 +1,4 @@
-#include "engine/head_fit.h"
+#include "engine/solve/head_fit.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "engine/head_stabilizer.h"
+#include "engine/solve/head_stabilizer.h"
 
 #include <cassert>
 #include <limits>
@@ -85,4 +85,4 @@ StabilizeResult HeadStabilizer::stabilize(const Take& take, const TakeBinding& b
   return result;
 }
 
-}  // namespace engine
+} // namespace engine

@@ -1,4 +1,4 @@
-#include "engine/input_file.h"
+#include "engine/io/input_file.h"
 
 #include <cerrno>
 #include <cstring>

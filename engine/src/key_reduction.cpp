@@ -1,4 +1,4 @@
-#include "engine/key_reduction.h"
+#include "engine/export/key_reduction.h"
 
 #include <algorithm>
 #include <cassert>

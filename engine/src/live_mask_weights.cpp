@@ -1,10 +1,10 @@
-#include "engine/live_mask_weights.h"
+#include "engine/mask/live_mask_weights.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 
-#include "engine/mask_bilinear.h"
+#include "engine/mask/mask_bilinear.h"
 
 namespace engine {
 namespace {

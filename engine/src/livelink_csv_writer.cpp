@@ -1,12 +1,12 @@
-#include "engine/livelink_csv_writer.h"
+#include "engine/export/livelink_csv_writer.h"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <cstdio>
 
-#include "engine/arkit_shapes.h"
-#include "engine/atomic_file.h"
+#include "engine/export/arkit_shapes.h"
+#include "engine/io/atomic_file.h"
 #include "number_text.h"
 
 namespace engine {

@@ -1,10 +1,10 @@
-#include "engine/livelink_mapping.h"
+#include "engine/export/livelink_mapping.h"
 
 #include <cassert>
 #include <cctype>
 
-#include "engine/arkit_shapes.h"
-#include "engine/region_side.h"
+#include "engine/export/arkit_shapes.h"
+#include "engine/mask/region_side.h"
 
 namespace engine {
 namespace {

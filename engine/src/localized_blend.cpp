@@ -1,10 +1,10 @@
-#include "engine/localized_blend.h"
+#include "engine/solve/localized_blend.h"
 
 #include <algorithm>
 #include <cassert>
 
-#include "engine/rig.h"
-#include "engine/thread_pool.h"
+#include "engine/core/thread_pool.h"
+#include "engine/project/rig.h"
 
 namespace engine {
 

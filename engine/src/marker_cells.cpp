@@ -1,4 +1,4 @@
-#include "engine/marker_cells.h"
+#include "engine/mask/marker_cells.h"
 
 #include <algorithm>
 #include <cassert>

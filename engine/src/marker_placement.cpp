@@ -1,4 +1,4 @@
-#include "engine/marker_placement.h"
+#include "engine/suggest/marker_placement.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -26,7 +26,7 @@ struct Triangles {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   double cell = 1.0;
   Eigen::Vector3i dims = Eigen::Vector3i::Ones();
-  std::vector<std::vector<int>> cells;  // triangle indices per cell
+  std::vector<std::vector<int>> cells; // triangle indices per cell
 
   Eigen::Vector3i cellOf(const Eigen::Vector3d& p) const {
     Eigen::Vector3i index;
@@ -61,7 +61,8 @@ Triangles paintableTriangles(const Mesh& mesh, const std::vector<bool>& paintabl
   const Eigen::Vector3d extent = (hi - lo).cwiseMax(1e-12);
   tris.cell = std::max({4.0 * edge, extent.maxCoeff() / 256.0, 1e-12});
   tris.origin = lo;
-  for (int d = 0; d < 3; ++d) tris.dims[d] = std::max(1, static_cast<int>(std::ceil(extent[d] / tris.cell)));
+  for (int d = 0; d < 3; ++d)
+    tris.dims[d] = std::max(1, static_cast<int>(std::ceil(extent[d] / tris.cell)));
   tris.cells.resize(static_cast<size_t>(tris.dims.x()) * tris.dims.y() * tris.dims.z());
   for (size_t i = 0; i < tris.faces.size(); ++i) {
     const Eigen::Vector3d tlo = tris.a[i].cwiseMin(tris.b[i]).cwiseMin(tris.c[i]);
@@ -143,7 +144,7 @@ double icp(const Triangles& tris, const Eigen::Matrix3Xd& markers, Similarity& t
   return rms;
 }
 
-}  // namespace
+} // namespace
 
 Similarity fitSimilarity(const Eigen::Matrix3Xd& from, const Eigen::Matrix3Xd& to) {
   return fromMatrix(Eigen::umeyama(from, to, true));
@@ -176,7 +177,7 @@ Eigen::Vector3d closestPointBarycentric(const Eigen::Vector3d& p, const Eigen::V
     return {0, 1 - w, w};
   }
   const double denom = va + vb + vc;
-  if (!(std::abs(denom) > 0.0)) return {1, 0, 0};  // degenerate triangle: its first corner
+  if (!(std::abs(denom) > 0.0)) return {1, 0, 0}; // degenerate triangle: its first corner
   const double v = vb / denom, w = vc / denom;
   return {1 - v - w, v, w};
 }
@@ -261,7 +262,8 @@ Status placeMarkers(const Mesh& mesh, const std::vector<bool>& paintable, const 
     }
   }
   // compare starts by the residual relative to the aligned markers' own size (ICP could otherwise win by shrinking)
-  double marker_radius = std::sqrt((markers.colwise() - markers.rowwise().mean()).squaredNorm() / static_cast<double>(n));
+  double marker_radius =
+      std::sqrt((markers.colwise() - markers.rowwise().mean()).squaredNorm() / static_cast<double>(n));
   if (!(marker_radius > 0.0)) marker_radius = 1.0;
   double best_score = std::numeric_limits<double>::infinity();
   for (Similarity start : starts) {
@@ -292,4 +294,4 @@ Status placeMarkers(const Mesh& mesh, const std::vector<bool>& paintable, const 
   return Status::success();
 }
 
-}  // namespace engine
+} // namespace engine

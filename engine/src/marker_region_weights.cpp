@@ -1,9 +1,9 @@
-#include "engine/marker_region_weights.h"
+#include "engine/mask/marker_region_weights.h"
 
 #include <cassert>
 
-#include "engine/rig.h"
-#include "engine/uv_coverage.h"
+#include "engine/mask/uv_coverage.h"
+#include "engine/project/rig.h"
 #include "parallel_for.h"
 
 namespace engine {

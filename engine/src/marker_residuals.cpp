@@ -1,4 +1,4 @@
-#include "engine/marker_residuals.h"
+#include "engine/solve/marker_residuals.h"
 
 #include <cassert>
 #include <cmath>

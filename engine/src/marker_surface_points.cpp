@@ -1,4 +1,4 @@
-#include "engine/marker_surface_points.h"
+#include "engine/suggest/marker_surface_points.h"
 
 #include <algorithm>
 #include <cassert>

@@ -1,4 +1,4 @@
-#include "engine/mask_bilinear.h"
+#include "engine/mask/mask_bilinear.h"
 
 #include <algorithm>
 #include <cassert>

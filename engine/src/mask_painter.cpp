@@ -1,4 +1,4 @@
-#include "engine/mask_painter.h"
+#include "engine/paint/mask_painter.h"
 
 #include <algorithm>
 #include <cassert>

@@ -1,4 +1,4 @@
-#include "engine/mask_png_reader.h"
+#include "engine/io/mask_png_reader.h"
 
 #include <stb_image.h>
 
@@ -10,8 +10,8 @@
 #include <memory>
 #include <string>
 
-#include "engine/input_file.h"
-#include "engine/printable.h"
+#include "engine/core/printable.h"
+#include "engine/io/input_file.h"
 
 namespace engine {
 

@@ -1,4 +1,4 @@
-#include "engine/mask_png_writer.h"
+#include "engine/io/mask_png_writer.h"
 
 #include <png.h>
 
@@ -8,7 +8,7 @@
 #include <cstring>
 #include <vector>
 
-#include "engine/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace engine {
 

@@ -1,4 +1,4 @@
-#include "engine/mask_recovery.h"
+#include "engine/mask/mask_recovery.h"
 
 #include <cstdint>
 #include <cstdio>
@@ -7,7 +7,7 @@
 #include <string>
 #include <system_error>
 
-#include "engine/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace engine {
 namespace {

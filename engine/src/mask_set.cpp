@@ -1,9 +1,9 @@
-#include "engine/mask_set.h"
+#include "engine/mask/mask_set.h"
 
 #include <algorithm>
 #include <cstring>
 
-#include "engine/mask_png_reader.h"
+#include "engine/io/mask_png_reader.h"
 
 namespace engine {
 

@@ -1,4 +1,4 @@
-#include "engine/mask_set_export.h"
+#include "engine/mask/mask_set_export.h"
 
 #include <cctype>
 #include <cmath>
@@ -6,12 +6,12 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "engine/atomic_file.h"
-#include "engine/file_transaction.h"
-#include "engine/input_file.h"
-#include "engine/mask_png_reader.h"
-#include "engine/mask_png_writer.h"
-#include "engine/region_palette.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/file_transaction.h"
+#include "engine/io/input_file.h"
+#include "engine/io/mask_png_reader.h"
+#include "engine/io/mask_png_writer.h"
+#include "engine/mask/region_palette.h"
 
 namespace engine {
 namespace {

@@ -1,13 +1,13 @@
-#include "engine/mask_set_import.h"
+#include "engine/mask/mask_set_import.h"
 
 #include <fstream>
 #include <iterator>
 #include <system_error>
 
-#include "engine/atomic_file.h"
-#include "engine/mask_png_reader.h"
-#include "engine/mask_set_export.h"
-#include "engine/project.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/mask_png_reader.h"
+#include "engine/mask/mask_set_export.h"
+#include "engine/project/project.h"
 
 namespace engine {
 namespace {

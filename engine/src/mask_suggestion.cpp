@@ -1,4 +1,4 @@
-#include "engine/mask_suggestion.h"
+#include "engine/suggest/mask_suggestion.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <numeric>
 
-#include "engine/region_label_masks.h"
+#include "engine/suggest/region_label_masks.h"
 #include "region_names.h"
 #include "surface_clusters.h"
 

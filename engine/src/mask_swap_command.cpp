@@ -1,4 +1,4 @@
-#include "engine/mask_swap_command.h"
+#include "engine/paint/mask_swap_command.h"
 
 #include <algorithm>
 #include <cassert>

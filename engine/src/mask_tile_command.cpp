@@ -1,4 +1,4 @@
-#include "engine/mask_tile_command.h"
+#include "engine/paint/mask_tile_command.h"
 
 #include <cassert>
 #include <utility>

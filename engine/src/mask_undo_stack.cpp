@@ -1,4 +1,4 @@
-#include "engine/mask_undo_stack.h"
+#include "engine/paint/mask_undo_stack.h"
 
 #include <cassert>
 #include <utility>

@@ -1,11 +1,11 @@
-#include "engine/maya_anim_writer.h"
+#include "engine/export/maya_anim_writer.h"
 
 #include <cassert>
 #include <cctype>
 #include <cmath>
 
-#include "engine/atomic_file.h"
-#include "engine/maya_time_unit.h"
+#include "engine/export/maya_time_unit.h"
+#include "engine/io/atomic_file.h"
 #include "number_text.h"
 
 namespace engine {

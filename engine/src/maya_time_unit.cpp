@@ -1,4 +1,4 @@
-#include "engine/maya_time_unit.h"
+#include "engine/export/maya_time_unit.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "engine/mesh_ray_cast.h"
+#include "engine/project/mesh_ray_cast.h"
 
 #include <algorithm>
 #include <cassert>

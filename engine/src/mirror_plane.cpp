@@ -1,4 +1,4 @@
-#include "engine/mirror_plane.h"
+#include "engine/suggest/mirror_plane.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

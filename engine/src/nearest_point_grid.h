@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "engine/mesh.h"
+#include "engine/project/mesh.h"
 
 namespace engine::detail {
 

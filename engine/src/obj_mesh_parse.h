@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "engine/mesh.h"
-#include "engine/status.h"
+#include "engine/core/status.h"
+#include "engine/project/mesh.h"
 
 namespace engine::detail {
 

@@ -1,4 +1,4 @@
-#include "engine/obj_mesh_reader.h"
+#include "engine/io/obj_mesh_reader.h"
 
 #include <tiny_obj_loader.h>
 
@@ -8,7 +8,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "engine/input_file.h"
+#include "engine/io/input_file.h"
 #include "obj_mesh_parse.h"
 
 namespace engine {

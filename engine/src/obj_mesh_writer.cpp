@@ -1,10 +1,10 @@
-#include "engine/obj_mesh_writer.h"
+#include "engine/io/obj_mesh_writer.h"
 
 #include <cmath>
 #include <cstdio>
 #include <string>
 
-#include "engine/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace engine {
 namespace {

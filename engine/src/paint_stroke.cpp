@@ -1,6 +1,6 @@
-#include "engine/paint_stroke.h"
+#include "engine/paint/paint_stroke.h"
 
-#include "engine/stroke_undo_scope.h"
+#include "engine/paint/stroke_undo_scope.h"
 
 namespace engine {
 

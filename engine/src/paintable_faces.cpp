@@ -1,4 +1,4 @@
-#include "engine/paintable_faces.h"
+#include "engine/project/paintable_faces.h"
 
 namespace engine {
 
@@ -11,7 +11,8 @@ Status paintableFaces(const Mesh& mesh, const std::vector<std::string>& material
       if (mesh.materials[m] == name) index = static_cast<int>(m);
     if (index < 0) {
       std::string known;
-      for (const auto& m : mesh.materials) known += (known.empty() ? "" : ", ") + m;
+      for (const auto& m : mesh.materials)
+        known += (known.empty() ? "" : ", ") + m;
       return Status::failure(file, "mask material \"" + name + "\" is not used by the mesh (it has: " +
                                        (known.empty() ? "no materials" : known) + ")");
     }
@@ -21,4 +22,4 @@ Status paintableFaces(const Mesh& mesh, const std::vector<std::string>& material
   return Status::success();
 }
 
-}  // namespace engine
+} // namespace engine

@@ -1,4 +1,4 @@
-#include "engine/printable.h"
+#include "engine/core/printable.h"
 
 #include <cstdio>
 

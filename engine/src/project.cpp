@@ -1,14 +1,14 @@
-#include "engine/project.h"
+#include "engine/project/project.h"
 
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
-#include "engine/atomic_file.h"
-#include "engine/file_transaction.h"
-#include "engine/input_file.h"
-#include "engine/region_influence.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/file_transaction.h"
+#include "engine/io/input_file.h"
+#include "engine/mask/region_influence.h"
 
 namespace engine {
 namespace {
@@ -19,21 +19,29 @@ namespace fs = std::filesystem;
 // A readable name for a JSON value's type, for messages.
 std::string typeName(const json& j) {
   switch (j.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::object: return "an object";
-    case json::value_t::array: return "an array";
-    case json::value_t::string: return "a string";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::number_float: return "a number";
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned: return "an integer";
-    default: return "a value";
+  case json::value_t::null:
+    return "null";
+  case json::value_t::object:
+    return "an object";
+  case json::value_t::array:
+    return "an array";
+  case json::value_t::string:
+    return "a string";
+  case json::value_t::boolean:
+    return "a boolean";
+  case json::value_t::number_float:
+    return "a number";
+  case json::value_t::number_integer:
+  case json::value_t::number_unsigned:
+    return "an integer";
+  default:
+    return "a value";
   }
 }
 
 // Parses one field at a time and records the first problem with its key path ("rig.shapes[2].mesh: ...").
 class Reader {
- public:
+public:
   explicit Reader(fs::path dir) : dir_(std::move(dir)) {}
   std::vector<std::string> problems;
 
@@ -127,14 +135,14 @@ class Reader {
       }
       if (integer(&(*frames)[0], key + ".frames[0]", out.first) &&
           integer(&(*frames)[1], key + ".frames[1]", out.last) && out.last < out.first)
-        fail(key + ".frames", "last frame " + std::to_string(out.last) + " is before first frame " +
-                                  std::to_string(out.first));
+        fail(key + ".frames",
+             "last frame " + std::to_string(out.last) + " is before first frame " + std::to_string(out.first));
     } else {
       fail(key, "needs \"frame\" or \"frames\"");
     }
   }
 
- private:
+private:
   fs::path dir_;
 };
 
@@ -142,7 +150,8 @@ void checkUnique(Reader& reader, const std::vector<std::string>& names, const st
   std::set<std::string> seen;
   for (size_t i = 0; i < names.size(); ++i) {
     if (names[i].empty()) reader.fail(key + "[" + std::to_string(i) + "]", "is an empty name");
-    if (!seen.insert(names[i]).second) reader.fail(key + "[" + std::to_string(i) + "]", "\"" + names[i] + "\" is listed twice");
+    if (!seen.insert(names[i]).second)
+      reader.fail(key + "[" + std::to_string(i) + "]", "\"" + names[i] + "\" is listed twice");
   }
 }
 
@@ -191,7 +200,8 @@ void parseDocument(const json& root, Reader& r, Project& p) {
       r.stringList(materials, "rig.mask_materials", p.rig.mask_materials);
   }
   std::vector<std::string> shape_names;
-  for (const auto& s : p.rig.shapes) shape_names.push_back(s.name);
+  for (const auto& s : p.rig.shapes)
+    shape_names.push_back(s.name);
   checkUnique(r, shape_names, "rig.shapes (names)");
 
   // markers
@@ -326,33 +336,38 @@ void checkRules(const Project& p, std::vector<std::string>& problems) {
     Reader unique_check{fs::path()};
     checkUnique(unique_check, p.face_markers, "markers.face");
     checkUnique(unique_check, p.head_markers, "markers.head");
-    for (auto& problem : unique_check.problems) problems.push_back(problem);
+    for (auto& problem : unique_check.problems)
+      problems.push_back(problem);
   }
   if (!p.head_markers.empty() && p.head_markers.size() < 3)
-    fail("markers.head", "lists " + std::to_string(p.head_markers.size()) +
-                             " head markers; stabilization needs none or at least 3");
+    fail("markers.head",
+         "lists " + std::to_string(p.head_markers.size()) + " head markers; stabilization needs none or at least 3");
   for (const auto& h : p.head_markers)
     if (face.count(h)) fail("markers.head", "\"" + h + "\" is also a face marker");
   for (const auto& [name, uv] : p.marker_uv) {
     if (!face.count(name)) fail("markers.uv." + name, "is not a face marker");
     if (!(uv.x() >= 0.0 && uv.x() <= 1.0 && uv.y() >= 0.0 && uv.y() <= 1.0))
-      fail("markers.uv." + name, "UV (" + std::to_string(uv.x()) + ", " + std::to_string(uv.y()) +
-                                     ") is outside [0,1]^2");
+      fail("markers.uv." + name,
+           "UV (" + std::to_string(uv.x()) + ", " + std::to_string(uv.y()) + ") is outside [0,1]^2");
   }
   for (const auto& [name, frames] : p.basis_shapes) {
     bool known = false;
-    for (const auto& s : p.rig.shapes) known = known || s.name == name;
+    for (const auto& s : p.rig.shapes)
+      known = known || s.name == name;
     if (!known) fail("basis.shapes." + name, "is not a rig shape");
   }
   std::vector<std::string> regions;
-  for (const auto& m : p.masks) regions.push_back(m.region);
+  for (const auto& m : p.masks)
+    regions.push_back(m.region);
   {
     Reader unique_check{fs::path()};
     checkUnique(unique_check, regions, "masks (names)");
-    for (auto& problem : unique_check.problems) problems.push_back(problem);
+    for (auto& problem : unique_check.problems)
+      problems.push_back(problem);
   }
   if (p.mode == SolveMode::localized && p.masks.empty()) fail("masks", "mode \"localized\" needs at least one mask");
-  for (const auto& problem : solver::validateSettings(p.solver)) fail("solver", problem);
+  for (const auto& problem : solver::validateSettings(p.solver))
+    fail("solver", problem);
   if (!(p.min_influence >= 0.0 && p.min_influence <= 1.0))
     fail("solver.min_influence", "must be in [0, 1], got " + std::to_string(p.min_influence));
   std::vector<std::string> shape_names;
@@ -462,12 +477,17 @@ json basisJson(const BasisFrames& frames, const ProjectFolder& dir) {
 
 } // namespace
 
-const char* solveModeName(SolveMode mode) { return mode == SolveMode::localized ? "localized" : "global"; }
+const char* solveModeName(SolveMode mode) {
+  return mode == SolveMode::localized ? "localized" : "global";
+}
 
 bool parseSolveMode(const std::string& text, SolveMode& out) {
-  if (text == "localized") out = SolveMode::localized;
-  else if (text == "global") out = SolveMode::global;
-  else return false;
+  if (text == "localized")
+    out = SolveMode::localized;
+  else if (text == "global")
+    out = SolveMode::global;
+  else
+    return false;
   return true;
 }
 
@@ -562,7 +582,8 @@ Status writeProject(const std::filesystem::path& path, Project& project, const s
       shape["mesh"] = relativePath(s.meshes[0], dir);
     } else {
       shape["mesh"] = json::array();
-      for (const auto& m : s.meshes) shape["mesh"].push_back(relativePath(m, dir));
+      for (const auto& m : s.meshes)
+        shape["mesh"].push_back(relativePath(m, dir));
     }
     shapes.push_back(shape);
   }
@@ -614,7 +635,8 @@ Status writeProject(const std::filesystem::path& path, Project& project, const s
   s["min_influence"] = project.min_influence;
 
   json takes = json::array();
-  for (const auto& t : project.takes) takes.push_back(relativePath(t, dir));
+  for (const auto& t : project.takes)
+    takes.push_back(relativePath(t, dir));
   root["takes"] = takes;
 
   std::string text;
@@ -639,4 +661,4 @@ Status writeProject(const std::filesystem::path& path, Project& project, const s
   return Status::success();
 }
 
-}  // namespace engine
+} // namespace engine

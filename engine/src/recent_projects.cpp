@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <system_error>
 
-#include "engine/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace engine {
 namespace {

@@ -1,10 +1,10 @@
-#include "engine/region_influence.h"
+#include "engine/mask/region_influence.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <set>
 
-#include "engine/mask_set.h"
+#include "engine/mask/mask_set.h"
 
 namespace engine {
 

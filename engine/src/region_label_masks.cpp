@@ -1,4 +1,4 @@
-#include "engine/region_label_masks.h"
+#include "engine/suggest/region_label_masks.h"
 
 #include <algorithm>
 #include <cassert>

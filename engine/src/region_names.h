@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/mask_suggestion.h"
-#include "engine/rig.h"
+#include "engine/project/rig.h"
+#include "engine/suggest/mask_suggestion.h"
 
 namespace engine::detail {
 

@@ -1,4 +1,4 @@
-#include "engine/region_palette.h"
+#include "engine/mask/region_palette.h"
 
 namespace engine {
 

@@ -1,4 +1,4 @@
-#include "engine/region_preview.h"
+#include "engine/suggest/region_preview.h"
 
 #include <stb_image_write.h>
 
@@ -7,8 +7,8 @@
 #include <ostream>
 #include <vector>
 
-#include "engine/atomic_file.h"
-#include "engine/region_palette.h"
+#include "engine/io/atomic_file.h"
+#include "engine/mask/region_palette.h"
 
 namespace engine {
 

@@ -1,10 +1,10 @@
-#include "engine/region_report.h"
+#include "engine/suggest/region_report.h"
 
 #include <algorithm>
 #include <cstdio>
 
-#include "engine/marker_region_weights.h"
-#include "engine/region_influence.h"
+#include "engine/mask/marker_region_weights.h"
+#include "engine/mask/region_influence.h"
 
 namespace engine {
 

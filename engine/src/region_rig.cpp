@@ -1,8 +1,8 @@
-#include "engine/region_rig.h"
+#include "engine/solve/region_rig.h"
 
-#include "engine/mask_set.h"
-#include "engine/region_influence.h"
-#include "engine/vertex_region_weights.h"
+#include "engine/mask/mask_set.h"
+#include "engine/mask/region_influence.h"
+#include "engine/mask/vertex_region_weights.h"
 
 namespace engine {
 
@@ -37,8 +37,9 @@ Status loadRegionRig(const Project& project, SolveMode mode, RegionRig& out) {
 Mesh::RowsX3f regionShapeDelta(const RegionRig& rig, int region, int shape) {
   const Mesh::RowsX3f& delta = rig.rig.shapes[static_cast<size_t>(shape)].delta;
   Mesh::RowsX3f out(delta.rows(), 3);
-  for (Eigen::Index v = 0; v < delta.rows(); ++v) out.row(v) = rig.region_weights(v, region) * delta.row(v);
+  for (Eigen::Index v = 0; v < delta.rows(); ++v)
+    out.row(v) = rig.region_weights(v, region) * delta.row(v);
   return out;
 }
 
-}  // namespace engine
+} // namespace engine

@@ -1,4 +1,4 @@
-#include "engine/region_rig_cache.h"
+#include "engine/solve/region_rig_cache.h"
 
 namespace engine {
 

@@ -1,7 +1,7 @@
-#include "engine/region_rig_obj_export.h"
+#include "engine/export/region_rig_obj_export.h"
 
-#include "engine/file_transaction.h"
-#include "engine/obj_mesh_writer.h"
+#include "engine/io/file_transaction.h"
+#include "engine/io/obj_mesh_writer.h"
 
 namespace engine {
 

@@ -1,4 +1,4 @@
-#include "engine/region_shape_targets.h"
+#include "engine/export/region_shape_targets.h"
 
 #include <cctype>
 #include <set>

@@ -1,4 +1,4 @@
-#include "engine/region_side.h"
+#include "engine/mask/region_side.h"
 
 #include <cctype>
 #include <vector>

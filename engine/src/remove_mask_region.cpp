@@ -1,4 +1,4 @@
-#include "engine/remove_mask_region.h"
+#include "engine/mask/remove_mask_region.h"
 
 #include <cassert>
 #include <string>

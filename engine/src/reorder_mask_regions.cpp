@@ -1,4 +1,4 @@
-#include "engine/reorder_mask_regions.h"
+#include "engine/mask/reorder_mask_regions.h"
 
 #include <algorithm>
 #include <cassert>

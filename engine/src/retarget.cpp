@@ -1,23 +1,23 @@
-#include "engine/retarget.h"
+#include "engine/solve/retarget.h"
 
 #include <cmath>
 #include <limits>
 
-#include "engine/atomic_file.h"
-#include "engine/marker_region_weights.h"
-#include "engine/mask_set.h"
-#include "engine/obj_mesh_reader.h"
-#include "engine/paintable_faces.h"
-#include "engine/region_influence.h"
-#include "engine/rig_marker_poses.h"
-#include "engine/take_io.h"
-#include "engine/vertex_region_weights.h"
-#include "engine/weights_csv_writer.h"
+#include "engine/export/weights_csv_writer.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/obj_mesh_reader.h"
+#include "engine/io/take_io.h"
+#include "engine/mask/marker_region_weights.h"
+#include "engine/mask/mask_set.h"
+#include "engine/mask/region_influence.h"
+#include "engine/mask/vertex_region_weights.h"
+#include "engine/project/paintable_faces.h"
+#include "engine/suggest/rig_marker_poses.h"
 
 namespace engine {
 namespace {
 
-constexpr int kChunkFrames = 512;  // frames stabilized and solved together; bounds memory for hour-long takes
+constexpr int kChunkFrames = 512; // frames stabilized and solved together; bounds memory for hour-long takes
 
 std::string poseName(int pose, const std::vector<std::string>& shapes) {
   return pose == 0 ? std::string("neutral") : "\"" + shapes[pose - 1] + "\"";
@@ -28,7 +28,7 @@ std::string framesText(const BasisFrames& frames) {
                                      : "frames " + std::to_string(frames.first) + "-" + std::to_string(frames.last);
 }
 
-}  // namespace
+} // namespace
 
 const Take* TakeCache::get(const std::filesystem::path& path, Status& status) {
   auto it = takes_.find(path);
@@ -52,7 +52,8 @@ Status markerWeightsOf(const Project& project, const Rig& rig, MaskSet& masks, E
   if (project.masks.empty()) return Status::failure(file, "masks: the project has no masks");
   if (Status s = loadMaskSet(project.masks, masks); !s) return s;
   Mesh::RowsX2f marker_uv(static_cast<Eigen::Index>(uvs.size()), 2);
-  for (size_t q = 0; q < uvs.size(); ++q) marker_uv.row(static_cast<Eigen::Index>(q)) = uvs[q].cast<float>().transpose();
+  for (size_t q = 0; q < uvs.size(); ++q)
+    marker_uv.row(static_cast<Eigen::Index>(q)) = uvs[q].cast<float>().transpose();
   weights = markerRegionWeights(rig, masks.image, marker_uv).cast<double>();
   return Status::success();
 }
@@ -82,7 +83,8 @@ Status buildBasis(const Project& project, TakeCache& cache, bool neutral_only, E
                   HeadStabilizer& stabilizer, const Rig* rig) {
   const std::string file = project.file.string();
   std::vector<std::string> shape_names;
-  for (const auto& s : project.rig.shapes) shape_names.push_back(s.name);
+  for (const auto& s : project.rig.shapes)
+    shape_names.push_back(s.name);
   stabilizer = HeadStabilizer();
   // the poses in basis order: neutral first, then the rig's shapes
   std::vector<const BasisFrames*> poses{&project.basis_neutral};
@@ -137,11 +139,12 @@ Status buildBasis(const Project& project, TakeCache& cache, bool neutral_only, E
         return Status::failure(file, where + ": frame " + std::to_string(f) + " has only " + std::to_string(visible) +
                                          " visible head markers, stabilization needs 3");
       if (result == StabilizeResult::degenerate_head)
-        return Status::failure(file, where + ": frame " + std::to_string(f) + ": the visible head markers are collinear");
+        return Status::failure(file,
+                               where + ": frame " + std::to_string(f) + ": the visible head markers are collinear");
       for (int q = 0; q < markers; ++q)
         if (!present[q])
-          return Status::failure(file, where + ": face marker \"" + project.face_markers[q] + "\" is missing in frame " +
-                                           std::to_string(f));
+          return Status::failure(file, where + ": face marker \"" + project.face_markers[q] +
+                                           "\" is missing in frame " + std::to_string(f));
       sum += t;
     }
     S.col(static_cast<Eigen::Index>(pose)) = sum / (frames.last - frames.first + 1);
@@ -183,7 +186,8 @@ Status prepareBasisSetup(const Project& project, const RetargetOverrides& overri
   setup.min_influence = overrides.min_influence.value_or(project.min_influence);
   if (!(setup.min_influence >= 0.0 && setup.min_influence <= 1.0))
     return Status::failure(file, "min_influence must be in [0, 1], got " + std::to_string(setup.min_influence));
-  for (const auto& s : project.rig.shapes) setup.shape_names.push_back(s.name);
+  for (const auto& s : project.rig.shapes)
+    setup.shape_names.push_back(s.name);
   setup.face_markers = project.face_markers;
   setup.head_markers = project.head_markers;
   if (Status s = buildBasis(project, cache, false, setup.S, setup.stabilizer, rig); !s) return s;
@@ -272,7 +276,7 @@ Status retargetTake(const RetargetSetup& setup, const Take& take, const std::str
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> present(markers, chunk);
   std::vector<int> solvable;
   std::vector<solver::SolveInfo> info(static_cast<size_t>(chunk) * regions);
-  Eigen::VectorXd last = Eigen::VectorXd::Zero(shapes * regions);  // the neutral, for leading unsolved frames
+  Eigen::VectorXd last = Eigen::VectorXd::Zero(shapes * regions); // the neutral, for leading unsolved frames
   RetargetSummary totals;
   totals.frames = frames;
   if (setup.stabilizer.enabled()) totals.head_rms.reserve(static_cast<size_t>(frames));
@@ -360,4 +364,4 @@ Status retargetToCsv(const RetargetSetup& setup, const Take& take, const std::st
   return write_status;
 }
 
-}  // namespace engine
+} // namespace engine

@@ -1,4 +1,4 @@
-#include "engine/retarget_warnings.h"
+#include "engine/solve/retarget_warnings.h"
 
 #include <limits>
 

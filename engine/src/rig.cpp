@@ -1,4 +1,4 @@
-#include "engine/rig.h"
+#include "engine/project/rig.h"
 
 #include <algorithm>
 #include <atomic>
@@ -6,7 +6,7 @@
 #include <set>
 #include <thread>
 
-#include "engine/paintable_faces.h"
+#include "engine/project/paintable_faces.h"
 #include "obj_mesh_parse.h"
 
 namespace engine {
@@ -65,8 +65,8 @@ Status loadRig(const RigDescription& description, Rig& rig) {
 
   // Paintable faces from the mask materials.
   result.mask_materials = description.mask_materials;
-  if (Status s = paintableFaces(neutral, description.mask_materials, description.neutral.string(),
-                                result.paintable_faces);
+  if (Status s =
+          paintableFaces(neutral, description.mask_materials, description.neutral.string(), result.paintable_faces);
       !s)
     return s;
 

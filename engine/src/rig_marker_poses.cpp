@@ -1,11 +1,11 @@
-#include "engine/rig_marker_poses.h"
+#include "engine/suggest/rig_marker_poses.h"
 
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 
-#include "engine/marker_surface_points.h"
+#include "engine/suggest/marker_surface_points.h"
 
 namespace engine {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/mesh.h"
-#include "engine/sample_head.h"
+#include "engine/project/mesh.h"
+#include "engine/sample/sample_head.h"
 #include "sample_head_surface.h"
 
 namespace engine::sample {

@@ -1,4 +1,4 @@
-#include "engine/sample_markers.h"
+#include "engine/sample/sample_markers.h"
 
 #include <cassert>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "engine/sample_masks.h"
+#include "engine/sample/sample_masks.h"
 
 #include <cassert>
 

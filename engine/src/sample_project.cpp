@@ -1,18 +1,18 @@
-#include "engine/sample_project.h"
+#include "engine/sample/sample_project.h"
 
 #include <cmath>
 #include <map>
 
-#include "engine/c3d_writer.h"
-#include "engine/file_transaction.h"
-#include "engine/mask_png_writer.h"
-#include "engine/obj_mesh_writer.h"
-#include "engine/project.h"
-#include "engine/sample_head.h"
-#include "engine/sample_markers.h"
-#include "engine/sample_masks.h"
-#include "engine/synthetic_take.h"
-#include "engine/trc_writer.h"
+#include "engine/io/c3d_writer.h"
+#include "engine/io/file_transaction.h"
+#include "engine/io/mask_png_writer.h"
+#include "engine/io/obj_mesh_writer.h"
+#include "engine/io/trc_writer.h"
+#include "engine/project/project.h"
+#include "engine/sample/sample_head.h"
+#include "engine/sample/sample_markers.h"
+#include "engine/sample/sample_masks.h"
+#include "engine/sample/synthetic_take.h"
 
 namespace engine {
 namespace {
@@ -20,24 +20,24 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kRate = 60.0;
-constexpr int kPerformanceFrames = 600;  // 10 s at 60 fps
+constexpr int kPerformanceFrames = 600; // 10 s at 60 fps
 constexpr int kMaskSize = 1024;
 
 // One expression in the performance: a raised-cosine bump of a (half) shape's weight.
 struct Event {
-  const char* shape;  // a half shape ("blink_L") or an asymmetric extra ("jawLeft")
-  double start, end;  // seconds
+  const char* shape; // a half shape ("blink_L") or an asymmetric extra ("jawLeft")
+  double start, end; // seconds
   double amplitude;
 };
 
 // The performance script: one-sided blinks, smiles and brows first, then symmetric and mixed expressions.
 const Event kScript[] = {
-    {"blink_L", 0.6, 1.0, 1.0},         {"blink_R", 1.4, 1.8, 1.0},        {"blink_L", 2.2, 2.5, 1.0},
-    {"blink_R", 2.2, 2.5, 1.0},         {"smile_L", 2.6, 4.2, 0.8},        {"smile_R", 3.8, 5.2, 0.7},
-    {"browRaise_L", 4.4, 5.6, 0.9},     {"browFrown_R", 5.4, 6.6, 0.8},    {"jawOpen_L", 6.0, 7.6, 0.7},
-    {"jawOpen_R", 6.0, 7.6, 0.7},       {"eyeSquint_R", 6.8, 7.8, 0.6},    {"pucker_L", 7.6, 8.6, 0.6},
-    {"pucker_R", 7.6, 8.6, 0.6},        {"cheekPuff_L", 8.2, 9.2, 0.8},    {"noseWrinkle_L", 8.8, 9.8, 0.5},
-    {"noseWrinkle_R", 8.8, 9.8, 0.5},   {"mouthFrown_L", 9.0, 9.9, 0.6},   {"jawLeft", 9.2, 9.9, 0.4},
+    {"blink_L", 0.6, 1.0, 1.0},       {"blink_R", 1.4, 1.8, 1.0},      {"blink_L", 2.2, 2.5, 1.0},
+    {"blink_R", 2.2, 2.5, 1.0},       {"smile_L", 2.6, 4.2, 0.8},      {"smile_R", 3.8, 5.2, 0.7},
+    {"browRaise_L", 4.4, 5.6, 0.9},   {"browFrown_R", 5.4, 6.6, 0.8},  {"jawOpen_L", 6.0, 7.6, 0.7},
+    {"jawOpen_R", 6.0, 7.6, 0.7},     {"eyeSquint_R", 6.8, 7.8, 0.6},  {"pucker_L", 7.6, 8.6, 0.6},
+    {"pucker_R", 7.6, 8.6, 0.6},      {"cheekPuff_L", 8.2, 9.2, 0.8},  {"noseWrinkle_L", 8.8, 9.8, 0.5},
+    {"noseWrinkle_R", 8.8, 9.8, 0.5}, {"mouthFrown_L", 9.0, 9.9, 0.6}, {"jawLeft", 9.2, 9.9, 0.4},
 };
 
 double bump(double t, const Event& e) {
@@ -45,7 +45,7 @@ double bump(double t, const Event& e) {
   return e.amplitude * 0.5 * (1.0 - std::cos(2.0 * M_PI * (t - e.start) / (e.end - e.start)));
 }
 
-}  // namespace
+} // namespace
 
 Status writeSampleProject(const fs::path& dir, SampleProjectSummary* summary) {
   // every file is staged and committed at once: a failed or killed run leaves no half project and no empty folder
@@ -56,7 +56,7 @@ Status writeSampleProject(const fs::path& dir, SampleProjectSummary* summary) {
     return s;
   };
   SampleHeadOptions options;
-  options.columns = 96;  // about 7,700 vertices: a recognisable head that keeps the committed sample small
+  options.columns = 96; // about 7,700 vertices: a recognisable head that keeps the committed sample small
   options.rings = 72;
   const SampleHead head = makeSampleHead(options);
   const std::vector<SampleMarker> markers = sampleMarkerVertices(head);
@@ -68,7 +68,8 @@ Status writeSampleProject(const fs::path& dir, SampleProjectSummary* summary) {
   project.rig.mask_materials = {"M_Face"};
   if (Status s = named(writeObjMesh(tx.stage(project.rig.neutral), head.neutral), project.rig.neutral); !s) return s;
   std::map<std::string, const Mesh::RowsX3f*> halves;
-  for (size_t h = 0; h < head.half_shape_names.size(); ++h) halves[head.half_shape_names[h]] = &head.half_shapes[h];
+  for (size_t h = 0; h < head.half_shape_names.size(); ++h)
+    halves[head.half_shape_names[h]] = &head.half_shapes[h];
   for (size_t i = 0; i < head.shape_names.size(); ++i) {
     const std::string& name = head.shape_names[i];
     RigShapeSource source{name, {}};
@@ -97,14 +98,16 @@ Status writeSampleProject(const fs::path& dir, SampleProjectSummary* summary) {
       project.marker_uv[m.name] = m.uv.cast<double>();
     }
   }
-  const Eigen::Vector3d pivot_mm = 10.0 * Eigen::Vector3d(0.0, -8.0, -2.0);  // about the top of the neck
+  const Eigen::Vector3d pivot_mm = 10.0 * Eigen::Vector3d(0.0, -8.0, -2.0); // about the top of the neck
 
   // training take: frame 0 the neutral, frame i+1 shape i at full weight, the head moving between poses
   std::vector<Mesh::RowsX3f> shape_deltas;
-  for (const auto& s : head.shapes) shape_deltas.push_back(s - head.neutral.V);
+  for (const auto& s : head.shapes)
+    shape_deltas.push_back(s - head.neutral.V);
   const int poses = static_cast<int>(head.shapes.size()) + 1;
   Eigen::MatrixXd training_weights = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(shape_deltas.size()), poses);
-  for (int i = 0; i + 1 < poses; ++i) training_weights(i, i + 1) = 1.0;
+  for (int i = 0; i + 1 < poses; ++i)
+    training_weights(i, i + 1) = 1.0;
   SyntheticTakeSpec training_spec;
   training_spec.rate = kRate;
   training_spec.noise_mm = 0.05;
@@ -116,7 +119,8 @@ Status writeSampleProject(const fs::path& dir, SampleProjectSummary* summary) {
   if (Status s = named(writeTrc(tx.stage(dir / "takes/training.trc"), training), dir / "takes/training.trc"); !s)
     return s;
   project.basis_neutral = {training_c3d, 0, 0};
-  for (int i = 0; i + 1 < poses; ++i) project.basis_shapes[head.shape_names[i]] = {training_c3d, i + 1, i + 1};
+  for (int i = 0; i + 1 < poses; ++i)
+    project.basis_shapes[head.shape_names[i]] = {training_c3d, i + 1, i + 1};
 
   // performance take: the script drives the half shapes (one-sided) and the asymmetric extras
   std::vector<Mesh::RowsX3f> performance_deltas;
@@ -129,10 +133,11 @@ Status writeSampleProject(const fs::path& dir, SampleProjectSummary* summary) {
     row[head.shape_names[i]] = static_cast<int>(performance_deltas.size());
     performance_deltas.push_back(shape_deltas[i]);
   }
-  Eigen::MatrixXd weights = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(performance_deltas.size()),
-                                                  kPerformanceFrames);
+  Eigen::MatrixXd weights =
+      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(performance_deltas.size()), kPerformanceFrames);
   for (int f = 0; f < kPerformanceFrames; ++f)
-    for (const Event& e : kScript) weights(row.at(e.shape), f) += bump(f / kRate, e);
+    for (const Event& e : kScript)
+      weights(row.at(e.shape), f) += bump(f / kRate, e);
   SyntheticTakeSpec spec;
   spec.rate = kRate;
   spec.noise_mm = 0.15;
@@ -171,4 +176,4 @@ Status writeSampleProject(const fs::path& dir, SampleProjectSummary* summary) {
   return Status::success();
 }
 
-}  // namespace engine
+} // namespace engine

@@ -1,4 +1,4 @@
-#include "engine/stroke_undo_scope.h"
+#include "engine/paint/stroke_undo_scope.h"
 
 #include <cassert>
 #include <utility>

@@ -5,10 +5,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/mesh.h"
-#include "engine/rig.h"
-#include "engine/status.h"
-#include "engine/vertex_region_weights.h"
+#include "engine/core/status.h"
+#include "engine/mask/vertex_region_weights.h"
+#include "engine/project/mesh.h"
+#include "engine/project/rig.h"
 
 namespace engine::detail {
 

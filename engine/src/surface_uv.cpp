@@ -1,4 +1,4 @@
-#include "engine/surface_uv.h"
+#include "engine/project/surface_uv.h"
 
 #include <cassert>
 

@@ -1,4 +1,4 @@
-#include "engine/synthetic_take.h"
+#include "engine/sample/synthetic_take.h"
 
 #include <Eigen/Geometry>
 #include <cassert>
@@ -17,7 +17,8 @@ Take synthesizeTake(const Mesh::RowsX3f& neutral, const std::vector<Mesh::RowsX3
   const int count = static_cast<int>(markers.size());
   Take take;
   take.rate = spec.rate;
-  for (const auto& m : markers) take.labels.push_back(m.label);
+  for (const auto& m : markers)
+    take.labels.push_back(m.label);
   take.positions.resize(3 * count, frames);
   std::mt19937_64 rng(spec.seed);
   std::normal_distribution<double> noise(0.0, spec.noise_mm > 0.0 ? spec.noise_mm : 1.0);
@@ -51,11 +52,12 @@ std::vector<solver::RigidTransform> wobblingHeadMotion(int frames, double rate, 
     const double yaw = max_radians * std::sin(2.0 * M_PI * 0.13 * t);
     const double pitch = 0.6 * max_radians * std::sin(2.0 * M_PI * 0.21 * t + 1.0);
     const double roll = 0.4 * max_radians * std::sin(2.0 * M_PI * 0.17 * t + 2.0);
-    const Eigen::Matrix3d R = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()) *
-                               Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()))
-                                  .toRotationMatrix();
-    const Eigen::Vector3d shift(max_mm * std::sin(2.0 * M_PI * 0.11 * t), 0.5 * max_mm * std::sin(2.0 * M_PI * 0.07 * t),
+    const Eigen::Matrix3d R =
+        (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()) *
+         Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()))
+            .toRotationMatrix();
+    const Eigen::Vector3d shift(max_mm * std::sin(2.0 * M_PI * 0.11 * t),
+                                0.5 * max_mm * std::sin(2.0 * M_PI * 0.07 * t),
                                 0.7 * max_mm * std::sin(2.0 * M_PI * 0.05 * t + 0.5));
     motion[f].R = R;
     motion[f].t = pivot_mm - R * pivot_mm + shift;
@@ -63,4 +65,4 @@ std::vector<solver::RigidTransform> wobblingHeadMotion(int frames, double rate, 
   return motion;
 }
 
-}  // namespace engine
+} // namespace engine

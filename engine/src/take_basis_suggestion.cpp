@@ -1,4 +1,4 @@
-#include "engine/take_basis_suggestion.h"
+#include "engine/suggest/take_basis_suggestion.h"
 
 #include <algorithm>
 #include <limits>

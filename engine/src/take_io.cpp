@@ -1,15 +1,15 @@
-#include "engine/take_io.h"
+#include "engine/io/take_io.h"
 
 #include <algorithm>
 #include <cctype>
 #include <string>
 
-#include "engine/c3d_reader.h"
-#include "engine/c3d_writer.h"
-#include "engine/csv_take_reader.h"
-#include "engine/csv_take_writer.h"
-#include "engine/trc_reader.h"
-#include "engine/trc_writer.h"
+#include "engine/io/c3d_reader.h"
+#include "engine/io/c3d_writer.h"
+#include "engine/io/csv_take_reader.h"
+#include "engine/io/csv_take_writer.h"
+#include "engine/io/trc_reader.h"
+#include "engine/io/trc_writer.h"
 
 namespace engine {
 

@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "engine/input_file.h"
+#include "engine/io/input_file.h"
 
 namespace engine::detail {
 

@@ -1,18 +1,18 @@
-#include "engine/take_output.h"
+#include "engine/export/take_output.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <vector>
 
-#include "engine/gltf_writer.h"
-#include "engine/livelink_csv_writer.h"
-#include "engine/livelink_mapping.h"
-#include "engine/maya_anim_writer.h"
-#include "engine/region_rig_cache.h"
-#include "engine/region_shape_targets.h"
-#include "engine/weights_csv_writer.h"
-#include "engine/weights_json_writer.h"
+#include "engine/export/gltf_writer.h"
+#include "engine/export/livelink_csv_writer.h"
+#include "engine/export/livelink_mapping.h"
+#include "engine/export/maya_anim_writer.h"
+#include "engine/export/region_shape_targets.h"
+#include "engine/export/weights_csv_writer.h"
+#include "engine/export/weights_json_writer.h"
+#include "engine/solve/region_rig_cache.h"
 
 namespace engine {
 namespace {

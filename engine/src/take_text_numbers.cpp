@@ -3,7 +3,7 @@
 #include <charconv>
 #include <system_error>
 
-#include "engine/printable.h"
+#include "engine/core/printable.h"
 
 namespace engine::detail {
 

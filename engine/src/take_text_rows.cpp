@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "engine/atomic_file.h"
+#include "engine/io/atomic_file.h"
 #include "take_text_numbers.h"
 
 namespace engine::detail {
@@ -53,4 +53,4 @@ std::string writeTakeRows(std::ostream& stream, std::string& text, const Take& t
   return stream ? std::string() : writeFailure();
 }
 
-}  // namespace engine::detail
+} // namespace engine::detail

@@ -4,7 +4,7 @@
 #include <ostream>
 #include <string>
 
-#include "engine/take.h"
+#include "engine/io/take.h"
 
 namespace engine::detail {
 
@@ -24,4 +24,4 @@ void appendTakeRow(std::string& text, const Take& take, int64_t frame, char sepa
 std::string writeTakeRows(std::ostream& stream, std::string& text, const Take& take, char separator, int time_digits,
                           int64_t first_number);
 
-}  // namespace engine::detail
+} // namespace engine::detail

@@ -1,4 +1,4 @@
-#include "engine/take_weights.h"
+#include "engine/solve/take_weights.h"
 
 namespace engine {
 
@@ -27,4 +27,4 @@ Status solveTakeWeights(const RetargetSetup& setup, const Project& project, cons
   return Status::success();
 }
 
-}  // namespace engine
+} // namespace engine

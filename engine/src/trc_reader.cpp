@@ -1,4 +1,4 @@
-#include "engine/trc_reader.h"
+#include "engine/io/trc_reader.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,4 +1,4 @@
-#include "engine/uv_coverage.h"
+#include "engine/mask/uv_coverage.h"
 
 #include <algorithm>
 #include <cmath>

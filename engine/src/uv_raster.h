@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "engine/mesh.h"
-#include "engine/uv_coverage.h"
+#include "engine/mask/uv_coverage.h"
+#include "engine/project/mesh.h"
 #include "parallel_for.h"
 
 namespace engine::detail {

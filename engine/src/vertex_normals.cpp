@@ -1,4 +1,4 @@
-#include "engine/vertex_normals.h"
+#include "engine/project/vertex_normals.h"
 
 #include <Eigen/Geometry>
 #include <cassert>

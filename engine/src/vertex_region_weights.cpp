@@ -1,8 +1,8 @@
-#include "engine/vertex_region_weights.h"
+#include "engine/mask/vertex_region_weights.h"
 
 #include <cassert>
 
-#include "engine/mask_bilinear.h"
+#include "engine/mask/mask_bilinear.h"
 #include "nearest_point_grid.h"
 #include "parallel_for.h"
 

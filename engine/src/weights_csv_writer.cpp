@@ -1,8 +1,8 @@
-#include "engine/weights_csv_writer.h"
+#include "engine/export/weights_csv_writer.h"
 
 #include <charconv>
 
-#include "engine/atomic_file.h"
+#include "engine/io/atomic_file.h"
 
 namespace engine {
 

@@ -1,15 +1,15 @@
-#include "engine/weights_json_writer.h"
+#include "engine/export/weights_json_writer.h"
 
-#include "engine/head_fit.h"
+#include "engine/solve/head_fit.h"
 
 #include <cassert>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string_view>
 
-#include "engine/atomic_file.h"
-#include "engine/head_fit.h"
-#include "engine/region_shape_targets.h"
+#include "engine/export/region_shape_targets.h"
+#include "engine/io/atomic_file.h"
+#include "engine/solve/head_fit.h"
 
 namespace engine {
 

@@ -13,4 +13,4 @@ namespace solver::detail {
 // @return the numerical rank.
 int pivotedCholesky(Eigen::Ref<Eigen::MatrixXd> A, std::vector<int>& perm, double relative_tolerance);
 
-}  // namespace solver::detail
+} // namespace solver::detail

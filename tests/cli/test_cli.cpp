@@ -9,8 +9,8 @@
 #include <sstream>
 #include <sys/wait.h>
 
-#include "shared_data.h"
 #include "cli_run.h"
+#include "shared_data.h"
 #include "temp_dir.h"
 
 namespace {
@@ -30,7 +30,8 @@ std::vector<std::vector<std::string>> readCsv(const std::filesystem::path& path)
     std::vector<std::string> fields;
     std::stringstream s(line);
     std::string field;
-    while (std::getline(s, field, ',')) fields.push_back(field);
+    while (std::getline(s, field, ','))
+      fields.push_back(field);
     if (!line.empty() && line.back() == ',') fields.push_back("");
     rows.push_back(fields);
   }
@@ -56,7 +57,7 @@ int countOf(const std::string& text, const std::string& part) {
 
 // One sample per test binary run: make-sample is itself under test, and the rest use its output.
 class Cli : public ::testing::Test {
- protected:
+protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir();
     const CliRun run = mocapblend("make-sample '" + (dir_->path() / "sample").string() + "'", *dir_);
@@ -89,8 +90,8 @@ TEST_F(Cli, VersionAndHelpForEveryCommand) {
 TEST_F(Cli, MakeSampleWritesTheDocumentedSample) {
   const auto sample = dir_->path() / "sample";
   for (const char* file : {"project.json", "rig/neutral.obj", "rig/smile_L.obj", "rig/smile_R.obj",
-                           "takes/training.c3d", "takes/training.trc", "takes/performance.c3d",
-                           "takes/performance.trc", "masks/left_upper.png", "masks/right_lower.png"})
+                           "takes/training.c3d", "takes/training.trc", "takes/performance.c3d", "takes/performance.trc",
+                           "masks/left_upper.png", "masks/right_lower.png"})
     EXPECT_TRUE(std::filesystem::exists(sample / file)) << file;
   const CliRun run = mocapblend("info " + project(), scratch_);
   EXPECT_EQ(run.code, 0) << run.out << run.err;
@@ -124,9 +125,10 @@ TEST_F(Cli, RetargetWritesOneRowPerFrameWithRegionShapeColumns) {
   EXPECT_LT(std::stod(rows[97][column("left_upper/blink")]), 0.1);
   // global mode: one region
   const auto global = scratch_ / "global.csv";
-  ASSERT_EQ(mocapblend("retarget " + project() + " --mode global --constraint box --out '" + global.string() + "'",
-                       scratch_).code,
-            0);
+  ASSERT_EQ(
+      mocapblend("retarget " + project() + " --mode global --constraint box --out '" + global.string() + "'", scratch_)
+          .code,
+      0);
   const auto grows = readCsv(global);
   EXPECT_EQ(grows[0][2], "global/jawOpen");
   EXPECT_EQ(grows[0].size(), 2u + 16u);
@@ -156,11 +158,12 @@ TEST_F(Cli, MarkerWeightsHasOneRowPerFaceMarker) {
   ASSERT_EQ(mocapblend("marker-weights " + project() + " --out '" + out.string() + "'", scratch_).code, 0);
   const auto rows = readCsv(out);
   ASSERT_EQ(rows.size(), 44u);
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"marker", "u", "v", "left_upper", "right_upper", "left_lower",
-                                               "right_lower"}));
+  EXPECT_EQ(rows[0],
+            (std::vector<std::string>{"marker", "u", "v", "left_upper", "right_upper", "left_lower", "right_lower"}));
   for (size_t r = 1; r < rows.size(); ++r) {
     double sum = 0;
-    for (size_t k = 3; k < 7; ++k) sum += std::stod(rows[r][k]);
+    for (size_t k = 3; k < 7; ++k)
+      sum += std::stod(rows[r][k]);
     EXPECT_NEAR(sum, 1.0, 1e-5) << rows[r][0];
   }
 }
@@ -186,7 +189,8 @@ TEST_F(Cli, ConvertWritesCsvAndTrcThatReadBack) {
   EXPECT_NE(csv_info.out.find("frames:  600 at 60 fps"), std::string::npos) << csv_info.out;
   EXPECT_EQ(rows[0].size(), 2u + 3u * 47u);
   // BrowOuter_R is occluded over frames 100-130: empty fields there
-  const size_t column = static_cast<size_t>(std::find(rows[0].begin(), rows[0].end(), "BrowOuter_R.x") - rows[0].begin());
+  const size_t column =
+      static_cast<size_t>(std::find(rows[0].begin(), rows[0].end(), "BrowOuter_R.x") - rows[0].begin());
   ASSERT_LT(column, rows[0].size());
   EXPECT_EQ(rows[111][column], "");
   EXPECT_NE(rows[1][column], "");
@@ -350,7 +354,8 @@ TEST_F(Cli, BadInputExitsOneWithOneErrorLineAndNoOutputFile) {
   };
   const std::string missing = (scratch_ / "missing.json").string();
   const auto garbled = scratch_.write("garbled.json", "{\"format\": ");
-  const auto bad_take = scratch_.write("bad.c3d", "this is not a c3d file at all, but it is long enough to have a header");
+  const auto bad_take =
+      scratch_.write("bad.c3d", "this is not a c3d file at all, but it is long enough to have a header");
   const Case cases[] = {
       {"retarget '" + missing + "' --out '" + out.string() + "'", "mocapblend: error: " + missing + ": no such file"},
       {"retarget '" + garbled.string() + "' --out '" + out.string() + "'",
@@ -383,31 +388,35 @@ TEST_F(Cli, UnsolvedFramesAreCountedInAWarning) {
   const auto csv = scratch_ / "p.csv";
   ASSERT_EQ(mocapblend("convert '" + (dir_->path() / "sample/takes/performance.c3d").string() + "' --out '" +
                            csv.string() + "'",
-                       scratch_).code,
+                       scratch_)
+                .code,
             0);
   auto rows = readCsv(csv);
   const auto blank = [&](const std::string& marker, size_t first, size_t last) {
     const size_t c = static_cast<size_t>(std::find(rows[0].begin(), rows[0].end(), marker + ".x") - rows[0].begin());
-    for (size_t r = first + 1; r <= last + 1; ++r) rows[r][c] = rows[r][c + 1] = rows[r][c + 2] = "";
+    for (size_t r = first + 1; r <= last + 1; ++r)
+      rows[r][c] = rows[r][c + 1] = rows[r][c + 2] = "";
   };
   blank("HeadTemple_L", 300, 309);
   blank("HeadTemple_R", 300, 309);
   std::ofstream edited(scratch_ / "edited.csv");
   for (const auto& row : rows) {
-    for (size_t i = 0; i < row.size(); ++i) edited << (i ? "," : "") << row[i];
+    for (size_t i = 0; i < row.size(); ++i)
+      edited << (i ? "," : "") << row[i];
     edited << "\n";
   }
   edited.close();
   const auto out = scratch_ / "w.csv";
-  const CliRun run = mocapblend("retarget " + project() + " --take '" + (scratch_ / "edited.csv").string() + "' --out '" +
-                                 out.string() + "'",
-                             scratch_);
+  const CliRun run = mocapblend("retarget " + project() + " --take '" + (scratch_ / "edited.csv").string() +
+                                    "' --out '" + out.string() + "'",
+                                scratch_);
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.err.find("mocapblend: warning: "), std::string::npos);
   EXPECT_NE(run.err.find("10 of 600 frames have fewer than 3 visible head markers"), std::string::npos) << run.err;
   const auto weights = readCsv(out);
   EXPECT_EQ(weights[305].size(), weights[300].size());
-  for (size_t c = 2; c < weights[300].size(); ++c) EXPECT_EQ(weights[305][c], weights[300][c]);  // repeats frame 299
+  for (size_t c = 2; c < weights[300].size(); ++c)
+    EXPECT_EQ(weights[305][c], weights[300][c]); // repeats frame 299
 }
 
-}  // namespace
+} // namespace

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/take_weights.h"
+#include "engine/solve/take_weights.h"
 
 namespace test_support {
 

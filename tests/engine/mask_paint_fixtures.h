@@ -7,10 +7,10 @@
 #include <random>
 #include <vector>
 
-#include "engine/brush.h"
-#include "engine/mask_image.h"
-#include "engine/stroke_sample.h"
-#include "engine/texel_rect.h"
+#include "engine/core/texel_rect.h"
+#include "engine/mask/mask_image.h"
+#include "engine/paint/brush.h"
+#include "engine/paint/stroke_sample.h"
 
 namespace mask_test {
 

@@ -3,10 +3,10 @@
 
 #include <cmath>
 
-#include "engine/basis_diagnostics.h"
-#include "engine/head_fit.h"
-#include "engine/marker_surface_points.h"
-#include "engine/project.h"
+#include "engine/project/project.h"
+#include "engine/solve/head_fit.h"
+#include "engine/suggest/basis_diagnostics.h"
+#include "engine/suggest/marker_surface_points.h"
 #include "temp_dir.h"
 
 namespace {

@@ -7,15 +7,15 @@
 #include <cmath>
 #include <random>
 
-#include "engine/project.h"
-#include "engine/retarget.h"
-#include "engine/rig.h"
-#include "engine/sample_head.h"
-#include "engine/sample_markers.h"
-#include "engine/sample_project.h"
-#include "engine/synthetic_take.h"
-#include "engine/take_basis_suggestion.h"
-#include "engine/trc_writer.h"
+#include "engine/io/trc_writer.h"
+#include "engine/project/project.h"
+#include "engine/project/rig.h"
+#include "engine/sample/sample_head.h"
+#include "engine/sample/sample_markers.h"
+#include "engine/sample/sample_project.h"
+#include "engine/sample/synthetic_take.h"
+#include "engine/solve/retarget.h"
+#include "engine/suggest/take_basis_suggestion.h"
 #include "sample_rom.h"
 #include "temp_dir.h"
 

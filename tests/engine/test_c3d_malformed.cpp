@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/c3d_reader.h"
+#include "engine/io/c3d_reader.h"
 #include "shared_data.h"
 #include "test_take_io_helpers.h"
 

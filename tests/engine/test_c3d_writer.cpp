@@ -6,8 +6,8 @@
 #include <cmath>
 #include <string>
 
-#include "engine/c3d_reader.h"
-#include "engine/c3d_writer.h"
+#include "engine/io/c3d_reader.h"
+#include "engine/io/c3d_writer.h"
 #include "shared_data.h"
 #include "test_take_io_helpers.h"
 
@@ -121,7 +121,7 @@ TEST(C3dWriter, LongTakeWithoutTrialFieldsUsesPointFrames) {
   const std::string group = "TRIAL";
   auto it = std::search(bytes.begin(), bytes.begin() + 4096, group.begin(), group.end());
   ASSERT_NE(it, bytes.begin() + 4096);
-  *it = 'X';  // the group is now XRIAL: no TRIAL parameters
+  *it = 'X'; // the group is now XRIAL: no TRIAL parameters
   take_test::writeBytes(path, bytes);
   Take back;
   const engine::Status status = engine::readC3d(path, back);

@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "engine/c3d_reader.h"
-#include "engine/csv_take_reader.h"
-#include "engine/csv_take_writer.h"
+#include "engine/io/c3d_reader.h"
+#include "engine/io/csv_take_reader.h"
+#include "engine/io/csv_take_writer.h"
 #include "shared_data.h"
 #include "test_take_io_helpers.h"
 

@@ -11,10 +11,10 @@
 #include <functional>
 #include <map>
 
-#include "engine/file_transaction.h"
-#include "engine/mask_set_export.h"
-#include "engine/project.h"
-#include "engine/sample_project.h"
+#include "engine/io/file_transaction.h"
+#include "engine/mask/mask_set_export.h"
+#include "engine/project/project.h"
+#include "engine/sample/sample_project.h"
 #include "temp_dir.h"
 #include "write_leftovers.h"
 

@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "engine/frame_resolve.h"
-#include "engine/frame_targets.h"
-#include "engine/marker_residuals.h"
-#include "engine/project.h"
-#include "engine/retarget.h"
-#include "engine/sample_project.h"
+#include "engine/project/project.h"
+#include "engine/sample/sample_project.h"
+#include "engine/solve/frame_resolve.h"
+#include "engine/solve/frame_targets.h"
+#include "engine/solve/marker_residuals.h"
+#include "engine/solve/retarget.h"
 #include "temp_dir.h"
 
 namespace {

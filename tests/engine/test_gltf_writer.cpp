@@ -5,10 +5,10 @@
 #include <cstring>
 #include <filesystem>
 
-#include "engine/gltf_tinygltf.h"
-#include "engine/gltf_vertex_split.h"
-#include "engine/gltf_writer.h"
-#include "engine/localized_blend.h"
+#include "engine/export/gltf_tinygltf.h"
+#include "engine/export/gltf_vertex_split.h"
+#include "engine/export/gltf_writer.h"
+#include "engine/solve/localized_blend.h"
 #include "temp_dir.h"
 
 namespace {

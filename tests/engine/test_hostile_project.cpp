@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/printable.h"
-#include "engine/project.h"
+#include "engine/core/printable.h"
+#include "engine/project/project.h"
 #include "temp_dir.h"
 
 namespace {

@@ -11,15 +11,15 @@
 #include <string>
 #include <vector>
 
-#include "engine/c3d_reader.h"
-#include "engine/c3d_writer.h"
-#include "engine/csv_take_reader.h"
-#include "engine/mask_png_reader.h"
-#include "engine/mask_png_writer.h"
-#include "engine/mask_set.h"
-#include "engine/obj_mesh_reader.h"
-#include "engine/take_io.h"
-#include "engine/trc_reader.h"
+#include "engine/io/c3d_reader.h"
+#include "engine/io/c3d_writer.h"
+#include "engine/io/csv_take_reader.h"
+#include "engine/io/mask_png_reader.h"
+#include "engine/io/mask_png_writer.h"
+#include "engine/io/obj_mesh_reader.h"
+#include "engine/io/take_io.h"
+#include "engine/io/trc_reader.h"
+#include "engine/mask/mask_set.h"
 #include "test_take_io_helpers.h"
 
 namespace {

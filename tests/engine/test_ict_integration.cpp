@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/project.h"
-#include "engine/retarget.h"
+#include "engine/project/project.h"
+#include "engine/solve/retarget.h"
 #include "ict_one_sided_project.h"
 #include "shared_data.h"
 #include "temp_dir.h"
@@ -54,4 +54,4 @@ TEST(IctIntegration, LocalizedRecoversOneSidedExpressionsOnTheRealRig) {
   EXPECT_GT(std::abs(G(blink, 10) - 0.9), 0.25);
 }
 
-}  // namespace
+} // namespace

@@ -3,7 +3,7 @@
 // least as accurate as with the hand-made left/right split, against the ground truth at every paintable vertex.
 #include <gtest/gtest.h>
 
-#include "engine/project.h"
+#include "engine/project/project.h"
 #include "ict_one_sided_errors.h"
 #include "ict_one_sided_project.h"
 #include "shared_data.h"

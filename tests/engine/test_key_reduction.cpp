@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "engine/key_reduction.h"
+#include "engine/export/key_reduction.h"
 
 namespace {
 

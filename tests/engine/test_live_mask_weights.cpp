@@ -5,16 +5,16 @@
 
 #include <random>
 
-#include "engine/live_mask_weights.h"
-#include "engine/marker_cells.h"
-#include "engine/marker_region_weights.h"
-#include "engine/mask_painter.h"
-#include "engine/mask_undo_stack.h"
-#include "engine/paintable_faces.h"
-#include "engine/sample_head.h"
-#include "engine/stroke_undo_scope.h"
-#include "engine/uv_coverage.h"
-#include "engine/vertex_region_weights.h"
+#include "engine/mask/live_mask_weights.h"
+#include "engine/mask/marker_cells.h"
+#include "engine/mask/marker_region_weights.h"
+#include "engine/mask/uv_coverage.h"
+#include "engine/mask/vertex_region_weights.h"
+#include "engine/paint/mask_painter.h"
+#include "engine/paint/mask_undo_stack.h"
+#include "engine/paint/stroke_undo_scope.h"
+#include "engine/project/paintable_faces.h"
+#include "engine/sample/sample_head.h"
 
 namespace {
 

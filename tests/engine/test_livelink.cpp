@@ -9,10 +9,10 @@
 #include <set>
 #include <sstream>
 
-#include "engine/arkit_shapes.h"
-#include "engine/livelink_csv_writer.h"
-#include "engine/livelink_mapping.h"
-#include "engine/region_side.h"
+#include "engine/export/arkit_shapes.h"
+#include "engine/export/livelink_csv_writer.h"
+#include "engine/export/livelink_mapping.h"
+#include "engine/mask/region_side.h"
 #include "export_fixtures.h"
 #include "shared_data.h"
 #include "temp_dir.h"

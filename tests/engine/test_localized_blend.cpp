@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/localized_blend.h"
-#include "engine/rig.h"
-#include "engine/thread_pool.h"
-#include "engine/vertex_region_weights.h"
+#include "engine/core/thread_pool.h"
+#include "engine/mask/vertex_region_weights.h"
+#include "engine/project/rig.h"
+#include "engine/solve/localized_blend.h"
 #include "shared_data.h"
 
 namespace {

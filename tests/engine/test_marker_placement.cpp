@@ -3,23 +3,24 @@
 
 #include <Eigen/Geometry>
 
-#include "engine/marker_placement.h"
-#include "engine/sample_head.h"
-#include "engine/vertex_normals.h"
+#include "engine/project/vertex_normals.h"
+#include "engine/sample/sample_head.h"
+#include "engine/suggest/marker_placement.h"
 
 namespace {
 
 struct Placed {
   engine::SampleHead head = engine::makeSampleHead();
   std::vector<bool> paintable;
-  std::vector<int> vertices;          // marker vertices
-  std::vector<Eigen::Vector2d> uvs;   // their UVs
-  Eigen::Matrix3Xd markers;           // in "mocap" space
-  engine::Similarity truth;           // mocap -> mesh
+  std::vector<int> vertices;        // marker vertices
+  std::vector<Eigen::Vector2d> uvs; // their UVs
+  Eigen::Matrix3Xd markers;         // in "mocap" space
+  engine::Similarity truth;         // mocap -> mesh
 
   Placed() {
     const engine::Mesh& m = head.neutral;
-    for (int f = 0; f < m.faceCount(); ++f) paintable.push_back(m.face_material[f] == 0);
+    for (int f = 0; f < m.faceCount(); ++f)
+      paintable.push_back(m.face_material[f] == 0);
     // every 37th face-skin corner in the face's UV window, one marker per vertex
     std::vector<bool> taken(m.vertexCount(), false);
     for (int f = 0; f < m.faceCount() && vertices.size() < 48; f += 37) {
@@ -46,7 +47,7 @@ struct Placed {
 void expectRecovered(const Placed& fx, const engine::MarkerPlacement& placement) {
   EXPECT_NEAR(placement.transform.scale, fx.truth.scale, 1e-4);
   EXPECT_LE((placement.transform.R - fx.truth.R).cwiseAbs().maxCoeff(), 1e-3);
-  EXPECT_LT(placement.rms, 1e-3);  // cm
+  EXPECT_LT(placement.rms, 1e-3); // cm
   for (size_t q = 0; q < fx.uvs.size(); ++q)
     EXPECT_LE((placement.uv[q] - fx.uvs[q]).norm(), 1e-3) << "marker " << q;
 }
@@ -54,8 +55,8 @@ void expectRecovered(const Placed& fx, const engine::MarkerPlacement& placement)
 TEST(MarkerPlacement, LandmarksThenIcpRecoverTheKnownUvs) {
   Placed fx;
   ASSERT_GE(fx.vertices.size(), 20u);
-  std::vector<std::pair<int, int>> landmarks{{0, fx.vertices[0]}, {7, fx.vertices[7]}, {15, fx.vertices[15]},
-                                             {19, fx.vertices[19]}};
+  std::vector<std::pair<int, int>> landmarks{
+      {0, fx.vertices[0]}, {7, fx.vertices[7]}, {15, fx.vertices[15]}, {19, fx.vertices[19]}};
   engine::MarkerPlacement placement;
   ASSERT_TRUE(engine::placeMarkers(fx.head.neutral, fx.paintable, fx.markers, landmarks, placement).ok());
   EXPECT_TRUE(placement.used_landmarks);
@@ -106,7 +107,8 @@ TEST(MarkerPlacement, MarkersOffTheSkinLandOnTheClosestPoint) {
   const Eigen::Vector3d normal = normals.row(fx.vertices[3]).transpose().cast<double>().normalized();
   lifted.col(3) += fx.truth.R.transpose() * (0.2 * normal) / fx.truth.scale;
   std::vector<std::pair<int, int>> landmarks;
-  for (int q : {0, 7, 15, 19}) landmarks.push_back({q, fx.vertices[q]});
+  for (int q : {0, 7, 15, 19})
+    landmarks.push_back({q, fx.vertices[q]});
   engine::MarkerPlacement placement;
   ASSERT_TRUE(engine::placeMarkers(m, fx.paintable, lifted, landmarks, placement).ok());
   // the vertex normal is an average, so on the curved skin the foot point sits a little off the vertex
@@ -119,9 +121,11 @@ TEST(MarkerPlacement, MarkersOffTheSkinLandOnTheClosestPoint) {
 TEST(MarkerPlacement, BadInputGivesClearErrors) {
   Placed fx;
   engine::MarkerPlacement placement;
-  auto status = engine::placeMarkers(fx.head.neutral, fx.paintable, fx.markers, {{0, 1}, {1, 2}, {2, 99999999}}, placement);
+  auto status =
+      engine::placeMarkers(fx.head.neutral, fx.paintable, fx.markers, {{0, 1}, {1, 2}, {2, 99999999}}, placement);
   EXPECT_NE(status.message.find("vertex 99999999 is out of range"), std::string::npos) << status.message;
-  status = engine::placeMarkers(fx.head.neutral, std::vector<bool>(fx.paintable.size(), false), fx.markers, {}, placement);
+  status =
+      engine::placeMarkers(fx.head.neutral, std::vector<bool>(fx.paintable.size(), false), fx.markers, {}, placement);
   EXPECT_NE(status.message.find("no paintable triangles"), std::string::npos);
   status = engine::placeMarkers(fx.head.neutral, fx.paintable, fx.markers.leftCols(2), {}, placement);
   EXPECT_NE(status.message.find("at least 3 face markers, got 2"), std::string::npos);
@@ -137,4 +141,4 @@ TEST(ClosestPoint, BarycentricRegions) {
   EXPECT_NEAR(edge[2], 0.0, 1e-12);
 }
 
-}  // namespace
+} // namespace

@@ -6,10 +6,10 @@
 #include <random>
 #include <vector>
 
-#include "engine/marker_cells.h"
-#include "engine/marker_region_weights.h"
-#include "engine/rig.h"
-#include "engine/uv_coverage.h"
+#include "engine/mask/marker_cells.h"
+#include "engine/mask/marker_region_weights.h"
+#include "engine/mask/uv_coverage.h"
+#include "engine/project/rig.h"
 #include "shared_data.h"
 
 namespace {

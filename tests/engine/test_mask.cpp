@@ -12,11 +12,11 @@
 #include <unistd.h>
 #include <vector>
 
-#include "engine/mask_bilinear.h"
-#include "engine/mask_image.h"
-#include "engine/mask_png_reader.h"
-#include "engine/mask_png_writer.h"
-#include "engine/mask_set.h"
+#include "engine/io/mask_png_reader.h"
+#include "engine/io/mask_png_writer.h"
+#include "engine/mask/mask_bilinear.h"
+#include "engine/mask/mask_image.h"
+#include "engine/mask/mask_set.h"
 
 #include "temp_dir.h"
 

@@ -7,10 +7,10 @@
 #include <span>
 #include <vector>
 
-#include "engine/brush.h"
-#include "engine/mask_painter.h"
-#include "engine/paint_stroke.h"
-#include "engine/stroke_undo_scope.h"
+#include "engine/paint/brush.h"
+#include "engine/paint/mask_painter.h"
+#include "engine/paint/paint_stroke.h"
+#include "engine/paint/stroke_undo_scope.h"
 #include "mask_paint_fixtures.h"
 
 using engine::BrushMode;

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/mask_painter.h"
-#include "engine/paint_stroke.h"
+#include "engine/paint/mask_painter.h"
+#include "engine/paint/paint_stroke.h"
 #include "mask_paint_fixtures.h"
 
 using engine::BrushMode;

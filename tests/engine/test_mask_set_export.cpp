@@ -7,12 +7,12 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "engine/mask_png_reader.h"
-#include "engine/mask_set.h"
-#include "engine/mask_set_export.h"
-#include "engine/mask_set_import.h"
-#include "engine/project.h"
-#include "engine/sample_project.h"
+#include "engine/io/mask_png_reader.h"
+#include "engine/mask/mask_set.h"
+#include "engine/mask/mask_set_export.h"
+#include "engine/mask/mask_set_import.h"
+#include "engine/project/project.h"
+#include "engine/sample/sample_project.h"
 #include "temp_dir.h"
 
 namespace {

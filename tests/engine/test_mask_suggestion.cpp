@@ -6,11 +6,11 @@
 #include <cmath>
 #include <set>
 
-#include "engine/mask_set.h"
-#include "engine/mask_set_export.h"
-#include "engine/mask_suggestion.h"
-#include "engine/mirror_plane.h"
-#include "engine/region_report.h"
+#include "engine/mask/mask_set.h"
+#include "engine/mask/mask_set_export.h"
+#include "engine/suggest/mask_suggestion.h"
+#include "engine/suggest/mirror_plane.h"
+#include "engine/suggest/region_report.h"
 #include "temp_dir.h"
 
 namespace {

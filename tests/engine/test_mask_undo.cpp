@@ -7,11 +7,11 @@
 #include <span>
 #include <vector>
 
-#include "engine/mask_painter.h"
-#include "engine/mask_tile_command.h"
-#include "engine/mask_undo_stack.h"
-#include "engine/paint_stroke.h"
-#include "engine/stroke_undo_scope.h"
+#include "engine/paint/mask_painter.h"
+#include "engine/paint/mask_tile_command.h"
+#include "engine/paint/mask_undo_stack.h"
+#include "engine/paint/paint_stroke.h"
+#include "engine/paint/stroke_undo_scope.h"
 #include "mask_paint_fixtures.h"
 
 using engine::BrushMode;

@@ -5,13 +5,13 @@
 #include <memory>
 #include <vector>
 
-#include "engine/add_mask_region.h"
-#include "engine/mask_painter.h"
-#include "engine/mask_swap_command.h"
-#include "engine/mask_undo_stack.h"
-#include "engine/paint_stroke.h"
-#include "engine/remove_mask_region.h"
-#include "engine/reorder_mask_regions.h"
+#include "engine/mask/add_mask_region.h"
+#include "engine/mask/remove_mask_region.h"
+#include "engine/mask/reorder_mask_regions.h"
+#include "engine/paint/mask_painter.h"
+#include "engine/paint/mask_swap_command.h"
+#include "engine/paint/mask_undo_stack.h"
+#include "engine/paint/paint_stroke.h"
 #include "mask_paint_fixtures.h"
 
 using engine::BrushMode;

@@ -9,8 +9,8 @@
 #include <map>
 #include <sstream>
 
-#include "engine/maya_anim_writer.h"
-#include "engine/maya_time_unit.h"
+#include "engine/export/maya_anim_writer.h"
+#include "engine/export/maya_time_unit.h"
 #include "export_fixtures.h"
 #include "temp_dir.h"
 

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <random>
 
-#include "engine/mesh_ray_cast.h"
-#include "engine/obj_mesh_reader.h"
-#include "engine/paintable_faces.h"
-#include "engine/sample_head.h"
-#include "engine/surface_uv.h"
+#include "engine/io/obj_mesh_reader.h"
+#include "engine/project/mesh_ray_cast.h"
+#include "engine/project/paintable_faces.h"
+#include "engine/project/surface_uv.h"
+#include "engine/sample/sample_head.h"
 #include "shared_data.h"
 
 namespace {

@@ -12,8 +12,8 @@
 #include <string>
 #include <unistd.h>
 
-#include "engine/obj_mesh_reader.h"
-#include "engine/obj_mesh_writer.h"
+#include "engine/io/obj_mesh_reader.h"
+#include "engine/io/obj_mesh_writer.h"
 #include "test_sample_head_support.h"
 
 namespace {

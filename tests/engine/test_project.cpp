@@ -1,7 +1,7 @@
 // The project file: parsing, validation messages, and saving with unknown keys kept.
 #include <gtest/gtest.h>
 
-#include "engine/project.h"
+#include "engine/project/project.h"
 #include "temp_dir.h"
 
 namespace {
@@ -89,7 +89,8 @@ TEST(Project, SavingKeepsUnknownKeysAndRelativePaths) {
   EXPECT_EQ(again.basis_shapes.at("smile").last, 84);
   // no temporary file left beside it
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(moved.parent_path())) files += entry.is_regular_file();
+  for (const auto& entry : std::filesystem::directory_iterator(moved.parent_path()))
+    files += entry.is_regular_file();
   EXPECT_EQ(files, 1);
 }
 
@@ -136,7 +137,8 @@ TEST(Project, MissingOrIncompleteBasisShapesLoadAndAreListedAsProblems) {
   // no basis.shapes at all
   const auto none = dir.write("none.json", replaced(p, R"(,
             "shapes": {"eyeBlink": {"take": "takes/training.c3d", "frame": 40},
-                       "smile": {"take": "takes/training.c3d", "frames": [80, 84]}})", ""));
+                       "smile": {"take": "takes/training.c3d", "frames": [80, 84]}})",
+                                                    ""));
   engine::Project project;
   ASSERT_TRUE(engine::readProject(none, project).ok());
   EXPECT_EQ(project.shapesWithoutPose(), (std::vector<std::string>{"eyeBlink", "smile"}));
@@ -145,16 +147,19 @@ TEST(Project, MissingOrIncompleteBasisShapesLoadAndAreListedAsProblems) {
   EXPECT_EQ(problems[0], "basis.shapes: rig shape \"eyeBlink\" has no pose (find one with `mocapblend "
                          "suggest-basis`, or give it \"rig\")");
   // one shape missing
-  const auto one = dir.write("one.json", replaced(p, "\"eyeBlink\": {\"take\": \"takes/training.c3d\", \"frame\": 40},", ""));
+  const auto one =
+      dir.write("one.json", replaced(p, "\"eyeBlink\": {\"take\": \"takes/training.c3d\", \"frame\": 40},", ""));
   ASSERT_TRUE(engine::readProject(one, project).ok());
   EXPECT_EQ(project.shapesWithoutPose(), std::vector<std::string>{"eyeBlink"});
   // "rig" for every shape, and for one
   const auto rig = dir.write("rig.json", replaced(p, R"({"eyeBlink": {"take": "takes/training.c3d", "frame": 40},
-                       "smile": {"take": "takes/training.c3d", "frames": [80, 84]}})", "\"rig\""));
+                       "smile": {"take": "takes/training.c3d", "frames": [80, 84]}})",
+                                                  "\"rig\""));
   ASSERT_TRUE(engine::readProject(rig, project).ok());
   EXPECT_TRUE(project.basis_shapes.at("eyeBlink").from_rig && project.basis_shapes.at("smile").from_rig);
   EXPECT_TRUE(project.anyPoseFromRig());
-  const auto mixed = dir.write("mixed.json", replaced(p, "{\"take\": \"takes/training.c3d\", \"frame\": 40}", "\"rig\""));
+  const auto mixed =
+      dir.write("mixed.json", replaced(p, "{\"take\": \"takes/training.c3d\", \"frame\": 40}", "\"rig\""));
   ASSERT_TRUE(engine::readProject(mixed, project).ok());
   EXPECT_TRUE(project.basis_shapes.at("eyeBlink").from_rig);
   EXPECT_FALSE(project.basis_shapes.at("smile").from_rig);
@@ -209,4 +214,4 @@ TEST(Project, ProblemsListsAllOfThem) {
   EXPECT_EQ(problems.size(), 2u);
 }
 
-}  // namespace
+} // namespace

@@ -9,15 +9,15 @@
 #include <iterator>
 #include <map>
 
-#include "engine/frame_targets.h"
-#include "engine/gltf_writer.h"
-#include "engine/project.h"
-#include "engine/region_influence.h"
-#include "engine/region_rig.h"
-#include "engine/retarget.h"
-#include "engine/sample_project.h"
-#include "engine/take_io.h"
-#include "engine/take_weights.h"
+#include "engine/export/gltf_writer.h"
+#include "engine/io/take_io.h"
+#include "engine/mask/region_influence.h"
+#include "engine/project/project.h"
+#include "engine/sample/sample_project.h"
+#include "engine/solve/frame_targets.h"
+#include "engine/solve/region_rig.h"
+#include "engine/solve/retarget.h"
+#include "engine/solve/take_weights.h"
 #include "temp_dir.h"
 
 namespace {

@@ -2,11 +2,11 @@
 // skipped, and the names are those of the .anim curves.
 #include <gtest/gtest.h>
 
-#include "engine/obj_mesh_reader.h"
-#include "engine/project.h"
-#include "engine/region_rig.h"
-#include "engine/region_rig_obj_export.h"
-#include "engine/sample_project.h"
+#include "engine/export/region_rig_obj_export.h"
+#include "engine/io/obj_mesh_reader.h"
+#include "engine/project/project.h"
+#include "engine/sample/sample_project.h"
+#include "engine/solve/region_rig.h"
 #include "temp_dir.h"
 
 namespace {

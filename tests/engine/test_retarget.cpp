@@ -4,10 +4,10 @@
 
 #include <Eigen/Geometry>
 
-#include "engine/head_stabilizer.h"
-#include "engine/retarget.h"
-#include "engine/sample_head.h"
-#include "engine/synthetic_take.h"
+#include "engine/sample/sample_head.h"
+#include "engine/sample/synthetic_take.h"
+#include "engine/solve/head_stabilizer.h"
+#include "engine/solve/retarget.h"
 
 namespace {
 
@@ -21,7 +21,8 @@ struct Fixture {
     // face markers at M_Face vertices nearest to a grid over the face, away from the midline
     int id = 0;
     for (float v = 0.35f; v <= 0.80f; v += 0.05f)
-      for (float u : {0.36f, 0.40f, 0.44f, 0.47f, 0.53f, 0.56f, 0.60f, 0.64f}) face.push_back({"F" + std::to_string(id++), nearestSkinVertex(u, v)});
+      for (float u : {0.36f, 0.40f, 0.44f, 0.47f, 0.53f, 0.56f, 0.60f, 0.64f})
+        face.push_back({"F" + std::to_string(id++), nearestSkinVertex(u, v)});
     // head markers on the crown and the back of the head, which no shape moves
     headm = {{"H1", nearestSkinVertex(0.5f, 0.98f)},
              {"H2", nearestSkinVertex(0.05f, 0.8f)},
@@ -63,12 +64,15 @@ TEST(HeadStabilizer, RemovesAKnownRigidMotion) {
   const engine::Take still = engine::synthesizeTake(fx.head.neutral.V, deltas, weights, fx.allMarkers(), spec);
 
   std::vector<std::string> face_names, head_names;
-  for (auto& m : fx.face) face_names.push_back(m.label);
-  for (auto& m : fx.headm) head_names.push_back(m.label);
+  for (auto& m : fx.face)
+    face_names.push_back(m.label);
+  for (auto& m : fx.headm)
+    head_names.push_back(m.label);
   engine::TakeBinding binding;
   ASSERT_TRUE(engine::bindTake(moving, "moving", face_names, head_names, binding).ok());
   Eigen::Matrix3Xd reference(3, 4);
-  for (int h = 0; h < 4; ++h) reference.col(h) = still.position(0, binding.head[h]).cast<double>();
+  for (int h = 0; h < 4; ++h)
+    reference.col(h) = still.position(0, binding.head[h]).cast<double>();
   const engine::HeadStabilizer stabilizer(reference);
   Eigen::VectorXd t(3 * face_names.size());
   std::vector<std::uint8_t> present(face_names.size());
@@ -76,14 +80,15 @@ TEST(HeadStabilizer, RemovesAKnownRigidMotion) {
     ASSERT_EQ(stabilizer.stabilize(moving, binding, f, t, present.data()), engine::StabilizeResult::ok);
     for (size_t q = 0; q < face_names.size(); ++q)
       EXPECT_LE((t.segment<3>(3 * q) - still.position(f, binding.face[q]).cast<double>()).norm(), 1e-3)
-          << "frame " << f;  // float storage: ~1e-4 mm
+          << "frame " << f; // float storage: ~1e-4 mm
   }
   // two head markers missing: too few to stabilize
   engine::Take occluded = moving;
   occluded.positions.block<3, 1>(3 * binding.head[0], 5).setConstant(engine::Take::kMissing);
   occluded.positions.block<3, 1>(3 * binding.head[2], 5).setConstant(engine::Take::kMissing);
   int visible = -1;
-  EXPECT_EQ(stabilizer.stabilize(occluded, binding, 5, t, present.data(), &visible), engine::StabilizeResult::too_few_head);
+  EXPECT_EQ(stabilizer.stabilize(occluded, binding, 5, t, present.data(), &visible),
+            engine::StabilizeResult::too_few_head);
   EXPECT_EQ(visible, 2);
 }
 
@@ -118,8 +123,10 @@ TEST(Retarget, LocalizedRecoversAsymmetricWeightsAndGlobalCannot) {
   // basis: the symmetric shapes, markers in mm (no head motion in the basis)
   const int n = fx.head.symmetric_shape_count;
   engine::RetargetSetup setup;
-  for (const auto& m : fx.face) setup.face_markers.push_back(m.label);
-  for (const auto& m : fx.headm) setup.head_markers.push_back(m.label);
+  for (const auto& m : fx.face)
+    setup.face_markers.push_back(m.label);
+  for (const auto& m : fx.headm)
+    setup.head_markers.push_back(m.label);
   setup.S.resize(3 * fx.face.size(), n + 1);
   for (size_t q = 0; q < fx.face.size(); ++q) {
     const int v = fx.face[q].vertex;
@@ -127,9 +134,11 @@ TEST(Retarget, LocalizedRecoversAsymmetricWeightsAndGlobalCannot) {
     for (int i = 0; i < n; ++i)
       setup.S.block<3, 1>(3 * q, i + 1) = 10.0 * fx.head.shapes[i].row(v).transpose().cast<double>();
   }
-  for (int i = 0; i < n; ++i) setup.shape_names.push_back(fx.head.shape_names[i]);
+  for (int i = 0; i < n; ++i)
+    setup.shape_names.push_back(fx.head.shape_names[i]);
   Eigen::Matrix3Xd reference(3, 4);
-  for (int h = 0; h < 4; ++h) reference.col(h) = 10.0 * fx.head.neutral.V.row(fx.headm[h].vertex).transpose().cast<double>();
+  for (int h = 0; h < 4; ++h)
+    reference.col(h) = 10.0 * fx.head.neutral.V.row(fx.headm[h].vertex).transpose().cast<double>();
   setup.stabilizer = engine::HeadStabilizer(reference);
 
   // the take: left blink 0.9 and right smile 0.6 at once, with head motion
@@ -190,7 +199,8 @@ TEST(Retarget, FramesWithTooFewHeadMarkersRepeatThePreviousWeights) {
   Fixture fx;
   engine::RetargetSetup setup;
   setup.face_markers = {fx.face[0].label, fx.face[1].label, fx.face[2].label};
-  for (const auto& m : fx.headm) setup.head_markers.push_back(m.label);
+  for (const auto& m : fx.headm)
+    setup.head_markers.push_back(m.label);
   setup.shape_names = {"jawOpen"};
   setup.region_names = {"global"};
   setup.A = Eigen::MatrixXd::Ones(3, 1);
@@ -201,24 +211,31 @@ TEST(Retarget, FramesWithTooFewHeadMarkersRepeatThePreviousWeights) {
     setup.S.block<3, 1>(3 * q, 1) = 10.0 * fx.head.shapes[jaw].row(fx.face[q].vertex).transpose().cast<double>();
   }
   Eigen::Matrix3Xd reference(3, 4);
-  for (int h = 0; h < 4; ++h) reference.col(h) = 10.0 * fx.head.neutral.V.row(fx.headm[h].vertex).transpose().cast<double>();
+  for (int h = 0; h < 4; ++h)
+    reference.col(h) = 10.0 * fx.head.neutral.V.row(fx.headm[h].vertex).transpose().cast<double>();
   setup.stabilizer = engine::HeadStabilizer(reference);
   std::vector<engine::SyntheticMarker> markers{fx.face[0], fx.face[1], fx.face[2]};
   markers.insert(markers.end(), fx.headm.begin(), fx.headm.end());
   Eigen::MatrixXd weights(1, 10);
-  for (int f = 0; f < 10; ++f) weights(0, f) = 0.1 * f;
+  for (int f = 0; f < 10; ++f)
+    weights(0, f) = 0.1 * f;
   engine::SyntheticTakeSpec spec;
-  spec.occlusions = {{3, 0, 1}, {4, 0, 1}, {5, 6, 7}, {6, 6, 7}};  // frames 0-1 and 6-7 keep only 2 head markers
-  const engine::Take take = engine::synthesizeTake(fx.head.neutral.V, {fx.delta(fx.head.shapes[jaw])}, weights, markers, spec);
+  spec.occlusions = {{3, 0, 1}, {4, 0, 1}, {5, 6, 7}, {6, 6, 7}}; // frames 0-1 and 6-7 keep only 2 head markers
+  const engine::Take take =
+      engine::synthesizeTake(fx.head.neutral.V, {fx.delta(fx.head.shapes[jaw])}, weights, markers, spec);
   Eigen::MatrixXd all(1, 10);
   engine::RetargetSummary summary;
-  ASSERT_TRUE(engine::retargetTake(setup, take, "t", [&](int first, const Eigen::MatrixXd& W) {
-                all.middleCols(first, W.cols()) = W;
-                return std::string();
-              }, &summary).ok());
+  ASSERT_TRUE(engine::retargetTake(
+                  setup, take, "t",
+                  [&](int first, const Eigen::MatrixXd& W) {
+                    all.middleCols(first, W.cols()) = W;
+                    return std::string();
+                  },
+                  &summary)
+                  .ok());
   EXPECT_EQ(summary.unsolved_frames, 4);
   EXPECT_EQ(summary.too_few_head_frames, 4);
-  EXPECT_EQ(all(0, 0), 0.0);  // the neutral's weights for leading unsolved frames
+  EXPECT_EQ(all(0, 0), 0.0); // the neutral's weights for leading unsolved frames
   EXPECT_EQ(all(0, 1), 0.0);
   EXPECT_NEAR(all(0, 5), 0.5, 1e-4);
   EXPECT_EQ(all(0, 6), all(0, 5));
@@ -226,4 +243,4 @@ TEST(Retarget, FramesWithTooFewHeadMarkersRepeatThePreviousWeights) {
   EXPECT_NEAR(all(0, 8), 0.8, 1e-4);
 }
 
-}  // namespace
+} // namespace

@@ -11,9 +11,9 @@
 #include <string>
 #include <unistd.h>
 
-#include "engine/obj_mesh_reader.h"
-#include "engine/rig.h"
-#include "engine/vertex_normals.h"
+#include "engine/io/obj_mesh_reader.h"
+#include "engine/project/rig.h"
+#include "engine/project/vertex_normals.h"
 #include "shared_data.h"
 
 #include "temp_dir.h"
@@ -85,7 +85,7 @@ TEST(ObjMeshReader, PositionAndUvIndicesAreSeparateAndNegativeIndicesResolve) {
   TempDir dir;
   // One triangle whose corners use UVs in a different order, given with relative (negative) indices.
   const fs::path path = dir.write("rel.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvt 9 9\n"
-                                            "f -3/-2 -2/-4 -1/-3\n");
+                                             "f -3/-2 -2/-4 -1/-3\n");
   engine::Mesh mesh;
   ASSERT_TRUE(engine::readObjMesh(path, mesh).ok());
   EXPECT_EQ(mesh.F.row(0), Eigen::RowVector3i(0, 1, 2));

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/sample_head.h"
+#include "engine/sample/sample_head.h"
 #include "test_sample_head_support.h"
 
 namespace {

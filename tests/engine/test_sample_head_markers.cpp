@@ -5,7 +5,7 @@
 #include <set>
 #include <string>
 
-#include "engine/sample_markers.h"
+#include "engine/sample/sample_markers.h"
 #include "test_sample_head_support.h"
 
 namespace {

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "engine/sample_markers.h"
-#include "engine/sample_masks.h"
+#include "engine/sample/sample_markers.h"
+#include "engine/sample/sample_masks.h"
 #include "test_sample_head_support.h"
 
 namespace {

@@ -5,8 +5,8 @@
 #include <limits>
 #include <string>
 
-#include "engine/mesh.h"
-#include "engine/sample_head.h"
+#include "engine/project/mesh.h"
+#include "engine/sample/sample_head.h"
 
 namespace sample_test {
 

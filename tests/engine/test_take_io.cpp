@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <string>
 
-#include "engine/c3d_reader.h"
-#include "engine/take_io.h"
-#include "engine/take_output.h"
+#include "engine/export/take_output.h"
+#include "engine/io/c3d_reader.h"
+#include "engine/io/take_io.h"
 #include "shared_data.h"
 #include "test_take_io_helpers.h"
 

@@ -13,7 +13,7 @@
 #include <unistd.h>
 #include <vector>
 
-#include "engine/take.h"
+#include "engine/io/take.h"
 
 namespace take_test {
 

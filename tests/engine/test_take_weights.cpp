@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "engine/project.h"
-#include "engine/region_rig.h"
-#include "engine/retarget.h"
-#include "engine/sample_project.h"
-#include "engine/take_weights.h"
+#include "engine/project/project.h"
+#include "engine/sample/sample_project.h"
+#include "engine/solve/region_rig.h"
+#include "engine/solve/retarget.h"
+#include "engine/solve/take_weights.h"
 #include "temp_dir.h"
 
 namespace {
@@ -62,11 +62,12 @@ TEST(TakeWeights, ListsTheFramesItCouldNotSolve) {
   for (const auto& head : s.setup.head_markers)
     for (int q = 0; q < broken.markerCount(); ++q)
       if (broken.labels[q] == head)
-        for (int frame : {5, 7}) broken.positions.block<3, 1>(3 * q, frame).setConstant(NAN);
+        for (int frame : {5, 7})
+          broken.positions.block<3, 1>(3 * q, frame).setConstant(NAN);
   engine::TakeWeights weights;
   ASSERT_TRUE(engine::solveTakeWeights(s.setup, s.project, broken, "broken", weights).ok());
   EXPECT_EQ(weights.summary.unsolved_frame_indices, (std::vector<int>{5, 7}));
-  EXPECT_EQ(weights.W.col(5), weights.W.col(4));  // an unsolved frame repeats the previous one
+  EXPECT_EQ(weights.W.col(5), weights.W.col(4)); // an unsolved frame repeats the previous one
 }
 
 TEST(RegionRig, RegionDeltasSumToTheShapeDelta) {
@@ -77,7 +78,8 @@ TEST(RegionRig, RegionDeltasSumToTheShapeDelta) {
   ASSERT_EQ(rig.region_weights.rows(), rig.rig.vertexCount());
   const int shape = 0;
   engine::Mesh::RowsX3f sum = engine::Mesh::RowsX3f::Zero(rig.rig.vertexCount(), 3);
-  for (int k = 0; k < rig.regionCount(); ++k) sum += engine::regionShapeDelta(rig, k, shape);
+  for (int k = 0; k < rig.regionCount(); ++k)
+    sum += engine::regionShapeDelta(rig, k, shape);
   EXPECT_LT((sum - rig.rig.shapes[shape].delta).cwiseAbs().maxCoeff(), 1e-5f);
   // a one-sided region leaves the other side of the face still
   const engine::Mesh::RowsX3f left_upper = engine::regionShapeDelta(rig, 0, shape);
@@ -99,4 +101,4 @@ TEST(RegionRig, NamesTheMissingMaskFile) {
   EXPECT_NE(status.text().find(missing.filename().string()), std::string::npos) << status.text();
 }
 
-}  // namespace
+} // namespace

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/c3d_reader.h"
-#include "engine/trc_reader.h"
-#include "engine/trc_writer.h"
 #include "animface_markers.h"
+#include "engine/io/c3d_reader.h"
+#include "engine/io/trc_reader.h"
+#include "engine/io/trc_writer.h"
 #include "shared_data.h"
 #include "test_take_io_helpers.h"
 

@@ -5,9 +5,9 @@
 #include <random>
 #include <vector>
 
-#include "engine/mask_bilinear.h"
-#include "engine/rig.h"
-#include "engine/vertex_region_weights.h"
+#include "engine/mask/mask_bilinear.h"
+#include "engine/mask/vertex_region_weights.h"
+#include "engine/project/rig.h"
 #include "shared_data.h"
 
 namespace {

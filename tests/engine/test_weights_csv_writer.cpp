@@ -2,11 +2,11 @@
 // sample: byte for byte the same file.
 #include <gtest/gtest.h>
 
-#include "engine/project.h"
-#include "engine/retarget.h"
-#include "engine/sample_project.h"
-#include "engine/take_weights.h"
-#include "engine/weights_csv_writer.h"
+#include "engine/export/weights_csv_writer.h"
+#include "engine/project/project.h"
+#include "engine/sample/sample_project.h"
+#include "engine/solve/retarget.h"
+#include "engine/solve/take_weights.h"
 #include "temp_dir.h"
 
 namespace {

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "engine/weights_json_writer.h"
+#include "engine/export/weights_json_writer.h"
 #include "export_fixtures.h"
 #include "temp_dir.h"
 

@@ -11,14 +11,14 @@
 #include <fstream>
 #include <string>
 
-#include "engine/c3d_reader.h"
-#include "engine/csv_take_reader.h"
-#include "engine/mask_png_reader.h"
-#include "engine/mesh.h"
-#include "engine/obj_mesh_reader.h"
-#include "engine/project.h"
-#include "engine/take.h"
-#include "engine/trc_reader.h"
+#include "engine/io/c3d_reader.h"
+#include "engine/io/csv_take_reader.h"
+#include "engine/io/mask_png_reader.h"
+#include "engine/io/obj_mesh_reader.h"
+#include "engine/io/take.h"
+#include "engine/io/trc_reader.h"
+#include "engine/project/mesh.h"
+#include "engine/project/project.h"
 
 namespace fuzz {
 

@@ -7,14 +7,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "engine/c3d_writer.h"
-#include "engine/csv_take_writer.h"
-#include "engine/mask_image.h"
-#include "engine/mask_png_writer.h"
-#include "engine/project.h"
-#include "engine/sample_project.h"
-#include "engine/take.h"
-#include "engine/trc_writer.h"
+#include "engine/io/c3d_writer.h"
+#include "engine/io/csv_take_writer.h"
+#include "engine/io/mask_png_writer.h"
+#include "engine/io/take.h"
+#include "engine/io/trc_writer.h"
+#include "engine/mask/mask_image.h"
+#include "engine/project/project.h"
+#include "engine/sample/sample_project.h"
 
 namespace fs = std::filesystem;
 

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "document.h"
-#include "engine/localized_blend.h"
+#include "engine/solve/localized_blend.h"
 #include "gl_test_context.h"
 #include "render/gl_renderer.h"
 #include "render/shader_directory.h"

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <glm/glm.hpp>
 
-#include "engine/localized_blend.h"
+#include "engine/solve/localized_blend.h"
 #include "gl_test_context.h"
 #include "render/gl_renderer.h"
 #include "render/shader_directory.h"

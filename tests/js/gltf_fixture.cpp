@@ -17,15 +17,15 @@
 #include <string>
 #include <vector>
 
-#include "engine/gltf_vertex_split.h"
-#include "engine/gltf_writer.h"
-#include "engine/localized_blend.h"
-#include "engine/mask_image.h"
-#include "engine/project.h"
-#include "engine/region_rig.h"
-#include "engine/retarget.h"
-#include "engine/take_weights.h"
-#include "engine/vertex_region_weights.h"
+#include "engine/export/gltf_vertex_split.h"
+#include "engine/export/gltf_writer.h"
+#include "engine/mask/mask_image.h"
+#include "engine/mask/vertex_region_weights.h"
+#include "engine/project/project.h"
+#include "engine/solve/localized_blend.h"
+#include "engine/solve/region_rig.h"
+#include "engine/solve/retarget.h"
+#include "engine/solve/take_weights.h"
 #include "ict_fixture.h"
 
 namespace {

@@ -24,9 +24,9 @@
 #include <vector>
 
 #include "document.h"
-#include "engine/file_transaction.h"
-#include "engine/mask_set_export.h"
-#include "engine/project.h"
+#include "engine/io/file_transaction.h"
+#include "engine/mask/mask_set_export.h"
+#include "engine/project/project.h"
 #include "temp_dir.h"
 
 extern char** environ;

@@ -12,7 +12,8 @@ namespace layering {
 namespace {
 
 constexpr const char* kHeadlessReason = "is headless: no window, GL, ImGui or render header (only app/ sees them)";
-constexpr const char* kEngineAppReason = "engine/ must not include app/ (dependencies point down: app -> engine -> solver)";
+constexpr const char* kEngineAppReason =
+    "engine/ must not include app/ (dependencies point down: app -> engine -> solver)";
 constexpr const char* kSolverUpReason = "solver/ must not include engine/ or app/ (it links Eigen only)";
 
 bool isSourceFile(const fs::path& path) {
@@ -134,8 +135,8 @@ std::string firstFolder(const std::string& path) {
 
 struct Scan {
   fs::path root;
-  std::set<std::string> app_headers;     // file names of the headers under app/
-  std::set<std::string> engine_headers;  // file names of the headers under engine/
+  std::set<std::string> app_headers;    // file names of the headers under app/
+  std::set<std::string> engine_headers; // file names of the headers under engine/
   std::vector<Violation> violations;
 
   // Does the bare name NAME exist as a file of LAYER (beside FILE, in LAYER/src or in LAYER/include)?
@@ -195,11 +196,12 @@ struct Scan {
       if (it->is_regular_file(error) && isSourceFile(it->path())) files.push_back(it->path());
     }
     std::sort(files.begin(), files.end());
-    for (const fs::path& file : files) scanFile(layer, file);
+    for (const fs::path& file : files)
+      scanFile(layer, file);
   }
 };
 
-}  // namespace
+} // namespace
 
 std::vector<Violation> layeringViolations(const fs::path& root) {
   Scan scan;
@@ -219,4 +221,4 @@ std::string describe(const Violation& violation) {
          violation.reason;
 }
 
-}  // namespace layering
+} // namespace layering

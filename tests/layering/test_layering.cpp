@@ -18,7 +18,8 @@ namespace {
 
 std::string listed(const std::vector<layering::Violation>& violations) {
   std::string text;
-  for (const layering::Violation& violation : violations) text += "  " + layering::describe(violation) + "\n";
+  for (const layering::Violation& violation : violations)
+    text += "  " + layering::describe(violation) + "\n";
   return text;
 }
 
@@ -31,7 +32,7 @@ std::vector<std::string> located(const std::vector<layering::Violation>& violati
   return out;
 }
 
-}  // namespace
+} // namespace
 
 TEST(Layering, SolverAndEngineIncludeNothingAbove) {
   const fs::path root = MOCAPBLEND_SOURCE_DIR;
@@ -50,25 +51,25 @@ TEST(Layering, CheckerReportsEachBadIncludeWithFileAndLine) {
   tree.write("app/studio/studio.h", "#pragma once\n");
   tree.write("engine/include/engine/mask_image.h", "#pragma once\n");
   tree.write("engine/src/window.cpp",
-            "#include \"engine/mask_image.h\"\n"    // 1: fine
-            "#include <GLFW/glfw3.h>\n"             // 2
-            "  #  include <GL/gl.h>\n"              // 3
-            "#include <epoxy/gl.h>\n"               // 4
-            "#include <glad/glad.h>\n"              // 5
-            "#include <GL/glew.h>\n"                // 6
-            "#include \"imgui.h\"\n"                // 7
-            "#include <backends/imgui_impl_glfw.h>\n"  // 8
-            "#include \"render/renderer.h\"\n"      // 9
-            "#include \"studio/studio.h\"\n"        // 10
-            "#include \"../../app/studio/studio.h\"\n"  // 11
-            "#include \"renderer.h\"\n"             // 12 (bare name of an app/ header)
-            "#if __has_include(<imgui_internal.h>)\n"  // 13
-            "#endif\n");
+             "#include \"engine/mask_image.h\"\n"       // 1: fine
+             "#include <GLFW/glfw3.h>\n"                // 2
+             "  #  include <GL/gl.h>\n"                 // 3
+             "#include <epoxy/gl.h>\n"                  // 4
+             "#include <glad/glad.h>\n"                 // 5
+             "#include <GL/glew.h>\n"                   // 6
+             "#include \"imgui.h\"\n"                   // 7
+             "#include <backends/imgui_impl_glfw.h>\n"  // 8
+             "#include \"render/renderer.h\"\n"         // 9
+             "#include \"studio/studio.h\"\n"           // 10
+             "#include \"../../app/studio/studio.h\"\n" // 11
+             "#include \"renderer.h\"\n"                // 12 (bare name of an app/ header)
+             "#if __has_include(<imgui_internal.h>)\n"  // 13
+             "#endif\n");
   tree.write("solver/src/solve.cpp",
-            "#include <Eigen/Core>\n"               // 1: fine
-            "#include \"engine/mask_image.h\"\n"    // 2
-            "#include <glm/glm.hpp>\n"              // 3
-            "#include \"../../engine/include/engine/mask_image.h\"\n");  // 4
+             "#include <Eigen/Core>\n"                                   // 1: fine
+             "#include \"engine/mask_image.h\"\n"                        // 2
+             "#include <glm/glm.hpp>\n"                                  // 3
+             "#include \"../../engine/include/engine/mask_image.h\"\n"); // 4
 
   const std::vector<layering::Violation> violations = layering::layeringViolations(root);
   const std::vector<std::string> expected = {
@@ -103,18 +104,17 @@ TEST(Layering, CheckerAcceptsTheAllowedIncludes) {
   const fs::path root = tree.path();
   tree.write("app/studio/document.h", "#pragma once\n");
   tree.write("engine/src/document.h", "#pragma once\n");
-  tree.write("engine/src/ok.cpp",
-            "#include \"document.h\"\n"
-            "#include \"engine/gl_free_name.h\"\n"
-            "#include \"gltf_model.h\"\n"
-            "#include \"solver/blend_solver.h\"\n"
-            "#include <Eigen/Core>\n"
-            "// #include <GLFW/glfw3.h>\n"
-            "/* #include <GL/gl.h>\n"
-            "#include \"imgui.h\"\n"
-            "*/\n"
-            "const char* glob = \"takes/*.c3d\";\n"
-            "#include <tiny_gltf.h>\n");
+  tree.write("engine/src/ok.cpp", "#include \"document.h\"\n"
+                                  "#include \"engine/gl_free_name.h\"\n"
+                                  "#include \"gltf_model.h\"\n"
+                                  "#include \"solver/blend_solver.h\"\n"
+                                  "#include <Eigen/Core>\n"
+                                  "// #include <GLFW/glfw3.h>\n"
+                                  "/* #include <GL/gl.h>\n"
+                                  "#include \"imgui.h\"\n"
+                                  "*/\n"
+                                  "const char* glob = \"takes/*.c3d\";\n"
+                                  "#include <tiny_gltf.h>\n");
   tree.write("solver/src/ok.cpp", "#include \"solver/settings.h\"\n#include <Eigen/Core>\n");
   const std::vector<layering::Violation> violations = layering::layeringViolations(root);
   EXPECT_TRUE(violations.empty()) << listed(violations);
@@ -124,9 +124,8 @@ TEST(Layering, CheckerAcceptsTheAllowedIncludes) {
 TEST(Layering, CheckerSeesIncludesAfterACommentLikeString) {
   test_support::TempDir tree;
   const fs::path root = tree.path();
-  tree.write("engine/src/glob.cpp",
-            "const char* glob = \"takes/*.c3d\";\n"
-            "#include <GLFW/glfw3.h>\n");
+  tree.write("engine/src/glob.cpp", "const char* glob = \"takes/*.c3d\";\n"
+                                    "#include <GLFW/glfw3.h>\n");
   EXPECT_EQ(located(layering::layeringViolations(root)),
             std::vector<std::string>{"engine/src/glob.cpp:2 <GLFW/glfw3.h>"});
 }

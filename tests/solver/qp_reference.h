@@ -1,7 +1,7 @@
 #pragma once
 // Independent references for the solver tests: random problems, a KKT checker and brute-force active sets.
-#include <Eigen/LU>
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,10 +13,10 @@ namespace test {
 
 // A least-squares QP: min ||D x - r||^2 = x^T Q x - 2 c^T x + r^T r, with Q = D^T D and c = D^T r.
 struct LsqProblem {
-  Eigen::MatrixXd D;  // rows by n
-  Eigen::VectorXd r;  // rows
-  Eigen::MatrixXd Q;  // n by n
-  Eigen::VectorXd c;  // n
+  Eigen::MatrixXd D; // rows by n
+  Eigen::VectorXd r; // rows
+  Eigen::MatrixXd Q; // n by n
+  Eigen::VectorXd c; // n
   double constant = 0.0;
   double objective(const Eigen::VectorXd& x) const { return x.dot(Q * x) - 2.0 * c.dot(x) + constant; }
 };
@@ -28,12 +28,14 @@ inline LsqProblem randomProblem(std::mt19937_64& rng, int n, int rows) {
   LsqProblem p;
   p.D.resize(rows, n);
   for (int j = 0; j < n; ++j)
-    for (int i = 0; i < rows; ++i) p.D(i, j) = normal(rng);
+    for (int i = 0; i < rows; ++i)
+      p.D(i, j) = normal(rng);
   Eigen::VectorXd x_true = Eigen::VectorXd::Zero(n);
   for (int j = 0; j < n; ++j)
     if (uniform(rng) < 0.3) x_true[j] = uniform(rng) * 1.5 / std::max(1, n / 4);
   p.r = p.D * x_true;
-  for (int i = 0; i < rows; ++i) p.r[i] += 0.1 * normal(rng);
+  for (int i = 0; i < rows; ++i)
+    p.r[i] += 0.1 * normal(rng);
   p.Q = p.D.transpose() * p.D;
   p.c = p.D.transpose() * p.r;
   p.constant = p.r.squaredNorm();
@@ -48,10 +50,11 @@ inline double gradientScale(const Eigen::MatrixXd& Q, const Eigen::VectorXd& c) 
 inline double kktResidual(const Eigen::MatrixXd& Q, const Eigen::VectorXd& c, const Eigen::VectorXd& x,
                           solver::Constraint mode) {
   const double scale = gradientScale(Q, c);
-  const Eigen::VectorXd g = (Q * x - c) / scale;  // half the gradient, scaled
+  const Eigen::VectorXd g = (Q * x - c) / scale; // half the gradient, scaled
   double residual = 0.0;
   if (mode == solver::Constraint::box) {
-    for (int i = 0; i < x.size(); ++i) residual = std::max(residual, std::abs(x[i] - std::clamp(x[i] - g[i], 0.0, 1.0)));
+    for (int i = 0; i < x.size(); ++i)
+      residual = std::max(residual, std::abs(x[i] - std::clamp(x[i] - g[i], 0.0, 1.0)));
     return residual;
   }
   // simplex: g_i + mu >= 0, = 0 where x_i > 0, mu >= 0 and mu (1 - sum x) = 0
@@ -64,7 +67,8 @@ inline double kktResidual(const Eigen::MatrixXd& Q, const Eigen::VectorXd& c, co
     residual = std::max(residual, std::max(0.0, -mu));
   }
   residual = std::max(residual, std::max(0.0, sum - 1.0));
-  for (int i = 0; i < x.size(); ++i) residual = std::max(residual, std::abs(std::min(x[i], g[i] + mu)));
+  for (int i = 0; i < x.size(); ++i)
+    residual = std::max(residual, std::abs(std::min(x[i], g[i] + mu)));
   return residual;
 }
 
@@ -74,9 +78,10 @@ inline Eigen::VectorXd bruteForce(const Eigen::MatrixXd& Q, const Eigen::VectorX
   const int n = static_cast<int>(Q.rows());
   const int states = mode == solver::Constraint::box ? 3 : 2;
   int combos = 1;
-  for (int i = 0; i < n; ++i) combos *= states;
+  for (int i = 0; i < n; ++i)
+    combos *= states;
   Eigen::VectorXd best = Eigen::VectorXd::Zero(n);
-  double best_f = 0.0;  // x = 0 is feasible in both modes, f = 0
+  double best_f = 0.0; // x = 0 is feasible in both modes, f = 0
   for (int code = 0; code < combos; ++code) {
     for (int sum_on = 0; sum_on < (mode == solver::Constraint::simplex ? 2 : 1); ++sum_on) {
       std::vector<int> state(n), free;
@@ -99,13 +104,15 @@ inline Eigen::VectorXd bruteForce(const Eigen::MatrixXd& Q, const Eigen::VectorX
         Eigen::MatrixXd K = Eigen::MatrixXd::Zero(size, size);
         Eigen::VectorXd rhs(size);
         for (int a = 0; a < m; ++a) {
-          for (int b = 0; b < m; ++b) K(a, b) = Q(free[a], free[b]);
+          for (int b = 0; b < m; ++b)
+            K(a, b) = Q(free[a], free[b]);
           rhs[a] = c[free[a]] - Q.row(free[a]).dot(x);
           if (sum_on) K(a, m) = K(m, a) = 1.0;
         }
         if (sum_on) rhs[m] = 1.0;
         const Eigen::VectorXd sol = K.fullPivLu().solve(rhs);
-        for (int a = 0; a < m; ++a) x[free[a]] = sol[a];
+        for (int a = 0; a < m; ++a)
+          x[free[a]] = sol[a];
       }
       bool feasible = (x.array() >= -1e-12).all();
       if (mode == solver::Constraint::box) feasible = feasible && (x.array() <= 1.0 + 1e-12).all();
@@ -121,4 +128,4 @@ inline Eigen::VectorXd bruteForce(const Eigen::MatrixXd& Q, const Eigen::VectorX
   return best;
 }
 
-}  // namespace test
+} // namespace test

@@ -67,7 +67,7 @@ TEST(ActiveSetQp, MatchesBruteForceEnumerationUpToEightShapes) {
   std::mt19937_64 rng(7);
   for (int n = 1; n <= 8; ++n) {
     for (int trial = 0; trial < 60; ++trial) {
-      const test::LsqProblem p = test::randomProblem(rng, n, 3 * n + 2);  // full rank: the minimizer is unique
+      const test::LsqProblem p = test::randomProblem(rng, n, 3 * n + 2); // full rank: the minimizer is unique
       for (Constraint mode : {Constraint::simplex, Constraint::box}) {
         const Solved s = solveCold(p.Q, p.c, mode);
         const Eigen::VectorXd expected = test::bruteForce(p.Q, p.c, mode);
@@ -160,7 +160,7 @@ TEST(ActiveSetQp, IterationLimitIsReportedAndLeavesAFeasiblePoint) {
   expectFeasible(s.x, Constraint::simplex);
 }
 
-}  // namespace
+} // namespace
 
 namespace {
 
@@ -184,7 +184,8 @@ TEST(ActiveSetQp, ReusingTheFactorAcrossSolvesGivesTheColdAnswer) {
       WorkingSet ws = WorkingSet::coldStart(n);
       Eigen::VectorXd r = p.r;
       for (int frame = 0; frame < 25; ++frame) {
-        for (int i = 0; i < r.size(); ++i) r[i] += 0.05 * normal(rng);  // a smoothly drifting target
+        for (int i = 0; i < r.size(); ++i)
+          r[i] += 0.05 * normal(rng); // a smoothly drifting target
         const Eigen::VectorXd c = p.D.transpose() * r;
         // the same warm start without the reuse: the same path (iterations) to the same point
         Eigen::VectorXd x_fresh = x;
@@ -201,7 +202,7 @@ TEST(ActiveSetQp, ReusingTheFactorAcrossSolvesGivesTheColdAnswer) {
         const double f_warm = x.dot(p.Q * x) - 2.0 * c.dot(x), f_cold = cold.x.dot(p.Q * cold.x) - 2.0 * c.dot(cold.x);
         EXPECT_LE(std::abs(f_warm - f_cold), 1e-10 * (std::abs(f_cold) + r.squaredNorm()));
         if (trial % 2 == 0) {
-          EXPECT_LE((x - cold.x).cwiseAbs().maxCoeff(), 1e-8);  // unique minimizer
+          EXPECT_LE((x - cold.x).cwiseAbs().maxCoeff(), 1e-8); // unique minimizer
         }
       }
     }
@@ -220,8 +221,8 @@ TEST(ActiveSetQp, IterationLimitReportsTheGradientOfTheReturnedPoint) {
     const auto result = qp.solve(p.Q, p.c, Constraint::simplex, x, ws, limit);
     EXPECT_FALSE(result.converged);
     EXPECT_LE((qp.gradient() - (p.Q * x - p.c)).cwiseAbs().maxCoeff(), 1e-12 * test::gradientScale(p.Q, p.c));
-    EXPECT_GT(result.kkt_residual, 1e-10);  // not optimal yet, and the residual says so
+    EXPECT_GT(result.kkt_residual, 1e-10); // not optimal yet, and the residual says so
   }
 }
 
-}  // namespace
+} // namespace

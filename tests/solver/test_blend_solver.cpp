@@ -194,9 +194,11 @@ TEST(BlendSolver, BatchIsBitIdenticalForAnyThreadCountAndMatchesFrameByFrame) {
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   for (int f = 0; f < frames; ++f) {
     Eigen::VectorXd x(shapes);
-    for (int i = 0; i < shapes; ++i) x[i] = 0.04 * (1.0 + std::sin(0.01 * f * (i + 1)));
+    for (int i = 0; i < shapes; ++i)
+      x[i] = 0.04 * (1.0 + std::sin(0.01 * f * (i + 1)));
     T.col(f) = blendOf(rig, x) + 0.05 * Eigen::VectorXd::Random(3 * markers);
-    for (int q = 0; q < markers; ++q) present(q, f) = uniform(rng) > 0.05;
+    for (int q = 0; q < markers; ++q)
+      present(q, f) = uniform(rng) > 0.05;
   }
   solver::Settings settings;
   settings.smoothing = 1.0;
@@ -211,7 +213,8 @@ TEST(BlendSolver, BatchIsBitIdenticalForAnyThreadCountAndMatchesFrameByFrame) {
     EXPECT_EQ(solver.solveFrames(T.rightCols(300), present.rightCols(300), W.rightCols(300),
                                  info.data() + 300 * regions, threads),
               SolveError::none);
-    for (const auto& i : info) EXPECT_EQ(i.status, SolveStatus::converged);
+    for (const auto& i : info)
+      EXPECT_EQ(i.status, SolveStatus::converged);
     return W;
   };
   const Eigen::MatrixXd one = run(1), two = run(2), seven = run(7);
@@ -223,7 +226,8 @@ TEST(BlendSolver, BatchIsBitIdenticalForAnyThreadCountAndMatchesFrameByFrame) {
   Eigen::MatrixXd W(shapes, regions);
   for (int f = 0; f < frames; ++f) {
     ASSERT_EQ(single.solveFrame(T.col(f), present.col(f).data(), W, nullptr), SolveError::none);
-    for (int k = 0; k < regions; ++k) ASSERT_EQ(W.col(k), one.col(f).segment(k * shapes, shapes)) << "frame " << f;
+    for (int k = 0; k < regions; ++k)
+      ASSERT_EQ(W.col(k), one.col(f).segment(k * shapes, shapes)) << "frame " << f;
   }
 }
 
@@ -238,7 +242,8 @@ TEST(BlendSolver, WarmAndColdAgreeOnASmoothTake) {
   int warm_iterations = 0, cold_iterations = 0;
   for (int f = 0; f < 100; ++f) {
     Eigen::VectorXd x(53);
-    for (int i = 0; i < 53; ++i) x[i] = std::max(0.0, 0.03 * std::sin(0.05 * f + i));
+    for (int i = 0; i < 53; ++i)
+      x[i] = std::max(0.0, 0.03 * std::sin(0.05 * f + i));
     const Eigen::VectorXd t = blendOf(rig, x) + 0.01 * Eigen::VectorXd::Random(255);
     ASSERT_EQ(warm.solveFrame(t, nullptr, Ww, iw, true), SolveError::none);
     ASSERT_EQ(cold.solveFrame(t, nullptr, Wc, ic, false), SolveError::none);
@@ -252,7 +257,7 @@ TEST(BlendSolver, WarmAndColdAgreeOnASmoothTake) {
   EXPECT_LT(warm_iterations * 3, cold_iterations);
 }
 
-}  // namespace
+} // namespace
 
 // Localized shapes and region masks with zeros: every region's QP leaves out the shapes that move none of its
 // weighted markers. The answer must still satisfy the KKT conditions of the full problem over all shapes (checked
@@ -286,7 +291,7 @@ TEST(BlendSolver, ShapesOutsideARegionStayAtZeroAndTheFullProblemIsSolved) {
       solver.setPrevious(0, Eigen::VectorXd::Constant(shapes, 0.1));
       solver.setPrevious(1, Eigen::VectorXd::Constant(shapes, 0.1));
       if (variant != 2) {
-        EXPECT_EQ(solver.previous(0).segment(3, 3), Eigen::VectorXd::Zero(3));  // region 0 cannot see shapes 3..5
+        EXPECT_EQ(solver.previous(0).segment(3, 3), Eigen::VectorXd::Zero(3)); // region 0 cannot see shapes 3..5
         EXPECT_EQ(solver.previous(1).head(3), Eigen::VectorXd::Zero(3));
       }
       for (int frame = 0; frame < 6; ++frame) {

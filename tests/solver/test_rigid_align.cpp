@@ -21,7 +21,8 @@ TEST(RigidAlign, RecoversAKnownRigidMotion) {
   for (int trial = 0; trial < 100; ++trial) {
     const int n = 3 + trial % 6;
     Eigen::Matrix3Xd from(3, n);
-    for (int i = 0; i < n; ++i) from.col(i) = 50.0 * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+    for (int i = 0; i < n; ++i)
+      from.col(i) = 50.0 * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
     const Eigen::Matrix3d R = randomRotation(rng);
     const Eigen::Vector3d t(normal(rng) * 100, normal(rng) * 100, normal(rng) * 100);
     const Eigen::Matrix3Xd to = (R * from).colwise() + t;
@@ -39,13 +40,14 @@ TEST(RigidAlign, IgnoresMissingPointsAndIsLeastSquaresWithNoise) {
   std::normal_distribution<double> normal;
   const int n = 12;
   Eigen::Matrix3Xd from(3, n);
-  for (int i = 0; i < n; ++i) from.col(i) = 80.0 * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
+  for (int i = 0; i < n; ++i)
+    from.col(i) = 80.0 * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
   const Eigen::Matrix3d R = randomRotation(rng);
   const Eigen::Vector3d t(10, -20, 30);
   Eigen::Matrix3Xd to = (R * from).colwise() + t;
   std::vector<std::uint8_t> present(n, 1);
   present[2] = present[7] = 0;
-  to.col(2).setConstant(std::nan(""));  // missing, so never read
+  to.col(2).setConstant(std::nan("")); // missing, so never read
   to.col(7) += Eigen::Vector3d(1e6, 0, 0);
   for (int i = 0; i < n; ++i)
     if (present[i]) to.col(i) += 0.01 * Eigen::Vector3d(normal(rng), normal(rng), normal(rng));
@@ -70,7 +72,7 @@ TEST(RigidAlign, AMirroredSetStillGivesAProperRotation) {
   Eigen::Matrix3Xd from(3, 4), to(3, 4);
   from << 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1;
   to = from;
-  to.row(0) *= -1.0;  // a reflection: the best proper rotation is not the identity, and det must stay +1
+  to.row(0) *= -1.0; // a reflection: the best proper rotation is not the identity, and det must stay +1
   const auto result = solver::rigidAlign(from, to);
   ASSERT_TRUE(result.ok());
   EXPECT_NEAR(result.transform.R.determinant(), 1.0, 1e-12);
@@ -97,4 +99,4 @@ TEST(RigidAlign, CollinearOrTooFewPointsGiveAClearError) {
   EXPECT_FALSE(solver::rigidAlign(tri, tri, present).ok());
 }
 
-}  // namespace
+} // namespace

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/mask_image.h"
-#include "engine/rig.h"
+#include "engine/mask/mask_image.h"
+#include "engine/project/rig.h"
 
 namespace test_support {
 

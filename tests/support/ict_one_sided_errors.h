@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "engine/localized_blend.h"
-#include "engine/project.h"
-#include "engine/region_rig.h"
-#include "engine/retarget.h"
-#include "engine/take_weights.h"
+#include "engine/project/project.h"
+#include "engine/solve/localized_blend.h"
+#include "engine/solve/region_rig.h"
+#include "engine/solve/retarget.h"
+#include "engine/solve/take_weights.h"
 #include "ict_one_sided_project.h"
 
 namespace test_support {

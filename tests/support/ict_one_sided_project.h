@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/c3d_writer.h"
-#include "engine/mask_png_writer.h"
-#include "engine/rig.h"
-#include "engine/synthetic_take.h"
+#include "engine/io/c3d_writer.h"
+#include "engine/io/mask_png_writer.h"
+#include "engine/project/rig.h"
+#include "engine/sample/synthetic_take.h"
 
 namespace test_support {
 

@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "engine/project.h"
-#include "engine/rig.h"
-#include "engine/sample_head.h"
-#include "engine/sample_markers.h"
-#include "engine/sample_project.h"
-#include "engine/synthetic_take.h"
-#include "engine/trc_writer.h"
+#include "engine/io/trc_writer.h"
+#include "engine/project/project.h"
+#include "engine/project/rig.h"
+#include "engine/sample/sample_head.h"
+#include "engine/sample/sample_markers.h"
+#include "engine/sample/sample_project.h"
+#include "engine/sample/synthetic_take.h"
 #include "temp_dir.h"
 
 namespace test_support {

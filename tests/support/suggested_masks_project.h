@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/mask_set_export.h"
-#include "engine/mask_suggestion.h"
-#include "engine/project.h"
+#include "engine/mask/mask_set_export.h"
+#include "engine/project/project.h"
+#include "engine/suggest/mask_suggestion.h"
 
 namespace test_support {
 

@@ -10,7 +10,7 @@
 namespace test_support {
 
 class TempDir {
- public:
+public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::random_device rd;
@@ -36,7 +36,7 @@ class TempDir {
     return file;
   }
 
- private:
+private:
   std::filesystem::path path_;
 };
 
@@ -45,4 +45,4 @@ inline std::string readText(const std::filesystem::path& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-}  // namespace test_support
+} // namespace test_support

@@ -8,7 +8,7 @@
 #include <imgui.h>
 
 #include "document.h"
-#include "engine/sample_project.h"
+#include "engine/sample/sample_project.h"
 #include "studio.h"
 #include "temp_dir.h"
 #include "ui_theme.h"

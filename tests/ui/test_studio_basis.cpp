@@ -11,9 +11,9 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "engine/retarget.h"
-#include "engine/retarget_warnings.h"
-#include "engine/take_basis_suggestion.h"
+#include "engine/solve/retarget.h"
+#include "engine/solve/retarget_warnings.h"
+#include "engine/suggest/take_basis_suggestion.h"
 #include "render/mock_renderer.h"
 #include "sample_rom.h"
 #include "studio.h"

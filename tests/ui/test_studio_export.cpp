@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "engine/gltf_tinygltf.h"
+#include "engine/export/gltf_tinygltf.h"
 #include "render/mock_renderer.h"
 #include "studio.h"
 #include "studio_test_support.h"

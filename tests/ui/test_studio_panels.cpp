@@ -328,7 +328,8 @@ TEST(StudioPanels, NoPanelOrToolSeesTheStudio) {
   // The panels and tools get what they need through their contexts and arguments, never the Studio class.
   int files = 0;
   for (const char* folder : {"app/studio/panels", "app/studio/tools"})
-    for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(MOCAPBLEND_SOURCE_DIR) / folder)) {
+    for (const auto& entry :
+         std::filesystem::directory_iterator(std::filesystem::path(MOCAPBLEND_SOURCE_DIR) / folder)) {
       std::ifstream in(entry.path());
       for (std::string line; std::getline(in, line);)
         EXPECT_EQ(line.find("#include \"studio.h\""), std::string::npos) << entry.path() << ": " << line;

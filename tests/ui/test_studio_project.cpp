@@ -13,10 +13,10 @@
 #include <unistd.h>
 
 #include "engine/config_directory.h"
-#include "engine/marker_placement.h"
-#include "engine/mask_recovery.h"
+#include "engine/mask/mask_recovery.h"
 #include "engine/recent_projects.h"
-#include "engine/retarget.h"
+#include "engine/solve/retarget.h"
+#include "engine/suggest/marker_placement.h"
 #include "render/mock_renderer.h"
 #include "studio.h"
 #include "studio_config_sandbox.h"

@@ -7,7 +7,7 @@
 #include <imgui_internal.h> // the Timeline window's extent (bug 9) and the export dialog's title (bug 4)
 #include <iterator>
 
-#include "engine/marker_residuals.h"
+#include "engine/solve/marker_residuals.h"
 #include "render/mock_renderer.h"
 #include "studio.h"
 #include "studio_config_sandbox.h"

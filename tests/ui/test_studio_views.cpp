@@ -7,9 +7,9 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "engine/frame_resolve.h"
-#include "engine/localized_blend.h"
-#include "engine/marker_residuals.h"
+#include "engine/solve/frame_resolve.h"
+#include "engine/solve/localized_blend.h"
+#include "engine/solve/marker_residuals.h"
 #include "render/mock_renderer.h"
 #include "studio.h"
 #include "studio_test_support.h"

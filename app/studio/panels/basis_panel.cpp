@@ -9,7 +9,7 @@
 #include <imgui.h>
 #include <set>
 
-#include "engine/head_stabilizer.h"
+#include "engine/solve/head_stabilizer.h"
 
 namespace studio {
 namespace {

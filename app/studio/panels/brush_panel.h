@@ -1,8 +1,8 @@
 #pragma once
 // The sidebar's Brush section: the mode (paint, erase, smooth, fill), radius, strength, hardness, the fill's
 // tolerance, mirror, and what the undo stack holds.
-#include "engine/brush.h"
-#include "engine/mask_undo_stack.h"
+#include "engine/paint/brush.h"
+#include "engine/paint/mask_undo_stack.h"
 
 namespace studio {
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/project.h"
+#include "engine/project/project.h"
 #include "unsaved_changes_guard.h"
 
 namespace studio {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "document.h"
-#include "engine/mask_suggestion.h"
+#include "engine/suggest/mask_suggestion.h"
 #include "mask_suggestion_job.h"
 
 namespace studio {

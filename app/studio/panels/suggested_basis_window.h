@@ -3,7 +3,7 @@
 // runner-ups and warnings; a click on a hold jumps the timeline there; Accept / Reject per row, Accept all confident.
 #include <optional>
 
-#include "engine/take_basis_suggestion.h"
+#include "engine/suggest/take_basis_suggestion.h"
 #include "panels/studio_actions.h"
 
 namespace studio {

@@ -11,7 +11,7 @@
 #include <limits>
 #include <utility>
 
-#include "engine/fit_report.h"
+#include "engine/solve/fit_report.h"
 #include "region_palette_colour.h"
 
 namespace studio {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "document.h"
-#include "engine/head_fit.h"
+#include "engine/solve/head_fit.h"
 #include "panels/panel_widgets.h"
 #include "panels/studio_actions.h"
 #include "playback_clock.h"

@@ -9,9 +9,9 @@
 #include <optional>
 
 #include "document.h"
-#include "engine/brush.h"
-#include "engine/status.h"
-#include "engine/stroke_undo_scope.h"
+#include "engine/core/status.h"
+#include "engine/paint/brush.h"
+#include "engine/paint/stroke_undo_scope.h"
 
 namespace studio {
 

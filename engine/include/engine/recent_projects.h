@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/status.h"
+#include "engine/core/status.h"
 
 namespace engine {
 
