@@ -15,12 +15,9 @@
 #include "mask_autosave.h"
 #include "recent_projects.h"
 #include "take_preview.h"
+#include "unsaved_changes_guard.h"
 
 namespace studio {
-
-// What waits for the user's answer to "unsaved changes".
-enum class GuardAction { kNone, kQuit, kOpen };
-enum class GuardChoice { kSave, kDiscard, kCancel };
 
 struct ProjectUiState {
   FileBrowser browser;

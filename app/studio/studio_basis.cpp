@@ -1,7 +1,7 @@
 // Studio basis tools: "Suggest from take" (engine::suggestBasisFromTakes on a worker), accepting and rejecting its
 // rows (undoable), jumping the timeline to a hold, and the reports derived from each solve: the basis diagnostics
 // (engine::setupWarnings, engine::observationReport) and the head-marker fit (engine::takeHeadFit). The panels for
-// them are in studio_basis_panels.cpp.
+// them are panels/basis_panel.cpp and panels/suggested_basis_window.cpp.
 #include <algorithm>
 #include <map>
 

@@ -1,5 +1,6 @@
 // Studio project handling: the unsaved-changes guard, recent projects, mask autosave and recovery, basis edits and
-// Place markers. The panels and dialogs for them are in studio_project_panels.cpp.
+// Place markers. The panels and dialogs for them are in panels/ (project_panel, basis_panel, markers_panel,
+// project_dialogs).
 #include <algorithm>
 #include <cstdio>
 #include <system_error>
@@ -197,7 +198,7 @@ void Studio::tickAutosave(double seconds) {
   }
   ui.dirty_seconds += seconds;
   // Only between strokes, a consistent state; the timer keeps running until the stroke ends.
-  if (ui.dirty_seconds < options_.autosave_seconds || strokeOpen() || ui.autosave.running()) return;
+  if (ui.dirty_seconds < options_.autosave_seconds || paint_.stroking() || ui.autosave.running()) return;
   if (ui.autosave.start(ui.recovery_file, doc.project.file, doc.masks)) {
     ui.autosaved_revision = doc.undo.revision();
     ui.recovery_written = true;
@@ -211,7 +212,7 @@ bool Studio::waitForAutosave(double seconds) {
 
 bool Studio::recoverMasks() {
   ProjectUiState& ui = project_ui_;
-  if (!document_ || !ui.recovery_offered || strokeOpen()) return false;
+  if (!document_ || !ui.recovery_offered || paint_.stroking()) return false;
   Document& doc = *document_;
   std::filesystem::path project;
   engine::MaskSet masks;
@@ -242,7 +243,6 @@ bool Studio::recoverMasks() {
     setError(ui.recovery_file.string() + ": " + status.message);
     return false;
   }
-  mask_realloc_ = true;
   syncRegionUi();
   ui.recovery_offered = false;
   ui.recovery_written = true;
@@ -283,8 +283,8 @@ void Studio::tickProjectHandling(double seconds) {
       ui.placement_summary = text;
     }
   }
-  // A basis or marker edit (or its undo): rebuild the marker cells and the retarget setup, then re-solve. The mask
-  // weights follow in syncRenderer, which sees the undo revision change.
+  // A basis or marker edit (or its undo): the session rebuilt the marker cells and m_k(q) (the views follow its
+  // revisions); rebuild the retarget setup, then re-solve.
   if (doc.project_revision != ui.seen_project_revision) {
     ui.seen_project_revision = doc.project_revision;
     // A basis edit can add or drop a basis take from the timeline's list: keep the take on the timeline.
@@ -300,7 +300,6 @@ void Studio::tickProjectHandling(double seconds) {
       ui.edit_first = frames.first;
       ui.edit_last = frames.last;
     }
-    markers_dirty_ = true; // (the session rebuilt the marker cells and m_k(q))
     ui.setup_stale = true;
     resolve_pending_ = true;
   }
