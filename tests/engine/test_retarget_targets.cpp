@@ -55,7 +55,9 @@ void expectIdentical(const Solved& a, const Solved& b, const std::string& what) 
   EXPECT_EQ(a.status.text(), b.status.text());
   ASSERT_EQ(a.W.rows(), b.W.rows());
   ASSERT_EQ(a.W.cols(), b.W.cols());
-  EXPECT_EQ(std::memcmp(a.W.data(), b.W.data(), static_cast<size_t>(a.W.size()) * sizeof(double)), 0);
+  // memcmp must not get the null data() of an empty matrix (a refused solve), even for 0 bytes (UBSan).
+  if (a.W.size() > 0)
+    EXPECT_EQ(std::memcmp(a.W.data(), b.W.data(), static_cast<size_t>(a.W.size()) * sizeof(double)), 0);
   const engine::RetargetSummary &x = a.summary, &y = b.summary;
   EXPECT_EQ(x.frames, y.frames);
   EXPECT_EQ(x.unsolved_frames, y.unsolved_frames);
