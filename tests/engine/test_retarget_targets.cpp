@@ -56,8 +56,10 @@ void expectIdentical(const Solved& a, const Solved& b, const std::string& what) 
   ASSERT_EQ(a.W.rows(), b.W.rows());
   ASSERT_EQ(a.W.cols(), b.W.cols());
   // memcmp must not get the null data() of an empty matrix (a refused solve), even for 0 bytes (UBSan).
-  if (a.W.size() > 0)
+  // (braces: EXPECT_EQ is an if/else of its own, -Wdangling-else under -Werror)
+  if (a.W.size() > 0) {
     EXPECT_EQ(std::memcmp(a.W.data(), b.W.data(), static_cast<size_t>(a.W.size()) * sizeof(double)), 0);
+  }
   const engine::RetargetSummary &x = a.summary, &y = b.summary;
   EXPECT_EQ(x.frames, y.frames);
   EXPECT_EQ(x.unsolved_frames, y.unsolved_frames);
