@@ -292,9 +292,6 @@ TEST(StudioViews, PaintingResolvesTheCurrentFrameWithinTheStroke) {
     HeadlessImGui::mouse(s.x, s.y, true);
     a.frames(1);
   }
-  // The pointer rests for a frame, the button held: the session updated m_k(q) as the last dab painted, and the view
-  // re-solves with them at the start of the next frame (a dab again where the stroke already is changes nothing).
-  a.frames(1);
   // Still inside the stroke: no background solve ran, yet the frame was re-solved with the live m_k(q).
   EXPECT_FALSE(a.app.solving());
   EXPECT_GT(a.app.liveSolveCount(), 0);
