@@ -510,6 +510,9 @@ void Studio::frameTick(double seconds) {
   ImGui::NewFrame();
   handleShortcuts();
   drawUi();
+  // Again for what the UI just did: a stroke's feed updates m_k(q) at once (ProjectSession::feedStroke), so the
+  // current frame is re-solved and uploaded before this frame is drawn, not one frame later.
+  syncRenderer();
   ImGui::Render();
   saveSettingsIfChanged();
 }
