@@ -1,22 +1,14 @@
 #include "studio.h"
 
 #include "config_directory.h"
-#include "engine/mask/region_palette.h"
 
 #include <GLFW/glfw3.h> // key codes only: the GLFW backend fills io.KeysDown[] with them
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <imgui.h>
 
 namespace studio {
-
-glm::vec3 regionPaletteColour(int index) {
-  // One palette for the view and the exported masks.json: the engine's.
-  const std::array<float, 3> colour = engine::regionPaletteColour(index);
-  return {colour[0], colour[1], colour[2]};
-}
 
 Studio::Studio(render::Renderer& renderer, StudioOptions options) : renderer_(renderer), options_(options) {
   // The brush, mirror and playback settings of the last session (or the defaults).
@@ -65,7 +57,7 @@ void Studio::saveSettingsIfChanged() {
 }
 
 Studio::~Studio() {
-  endStroke(true);
+  paint_.cancel();
   solve_job_.cancel();
 }
 
@@ -75,7 +67,7 @@ void Studio::setError(const std::string& text) {
 }
 
 void Studio::closeDocument() {
-  endStroke(true);
+  paint_.cancel();
   solve_job_.cancel();
   stopProjectJobs();
   stopRegionSuggestion();
@@ -84,7 +76,6 @@ void Studio::closeDocument() {
   document_.reset();
   warnings_.clear();
   updateSolveReports(); // nothing to report without a document
-  rig_uploaded_ = false;
   frame_weights_.resize(0, 0);
 }
 
@@ -109,20 +100,15 @@ bool Studio::openProject(const std::filesystem::path& path) {
   for (int k = 0; k < regions; ++k)
     region_colours_.push_back(regionPaletteColour(k));
   solo_region_ = -1;
-  selected_marker_ = -1;
   brush_.region = 0;
   camera_ = OrbitCamera{};
   camera_.frame(glm::vec3(document_->bounds_min.x(), document_->bounds_min.y(), document_->bounds_min.z()),
                 glm::vec3(document_->bounds_max.x(), document_->bounds_max.y(), document_->bounds_max.z()));
-  uv_zoom_ = 0.0f;
-  // What the open computed is taken as seen (the first frame uploads it all): the open solves once, below.
+  uv_camera_.zoom = 0.0f;
+  ++document_generation_; // the renderer's caches start over (RendererSync::rig)
+  // What the open computed is taken as seen: the first frame uploads it all, and the open solves once, below.
   seen_mask_weights_revision_ = document_->revisions().mask_weights;
   seen_steps_revision_ = document_->revisions().steps;
-  uploaded_masks_revision_ = document_->revisions().masks;
-  styles_dirty_ = markers_dirty_ = frame_weights_dirty_ = true;
-  mask_realloc_ = true;
-  uploaded_mask_weights_revision_ = 0;
-  uploaded_frame_ = -1;
   frame_weights_.setZero(regions, document_->rig.shapeCount());
   take_index_ = 0;
   const double speed = clock_.speed;
@@ -145,7 +131,7 @@ void Studio::selectTake(int index) {
   take_index_ = index;
   timeline_take_ = takes[index];
   solve_.reset();
-  frame_weights_dirty_ = true;
+  ++solve_revision_;
   startSolve(true);
 }
 
@@ -211,8 +197,8 @@ void Studio::pollSolve() {
   if (!result.status && result.shapes_without_pose.empty()) setError(result.status.text());
   if (result.status) solved_mask_revision_ = result.mask_revision;
   solve_ = std::move(result);
+  ++solve_revision_;
   updateSolveReports();
-  frame_weights_dirty_ = true;
 }
 
 void Studio::updateFrameWeights() {
@@ -244,7 +230,7 @@ void Studio::syncRegionUi() {
   if (solo_region_ >= regions) solo_region_ = -1;
   brush_.region = std::clamp(brush_.region, 0, std::max(regions - 1, 0));
   rename_region_ = -1;
-  styles_dirty_ = true;
+  ++styles_revision_;
 }
 
 bool Studio::addRegion(const std::string& name) {
@@ -278,7 +264,7 @@ bool Studio::removeRegion(int region) {
     --solo_region_;
   rename_region_ = -1; // the rename field shows the selected region's name again
   syncRegionUi();
-  styles_dirty_ = true;
+  ++styles_revision_;
   return true;
 }
 
@@ -295,72 +281,45 @@ void Studio::syncRenderer() {
   if (!document_) return;
   syncRegionUi();
   Document& doc = *document_;
-  if (!rig_uploaded_) {
-    if (const engine::Status s = renderer_.setRig(doc.rig, doc.normals, doc.shape_normals); !s)
-      setError(doc.project.file.string() + ": " + s.message);
-    rig_uploaded_ = true;
-    mask_realloc_ = true;
-    uploaded_mask_weights_revision_ = 0;
-    frame_weights_dirty_ = styles_dirty_ = markers_dirty_ = true;
-  }
-  // The masks changed (paint, undo, redo, a region edit): the session refreshed the weights; the texels it changed
-  // since the last upload go to the texture.
+  RendererSync& sync = renderer_sync_;
+  if (const engine::Status s = sync.rig(renderer_, doc, document_generation_); !s)
+    setError(doc.project.file.string() + ": " + s.message);
+  // The masks changed (paint, undo, redo, a region edit): the session refreshed the weights; RendererSync uploads the
+  // texels it changed since the last upload.
   const engine::SessionRevisions& revisions = doc.revisions();
-  mask_dirty_.unite(doc.maskChangeSince(uploaded_masks_revision_));
-  uploaded_masks_revision_ = revisions.masks;
   if (revisions.mask_weights != seen_mask_weights_revision_) {
     seen_mask_weights_revision_ = revisions.mask_weights;
-    views_.residuals_dirty = markers_dirty_ = true;
-    if (strokeOpen()) liveResolve(); // the current frame, at once
+    views_.residuals_dirty = true;
+    if (paint_.stroking()) liveResolve(); // the current frame, at once
   }
   // The whole take after a finished step (a stroke's end, an edit, undo, redo), not during a stroke.
   if (revisions.steps != seen_steps_revision_) {
     seen_steps_revision_ = revisions.steps;
     resolve_pending_ = true;
   }
-  if (resolve_pending_ && !strokeOpen()) startSolve(true);
+  if (resolve_pending_ && !paint_.stroking()) startSolve(true);
   // A suggested-regions preview shows its masks in place of the document's, until it is accepted or cancelled.
   const MaskSuggestionResult* preview = regionSuggestion();
   const std::uint64_t shown = preview ? preview->generation : 0;
-  if (shown != uploaded_preview_) {
-    mask_realloc_ = styles_dirty_ = markers_dirty_ = true;
-    uploaded_preview_ = shown;
-  }
   const engine::MaskImage& masks = preview ? preview->suggestion.masks : doc.masks.image;
-  // A region edit (or its undo) changes the number of planes: reallocate the texture.
-  mask_realloc_ = mask_realloc_ || masks.regions != uploaded_mask_regions_;
-  uploaded_mask_regions_ = masks.regions;
-  if (mask_realloc_) {
-    renderer_.updateMask(masks, {0, 0, masks.width, masks.height});
-    mask_realloc_ = false;
-    mask_dirty_ = {};
-  } else if (preview) {
-    // (the document's painted texels are uploaded with the whole image when the preview ends)
-  } else if (!mask_dirty_.empty()) {
-    renderer_.updateMask(doc.masks.image, mask_dirty_);
-    mask_dirty_ = {};
-  }
-  if (uploaded_mask_weights_revision_ != doc.mask_weights_revision) {
-    renderer_.setRegionWeights(doc.vertex_weights);
-    uploaded_mask_weights_revision_ = doc.mask_weights_revision;
-    frame_weights_dirty_ = true;
-  }
-  if (frame_weights_dirty_ || uploaded_frame_ != clock_.frame()) {
+  sync.masks(renderer_, masks, {shown, masks.regions}, doc);
+  sync.regionWeights(renderer_, doc.vertex_weights, revisions.mask_weights);
+  const FrameWeightsRevision frame{solve_revision_, views_.live_solves, revisions.mask_weights, clock_.frame()};
+  if (sync.frameWeightsStale(frame)) {
     updateFrameWeights();
-    renderer_.setFrameWeights(frame_weights_);
-    uploaded_frame_ = clock_.frame();
-    frame_weights_dirty_ = false;
+    sync.frameWeights(renderer_, frame_weights_, frame);
   }
-  syncViewCaches(); // cells, cell values, compare weights, residual heat (may dirty the markers)
-  if (styles_dirty_) {
-    renderer_.setRegionStyles(regionStyles());
-    styles_dirty_ = false;
-    markers_dirty_ = true;
-  }
-  if (markers_dirty_) {
-    renderer_.setMarkers(markerDots());
-    markers_dirty_ = false;
-  }
+  syncViewCaches(); // cells, cell values, compare weights, residual heat
+  const RegionStylesRevision styles{styles_revision_, shown};
+  sync.regionStyles(renderer_, styles, [this] { return regionStyles(); });
+  const MarkerDotsRevision dots{.markers = revisions.markers,
+                                .moves = marker_tool_.revision(),
+                                .mask_weights = revisions.mask_weights,
+                                .styles = styles,
+                                .heat = views_.residuals_revision,
+                                .heat_shown = display_.residual_heat,
+                                .heat_side_by_side = display_.side_by_side};
+  sync.markerDots(renderer_, dots, [this] { return markerDots(); });
   // Offscreen views at the sizes the layout gave them last frame.
   if (viewport_rect_.valid()) {
     render::ViewportRequest request;
@@ -378,14 +337,14 @@ void Studio::syncRenderer() {
     request.marker_size_px = 9.0f * options_.ui_scale;
     viewport_texture_ = renderer_.renderViewport(request);
   }
-  if (uv_rect_.valid() && uv_zoom_ > 0.0f) {
+  if (uv_camera_.rect.valid() && uv_camera_.zoom > 0.0f) {
     render::UvViewRequest request;
-    const glm::vec2 size = uv_rect_.size();
+    const glm::vec2 size = uv_camera_.rect.size();
     request.width = std::max(1, static_cast<int>(size.x));
     request.height = std::max(1, static_cast<int>(size.y));
     // ndc = (uv - centre) * zoom / (size / 2)
-    request.uv_to_ndc_scale = glm::vec2(2.0f * uv_zoom_ / size.x, 2.0f * uv_zoom_ / size.y);
-    request.uv_to_ndc_offset = -uv_centre_ * request.uv_to_ndc_scale;
+    request.uv_to_ndc_scale = glm::vec2(2.0f * uv_camera_.zoom / size.x, 2.0f * uv_camera_.zoom / size.y);
+    request.uv_to_ndc_offset = -uv_camera_.centre * request.uv_to_ndc_scale;
     request.mask_opacity = display_.mask_opacity;
     request.show_wireframe = display_.uv_wireframe;
     request.show_markers = display_.show_markers;
@@ -448,7 +407,7 @@ std::vector<render::MarkerDot> Studio::markerDots() const {
       dot.compare_colour = views_.compare_residuals.size() == markers
                                ? heatColour(views_.compare_residuals[static_cast<Eigen::Index>(q)])
                                : glm::vec3(0.45f); // the global solve has not landed: no fit to show
-    dot.highlighted = static_cast<int>(q) == selected_marker_;
+    dot.highlighted = static_cast<int>(q) == marker_tool_.selected();
     dots.push_back(dot);
   }
   return dots;
@@ -461,26 +420,19 @@ void Studio::handleShortcuts() {
   if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) show_help_ = !show_help_;
   // A stroke cancelled with Esc stays cancelled until the button is released (the held button must not start
   // another stroke and paint a dab at the next frame).
-  if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) stroke_cancelled_ = false;
-  if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
-    if (strokeOpen()) {
-      endStroke(true);
-      stroke_cancelled_ = true;
-    } else {
-      show_help_ = false;
-    }
-  }
+  paint_.trackButton(ImGui::IsMouseDown(ImGuiMouseButton_Left));
+  if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) && !paint_.cancel()) show_help_ = false;
   if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) showOpenDialog();
   if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) requestQuit();
   if (!document_) return;
   Document& doc = *document_;
-  for (int n = strokeOpen() || !ctrl ? 0 : keyPresses(GLFW_KEY_Z); n > 0; --n) {
+  for (int n = paint_.stroking() || !ctrl ? 0 : keyPresses(GLFW_KEY_Z); n > 0; --n) {
     if (shift)
       doc.undo.redo();
     else
       doc.undo.undo();
   }
-  for (int n = strokeOpen() || !ctrl ? 0 : keyPresses(GLFW_KEY_Y); n > 0; --n)
+  for (int n = paint_.stroking() || !ctrl ? 0 : keyPresses(GLFW_KEY_Y); n > 0; --n)
     doc.undo.redo();
   syncRegionUi(); // undo/redo may have added or removed a region
   if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
@@ -516,14 +468,14 @@ int Studio::keyPresses(int key) const {
 }
 
 bool Studio::busy() const {
-  return clock_.playing() || strokeOpen() || views_.drag_marker >= 0 || views_.orbiting || pending_open_.has_value() ||
-         solving() || exporting() || views_.compare_job.running() || placingMarkers() || suggestingBasis() ||
-         readingBasisTake() || project_ui_.autosave.running() || suggestingRegions();
+  return clock_.playing() || paint_.stroking() || marker_tool_.dragged() >= 0 || camera_tool_.orbiting() ||
+         pending_open_.has_value() || solving() || exporting() || views_.compare_job.running() || placingMarkers() ||
+         suggestingBasis() || readingBasisTake() || project_ui_.autosave.running() || suggestingRegions();
 }
 
 double Studio::idleSeconds() const {
-  if (quit_ || settle_frames_ > 0 || !input_.empty() || clock_.playing() || strokeOpen() || views_.drag_marker >= 0 ||
-      views_.orbiting || pending_open_)
+  if (quit_ || settle_frames_ > 0 || !input_.empty() || clock_.playing() || paint_.stroking() ||
+      marker_tool_.dragged() >= 0 || camera_tool_.orbiting() || pending_open_)
     return 0.0;
   if (busy()) return 0.25; // a job's progress bar; its end wakes the loop at once
   double wait = kIdleForever;
@@ -558,6 +510,9 @@ void Studio::frameTick(double seconds) {
   ImGui::NewFrame();
   handleShortcuts();
   drawUi();
+  // Again for what the UI just did: a stroke's feed updates m_k(q) at once (ProjectSession::feedStroke), so the
+  // current frame is re-solved and uploaded before this frame is drawn, not one frame later.
+  syncRenderer();
   ImGui::Render();
   saveSettingsIfChanged();
 }
@@ -591,20 +546,15 @@ void Studio::requestQuit() {
 }
 
 glm::vec2 Studio::uvToScreen(const glm::vec2& uv) const {
-  const glm::vec2 centre = 0.5f * (uv_rect_.min + uv_rect_.max);
-  return centre + glm::vec2(uv.x - uv_centre_.x, -(uv.y - uv_centre_.y)) * uv_zoom_;
+  return uv_camera_.uvToScreen(uv);
 }
 
 glm::vec2 Studio::screenToUv(const glm::vec2& screen) const {
-  const glm::vec2 centre = 0.5f * (uv_rect_.min + uv_rect_.max);
-  const glm::vec2 d = (screen - centre) / std::max(uv_zoom_, 1e-6f);
-  return uv_centre_ + glm::vec2(d.x, -d.y);
+  return uv_camera_.screenToUv(screen);
 }
 
 void Studio::fitUvView() {
-  uv_centre_ = glm::vec2(0.5f);
-  const glm::vec2 size = uv_rect_.size();
-  uv_zoom_ = uv_rect_.valid() ? 0.96f * std::min(size.x, size.y) : 0.0f;
+  uv_camera_.fit();
 }
 
 } // namespace studio

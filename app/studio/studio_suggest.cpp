@@ -1,6 +1,6 @@
 // Studio suggested regions: "Suggest regions..." in the background (MaskSuggestionJob), the preview of its masks in
 // the views, Accept (one undo step replacing the masks and region names) and Cancel. The window is
-// suggest_regions_panel.cpp; the preview reaches the renderer in Studio::syncRenderer.
+// panels/suggest_regions_panel.cpp; the preview reaches the renderer in Studio::syncRenderer.
 #include <algorithm>
 #include <imgui.h>
 #include <memory>
@@ -63,7 +63,7 @@ const MaskSuggestionResult* Studio::regionSuggestion() const {
 
 bool Studio::acceptRegionSuggestion() {
   const MaskSuggestionResult* shown = regionSuggestion();
-  if (shown == nullptr || strokeOpen()) return false;
+  if (shown == nullptr || paint_.stroking()) return false;
   engine::MaskSuggestion& suggestion = suggest_regions_.result->suggestion;
   const int regions = static_cast<int>(suggestion.regions.size());
   // One step for the masks and the names, so Undo gives back exactly what was painted.
@@ -79,8 +79,7 @@ bool Studio::acceptRegionSuggestion() {
   solo_region_ = -1;
   brush_.region = 0;
   rename_region_ = -1;
-  styles_dirty_ = true;
-  mask_realloc_ = true;
+  ++styles_revision_;
   suggest_regions_.result.reset();
   suggest_regions_.window = false;
   return true;
