@@ -320,7 +320,12 @@ void Studio::syncRenderer() {
                                 .heat_shown = display_.residual_heat,
                                 .heat_side_by_side = display_.side_by_side};
   sync.markerDots(renderer_, dots, [this] { return markerDots(); });
-  // Offscreen views at the sizes the layout gave them last frame.
+}
+
+void Studio::renderOffscreenViews() {
+  if (!document_) return;
+  const Document& doc = *document_;
+  // At the sizes the layout gave them last frame.
   if (viewport_rect_.valid()) {
     render::ViewportRequest request;
     request.width = std::max(1, static_cast<int>(viewport_rect_.size().x));
@@ -511,8 +516,10 @@ void Studio::frameTick(double seconds) {
   handleShortcuts();
   drawUi();
   // Again for what the UI just did: a stroke's feed updates m_k(q) at once (ProjectSession::feedStroke), so the
-  // current frame is re-solved and uploaded before this frame is drawn, not one frame later.
+  // current frame is re-solved and uploaded before this frame is drawn, not one frame later. The views are rendered
+  // once, after it (the UI's image items show their textures when ImGui's draw lists are drawn).
   syncRenderer();
+  renderOffscreenViews();
   ImGui::Render();
   saveSettingsIfChanged();
 }

@@ -293,6 +293,8 @@ private:
   void pollExport();
   void startSolve(bool reuse_setup);
   void syncRenderer();
+  // Renders the 3D viewport and the UV view into their textures (once a frame, after the last syncRenderer).
+  void renderOffscreenViews();
   void updateFrameWeights();
   void handleShortcuts();
   // Presses of `key` this frame: the press itself plus the OS repeats of a held key (never ImGui's time-based
