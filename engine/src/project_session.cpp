@@ -544,10 +544,13 @@ Status ProjectSession::setBasisPose(int pose, const BasisFrames& frames, int tak
 }
 
 Status ProjectSession::setBasisShapes(const std::map<std::string, BasisFrames>& poses, const std::string& label) {
-  for (const auto& [name, frames] : poses)
+  // Iterating pairs, not a structured binding: clang 14 (the sanitizer build) cannot capture a binding in a lambda.
+  for (const auto& pose : poses) {
+    const std::string& name = pose.first;
     if (std::none_of(project.rig.shapes.begin(), project.rig.shapes.end(),
                      [&](const RigShapeSource& shape) { return shape.name == name; }))
       return Status::failure(project.file.string(), "basis pose \"" + name + "\" is not a shape of the rig");
+  }
   ProjectPoses before = ProjectPoses::of(project);
   for (const auto& [name, frames] : poses)
     project.basis_shapes[name] = frames;
