@@ -286,6 +286,8 @@ int runBatch(const Arguments& args) {
 
 const CommandSpec kBatch{
     .name = "batch",
+    .synopsis = "batch PROJECT [TAKE...] --out DIR",
+    .summary = "retarget many takes in parallel, in several formats",
     .usage = R"(usage: mocapblend batch PROJECT [TAKE...] --out DIR [-j N] [--format F,F,...] [--mode localized|global]
                         [--constraint simplex|box] [--damping X] [--smoothing X]
                         [--regularization relative|absolute] [--min-influence X] [--tolerance X])",

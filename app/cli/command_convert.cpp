@@ -22,6 +22,8 @@ int runConvert(const Arguments& args) {
 
 const CommandSpec kConvert{
     .name = "convert",
+    .synopsis = "convert TAKE --out FILE.csv|.trc",
+    .summary = "marker trajectories of a C3D/TRC/CSV take",
     .usage = "usage: mocapblend convert TAKE --out FILE.csv|FILE.trc",
     .help = R"(Writes the take's marker trajectories (C3D, TRC or CSV in): every marker of the file, in file order,
 in millimetres; missing samples are empty fields. CSV columns: frame,time,<marker>.x,<marker>.y,<marker>.z,...

@@ -25,6 +25,8 @@ int runExportMasks(const Arguments& args) {
 
 const CommandSpec kExportMasks{
     .name = "export-masks",
+    .synopsis = "export-masks PROJECT --out DIR",
+    .summary = "the region masks as 16-bit PNGs plus masks.json",
     .usage = "usage: mocapblend export-masks PROJECT --out DIR",
     .help =
         R"(Writes the project's region masks as a mask set: DIR/<region>.png (16-bit grayscale, the raw mask exactly)

@@ -33,6 +33,8 @@ int runExportRig(const Arguments& args) {
 
 const CommandSpec kExportRig{
     .name = "export-rig",
+    .synopsis = "export-rig PROJECT --out DIR",
+    .summary = "the region-split shapes as OBJ targets for a blendShape node",
     .usage = "usage: mocapblend export-rig PROJECT --out DIR [--mode localized|global]",
     .help = R"(Writes the rig split by region as OBJ meshes, the targets of a Maya or Blender blendShape node:
   DIR/neutral.obj            the neutral mesh with its UVs

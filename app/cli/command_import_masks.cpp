@@ -22,6 +22,8 @@ int runImportMasks(const Arguments& args) {
 
 const CommandSpec kImportMasks{
     .name = "import-masks",
+    .synopsis = "import-masks PROJECT DIR",
+    .summary = "replace the project's masks with an exported mask set",
     .usage = "usage: mocapblend import-masks PROJECT DIR",
     .help = R"(Replaces the project's region masks with the mask set in DIR (written by `mocapblend export-masks`).
 The PNGs are copied unchanged into the project's masks/ folder (an existing file is never overwritten:

@@ -210,6 +210,8 @@ int runInfo(const Arguments& args) {
 
 const CommandSpec kInfo{
     .name = "info",
+    .synopsis = "info PROJECT|TAKE",
+    .summary = "a readable summary and every validation problem",
     .usage = "usage: mocapblend info PROJECT|TAKE",
     .help = R"(Prints a readable summary (shapes, markers, regions, frames, rate, gaps per marker) and every validation
 problem found. Exits 1 when there are problems.

@@ -21,6 +21,8 @@ int runMakeSample(const Arguments& args) {
 
 const CommandSpec kMakeSample{
     .name = "make-sample",
+    .synopsis = "make-sample DIR",
+    .summary = "write the bundled sample project",
     .usage = "usage: mocapblend make-sample DIR",
     .help = R"(Writes the bundled sample into DIR: a procedural head with symmetric blendshapes (OBJ), a training take
 (one frame per pose) and a 10 s, 60 fps performance take with asymmetric expressions, head motion, noise

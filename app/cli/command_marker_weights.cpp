@@ -45,6 +45,8 @@ int runMarkerWeights(const Arguments& args) {
 
 const CommandSpec kMarkerWeights{
     .name = "marker-weights",
+    .synopsis = "marker-weights PROJECT --out FILE",
+    .summary = "per-marker region weights m_k(q) from the masks",
     .usage = "usage: mocapblend marker-weights PROJECT --out FILE.csv",
     .help = R"(Writes m_k(q), the mean of each region mask over each face marker's UV Voronoi cell:
 header marker,u,v,<region>..., one row per face marker in project order.

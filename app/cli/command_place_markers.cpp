@@ -95,6 +95,8 @@ int runPlaceMarkers(const Arguments& args) {
 
 const CommandSpec kPlaceMarkers{
     .name = "place-markers",
+    .synopsis = "place-markers PROJECT",
+    .summary = "project marker positions onto the mesh and write their UVs",
     .usage = "usage: mocapblend place-markers PROJECT [--landmarks FILE.json] [--out PROJECT2]",
     .help = R"(Aligns the basis neutral frame's face markers to the neutral mesh (a similarity transform from
 landmarks, or from the markers' principal axes when none are given, refined by ICP), projects each

@@ -104,6 +104,8 @@ int runRetarget(const Arguments& args) {
 
 const CommandSpec kRetarget{
     .name = "retarget",
+    .synopsis = "retarget PROJECT --out FILE",
+    .summary = "solve a take's blendshape weights per region\n(.csv .anim .json .glb .gltf)",
     .usage = R"(usage: mocapblend retarget PROJECT [--take PATH] [--mode localized|global] [--constraint simplex|box]
                            [--damping X] [--smoothing X] [--regularization relative|absolute]
                            [--min-influence X] [--tolerance X] [--livelink] --out FILE)",

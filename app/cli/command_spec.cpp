@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cstdio>
+#include <sstream>
 #include <utility>
 
 #include "command.h"
@@ -40,6 +41,27 @@ ParsedCommand parseCommand(const CommandSpec& spec, const Words& words) {
   for (const std::string& required : spec.required)
     if (!args.value(optionName(required))) return {std::nullopt, fail(spec.name + ": " + required + " is required")};
   return {std::move(args), 0};
+}
+
+std::string toolUsage(const std::vector<const CommandSpec*>& commands) {
+  // The summaries start in one column; a synopsis too long for it is followed by two spaces instead.
+  constexpr size_t kSummaryColumn = 38;
+  std::string text = "usage: mocapblend <command> [options]\n\nTurns facial mocap takes into localized blendshape "
+                     "weights.\n\ncommands:\n";
+  for (const CommandSpec* spec : commands) {
+    std::string entry = "  " + spec->synopsis;
+    entry.append(entry.size() + 2 <= kSummaryColumn ? kSummaryColumn - entry.size() : 2, ' ');
+    // a summary's later lines start in the summary column too
+    std::istringstream lines(spec->summary);
+    bool first = true;
+    for (std::string line; std::getline(lines, line); first = false)
+      entry += (first ? "" : std::string(kSummaryColumn, ' ')) + line + '\n';
+    text += entry;
+  }
+  text += "\n";
+  text += "  mocapblend <command> --help         options of one command\n";
+  text += "  mocapblend --version\n";
+  return text;
 }
 
 } // namespace cli

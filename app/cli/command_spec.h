@@ -33,6 +33,8 @@ struct Positionals {
 // fields it needs; every field has a default initializer, so GCC 12 does not warn about the ones left out.
 struct CommandSpec {
   std::string name{};        // "convert": `mocapblend convert`, and every error about its words starts "convert: "
+  std::string synopsis{};    // the short form `mocapblend --help` lists: "convert TAKE --out FILE.csv|.trc"
+  std::string summary{};     // what `mocapblend --help` says of it: one or more lines, without a final newline
   std::string usage{};       // "usage: mocapblend convert ...", one or more lines, without a final newline
   std::string help{};        // printed after the usage and a blank line: what it does, each option; ends in '\n'
   Positionals positionals{}; // how many words that are not options
@@ -59,5 +61,9 @@ struct ParsedCommand {
 // @param[in] words  the words after the subcommand's name
 // @return the arguments, or no arguments and the exit code
 ParsedCommand parseCommand(const CommandSpec& spec, const Words& words);
+
+// The text of `mocapblend --help`: what the tool does, then one entry per command in the given order (its synopsis,
+// then its summary in a column), then how to get a command's own help.
+std::string toolUsage(const std::vector<const CommandSpec*>& commands);
 
 } // namespace cli

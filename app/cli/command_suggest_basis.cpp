@@ -169,6 +169,8 @@ int runSuggestBasis(const Arguments& args) {
 
 const CommandSpec kSuggestBasis{
     .name = "suggest-basis",
+    .synopsis = "suggest-basis PROJECT --take TAKE",
+    .summary = "find each rig shape's pose in a range-of-motion take",
     .usage = R"(usage: mocapblend suggest-basis PROJECT --take TAKE[,TAKE...]|all [--shapes a,b,...] [--min-score X]
                                 [--write [--rest-from-rig]])",
     .help = R"(Finds where the actor holds each rig shape in a range-of-motion take. Each shape's marker displacement is

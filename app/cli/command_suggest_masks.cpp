@@ -161,6 +161,8 @@ int runSuggestMasks(const Arguments& args) {
 
 const CommandSpec kSuggestMasks{
     .name = "suggest-masks",
+    .synopsis = "suggest-masks PROJECT --regions K",
+    .summary = "suggest region masks from the rig's deformation",
     .usage =
         R"(usage: mocapblend suggest-masks PROJECT --regions K [--sides auto|split|none] [--feather X] [--size N|WxH]
                                 [--out DIR] [--preview FILE.png] [--write])",

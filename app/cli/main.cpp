@@ -6,6 +6,7 @@
 #include <new>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "command.h"
 #include "engine/core/printable.h"
@@ -33,34 +34,11 @@ void testFault(const std::string& where) {
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: mocapblend <command> [options]\n"
-    "\n"
-    "Turns facial mocap takes into localized blendshape weights.\n"
-    "\n"
-    "commands:\n"
-    "  retarget PROJECT --out FILE         solve a take's blendshape weights per region\n"
-    "                                      (.csv .anim .json .glb .gltf)\n"
-    "  batch PROJECT [TAKE...] --out DIR   retarget many takes in parallel, in several formats\n"
-    "  export-rig PROJECT --out DIR        the region-split shapes as OBJ targets for a blendShape node\n"
-    "  export-masks PROJECT --out DIR      the region masks as 16-bit PNGs plus masks.json\n"
-    "  import-masks PROJECT DIR            replace the project's masks with an exported mask set\n"
-    "  marker-weights PROJECT --out FILE   per-marker region weights m_k(q) from the masks\n"
-    "  convert TAKE --out FILE.csv|.trc    marker trajectories of a C3D/TRC/CSV take\n"
-    "  place-markers PROJECT               project marker positions onto the mesh and write their UVs\n"
-    "  suggest-basis PROJECT --take TAKE   find each rig shape's pose in a range-of-motion take\n"
-    "  suggest-masks PROJECT --regions K  suggest region masks from the rig's deformation\n"
-    "  info PROJECT|TAKE                   a readable summary and every validation problem\n"
-    "  make-sample DIR                     write the bundled sample project\n"
-    "\n"
-    "  mocapblend <command> --help         options of one command\n"
-    "  mocapblend --version\n";
-
-// Every subcommand, found by its spec's name.
-const cli::CommandSpec* const kCommands[] = {
-    &cli::kRetarget,    &cli::kMarkerWeights, &cli::kConvert,      &cli::kPlaceMarkers,
-    &cli::kInfo,        &cli::kMakeSample,    &cli::kExportRig,    &cli::kExportMasks,
-    &cli::kImportMasks, &cli::kBatch,         &cli::kSuggestBasis, &cli::kSuggestMasks,
+// Every subcommand, found by its spec's name, in the order `mocapblend --help` lists them.
+const std::vector<const cli::CommandSpec*> kCommands = {
+    &cli::kRetarget,     &cli::kBatch,         &cli::kExportRig, &cli::kExportMasks,
+    &cli::kImportMasks,  &cli::kMarkerWeights, &cli::kConvert,   &cli::kPlaceMarkers,
+    &cli::kSuggestBasis, &cli::kSuggestMasks,  &cli::kInfo,      &cli::kMakeSample,
 };
 
 int runCommand(int argc, char** argv);
@@ -85,7 +63,7 @@ namespace {
 
 int runCommand(int argc, char** argv) {
   if (argc < 2) {
-    std::fputs(kUsage, stderr);
+    std::fputs(cli::toolUsage(kCommands).c_str(), stderr);
     return 1;
   }
   const std::string command = argv[1];
@@ -94,7 +72,7 @@ int runCommand(int argc, char** argv) {
     return 0;
   }
   if (command == "--help" || command == "-h" || command == "help") {
-    std::fputs(kUsage, stdout);
+    std::fputs(cli::toolUsage(kCommands).c_str(), stdout);
     return 0;
   }
   const cli::Words args(argv + 2, argv + argc);

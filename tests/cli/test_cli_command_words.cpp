@@ -120,6 +120,34 @@ TEST(CliCommandWords, HelpPrintsTheSameTextAsBefore) {
   }
 }
 
+// `mocapblend --help` is built from the specs: data/help/mocapblend.txt is the text main.cpp held by hand before,
+// with the one misaligned summary (suggest-masks) put in its column.
+TEST(CliCommandWords, ToolHelpListsEveryCommandFromItsSpec) {
+  test_support::TempDir dir;
+  const std::string expected = test_support::readText(kHelpTexts / "mocapblend.txt");
+  ASSERT_FALSE(expected.empty()) << "no help text in " << (kHelpTexts / "mocapblend.txt");
+  for (const std::string words : {"--help", "-h", "help"}) {
+    const CliRun run = test_support::mocapblend(words, dir);
+    EXPECT_EQ(run.code, 0) << words;
+    EXPECT_EQ(run.out, expected) << words;
+    EXPECT_EQ(run.err, "") << words;
+  }
+  const CliRun bare = test_support::mocapblend("", dir);
+  EXPECT_EQ(bare.code, 1);
+  EXPECT_EQ(bare.err, expected);
+  // one entry per command, each starting with its name, and each summary in the same column
+  size_t entries = 0;
+  for (size_t line = expected.find("\n  "); line != std::string::npos; line = expected.find("\n  ", line + 1)) {
+    const std::string text = expected.substr(line + 3, expected.find('\n', line + 1) - line - 3);
+    if (text.rfind("mocapblend ", 0) == 0 || text.rfind(' ', 0) == 0) continue; // the footer, a summary's 2nd line
+    ++entries;
+    EXPECT_EQ(text.find_first_not_of(' ', text.find("  ") + 1), 36u) << text;
+  }
+  EXPECT_EQ(entries, commands().size());
+  for (const CommandWords& c : commands())
+    EXPECT_NE(expected.find("\n  " + c.name + " "), std::string::npos) << c.name;
+}
+
 TEST(CliCommandWords, AWrongPositionalCountGivesTheSameError) {
   test_support::TempDir dir;
   for (const CommandWords& c : commands())
