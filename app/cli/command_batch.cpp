@@ -21,6 +21,7 @@
 #include "engine/io/file_transaction.h"
 #include "engine/io/take_io.h"
 #include "engine/project/project.h"
+#include "engine/project/take_lookup.h"
 #include "engine/solve/fit_report.h"
 #include "engine/solve/region_rig_cache.h"
 #include "engine/solve/retarget.h"
@@ -105,7 +106,14 @@ int runBatch(const Arguments& args) {
     return fail("batch: -j expects a whole number from 1 to 1024");
   engine::Project project;
   if (auto s = engine::readProject(args.positionals()[0], project); !s) return fail(s);
-  std::vector<std::filesystem::path> takes(args.positionals().begin() + 1, args.positionals().end());
+  // a TAKE may be a path or the name of one of the project's takes; one that names nothing stays as given, so its
+  // row in the table says the file is missing and the other takes still run
+  std::vector<std::filesystem::path> takes;
+  for (auto word = args.positionals().begin() + 1; word != args.positionals().end(); ++word) {
+    engine::TakeLookup found{*word};
+    (void)engine::findTake(project, engine::projectTakes(project), *word, engine::TakeScope::any_file, "TAKE", found);
+    takes.push_back(found.path);
+  }
   if (takes.empty()) takes = project.takes;
   if (takes.empty()) return fail(project.file.string() + ": takes: the project lists no takes; pass TAKE files");
   const std::filesystem::path out_dir(*args.value("--out")); // required by the spec
@@ -293,7 +301,8 @@ const CommandSpec kBatch{
                         [--regularization relative|absolute] [--min-influence X] [--tolerance X])",
     .help = withSolverOptionsHelp(
         R"(Retargets many takes in parallel (the project's basis and masks are set up once) and writes each take's
-result to DIR/<take name>.<format>, one file per format. Without TAKE, every take the project lists.
+result to DIR/<take name>.<format>, one file per format. A TAKE is a path, or the file name or stem of one of
+the project's takes; without TAKE, every take the project lists.
   --out DIR       the output folder (created if needed)
   -j N            takes solved at the same time (default: the number of cores)
   --format F,...  csv (default), anim, json, livelink (a Live Link Face CSV, <take>.livelink.csv), and any

@@ -1,4 +1,4 @@
-// mocapblend retarget PROJECT [--take PATH] [solver options] [--tolerance X] [--livelink] --out FILE
+// mocapblend retarget PROJECT [--take TAKE] [solver options] [--tolerance X] [--livelink] --out FILE
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -8,6 +8,7 @@
 #include "command_spec.h"
 #include "engine/export/take_output.h"
 #include "engine/project/project.h"
+#include "engine/project/take_lookup.h"
 #include "engine/solve/fit_report.h"
 #include "engine/solve/retarget.h"
 #include "engine/solve/retarget_warnings.h"
@@ -33,11 +34,16 @@ int runRetarget(const Arguments& args) {
   if (auto s = engine::readProject(args.positionals()[0], project); !s) return fail(s);
   std::filesystem::path take_path;
   if (const auto take = args.value("--take")) {
-    take_path = *take;
+    engine::TakeLookup found;
+    if (auto s = engine::findTake(project, engine::projectTakes(project), *take, engine::TakeScope::any_file, "--take",
+                                  found);
+        !s)
+      return fail(s);
+    take_path = found.path;
   } else if (!project.takes.empty()) {
     take_path = project.takes.front();
   } else {
-    return fail(project.file.string() + ": takes: the project lists no takes; pass --take PATH");
+    return fail(project.file.string() + ": takes: the project lists no takes; pass --take TAKE");
   }
 
   engine::TakeCache cache;
@@ -106,12 +112,13 @@ const CommandSpec kRetarget{
     .name = "retarget",
     .synopsis = "retarget PROJECT --out FILE",
     .summary = "solve a take's blendshape weights per region\n(.csv .anim .json .glb .gltf)",
-    .usage = R"(usage: mocapblend retarget PROJECT [--take PATH] [--mode localized|global] [--constraint simplex|box]
+    .usage = R"(usage: mocapblend retarget PROJECT [--take TAKE] [--mode localized|global] [--constraint simplex|box]
                            [--damping X] [--smoothing X] [--regularization relative|absolute]
                            [--min-influence X] [--tolerance X] [--livelink] --out FILE)",
     .help = withSolverOptionsHelp(
         R"(Solves the take's blendshape weights, per region (localized) or for the whole face (global).
-  --take PATH         the take to solve (default: the project's first take)
+  --take TAKE         the take to solve: a path, or the file name or stem of one of the project's takes
+                      (default: the project's first take)
 )",
         R"(  --out FILE          the format follows the extension:
       .csv            frame,time,<region>/<shape>,... one row per take frame

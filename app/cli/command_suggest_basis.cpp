@@ -8,6 +8,7 @@
 #include "command_spec.h"
 #include "engine/project/project.h"
 #include "engine/project/rig.h"
+#include "engine/project/take_lookup.h"
 #include "engine/solve/head_fit.h"
 #include "engine/suggest/take_basis_suggestion.h"
 
@@ -31,25 +32,21 @@ std::string holdFrames(const engine::BasisHold& hold) {
                                  : std::to_string(hold.first) + "-" + std::to_string(hold.last);
 }
 
-// A take given by path (from the working folder or the project's), or by the file name of one of the project's takes
-// or basis takes; "all" is every take of the project.
-std::vector<fs::path> resolveTakes(const std::string& text, const engine::Project& project) {
-  if (text == "all") return project.takes;
-  std::vector<fs::path> known = project.takes;
-  known.push_back(project.basis_neutral.take);
-  for (const auto& [name, frames] : project.basis_shapes)
-    if (!frames.from_rig) known.push_back(frames.take);
-  std::vector<fs::path> takes;
-  for (const auto& item : splitList(text)) {
-    fs::path found = fs::absolute(item).lexically_normal();
-    if (!fs::exists(found) && fs::exists(project.file.parent_path() / item))
-      found = (project.file.parent_path() / item).lexically_normal();
-    if (!fs::exists(found))
-      for (const auto& take : known)
-        if (take.filename() == item || take.stem() == item) found = take;
-    takes.push_back(found);
+// The takes `text` names: "all" is every take of the project; else a comma-separated list, each a path or the file
+// name or stem of one of the project's takes or basis takes (engine::findTake).
+engine::Status resolveTakes(const std::string& text, const engine::Project& project, std::vector<fs::path>& takes) {
+  takes.clear();
+  if (text == "all") {
+    takes = project.takes;
+    return engine::Status::success();
   }
-  return takes;
+  const std::vector<fs::path> known = engine::projectTakes(project);
+  for (const auto& item : splitList(text)) {
+    engine::TakeLookup found;
+    if (auto s = engine::findTake(project, known, item, engine::TakeScope::any_file, "--take", found); !s) return s;
+    takes.push_back(found.path);
+  }
+  return engine::Status::success();
 }
 
 // "412-431", or "EyebrowsMoCap.trc 412-431" when several takes were searched.
@@ -117,7 +114,8 @@ int runSuggestBasis(const Arguments& args) {
   if (auto s = engine::readProject(args.positionals()[0], project); !s) return fail(s);
   engine::Rig rig;
   if (auto s = engine::loadRig(project.rig, rig); !s) return fail(s);
-  const std::vector<fs::path> takes = resolveTakes(*take_text, project);
+  std::vector<fs::path> takes;
+  if (auto s = resolveTakes(*take_text, project, takes); !s) return fail(s);
   if (takes.empty()) return fail(project.file.string() + ": takes: the project lists no take to search (--take all)");
   engine::TakeCache cache;
   engine::TakeBasisSuggestion suggestion;
@@ -180,8 +178,8 @@ displacement from the neutral, whatever the actor's amplitude; held frames win o
 Prints per shape the frames (a hold), a score in [0, 1] (the mean cosine between the frames' motion
 and the shape's), the actor's amplitude relative to the rig, and the runner-up frames; warns when a
 shape has no confident match or two shapes land on overlapping frames. Frames are 0-based.
-  --take TAKES     the takes to search, comma-separated: paths, or file names of the project's takes
-                   (or of its basis takes);
+  --take TAKES     the takes to search, comma-separated: paths, or file names or stems of the project's
+                   takes (or of its basis takes);
                    "all" searches every take of the project. Each shape takes its best hold.
   --shapes LIST    only these rig shapes (comma-separated); default every shape
   --min-score X    a match scoring below X is not confident (default 0.7)

@@ -2,18 +2,12 @@
 
 #include <algorithm>
 
+#include "engine/project/take_lookup.h"
+
 namespace studio {
 
 std::vector<std::filesystem::path> timelineTakes(const engine::Project& project) {
-  std::vector<std::filesystem::path> takes = project.takes;
-  const auto add = [&](const engine::BasisFrames& frames) {
-    if (!frames.from_rig && !frames.take.empty() && std::find(takes.begin(), takes.end(), frames.take) == takes.end())
-      takes.push_back(frames.take);
-  };
-  add(project.basis_neutral);
-  for (const auto& [name, frames] : project.basis_shapes)
-    add(frames);
-  return takes;
+  return engine::projectTakes(project);
 }
 
 engine::Project projectForSolve(const Document& doc) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/project/take_lookup.h"
 #include "render/gl_renderer.h"
 #include "render/shader_directory.h"
 #include "studio.h"
@@ -107,36 +108,15 @@ engine::Status parse(int argc, char** argv, Arguments& out) {
 }
 
 // The index of the timeline's take (studio::timelineTakes: the project's takes, then its basis takes) that `name`
-// names: its path (absolute, or relative to the working folder or to the project's folder), or else its file name
-// when only one take has it.
+// names: its path, or the file name or stem of one take (engine::findTake, as the command line's --take).
 // @param[out] index  the take's index (unchanged on failure)
 // @return ok, or a Status naming the project file when no take, or more than one, fits
 engine::Status findTake(const engine::Project& project, const std::string& name, int& index) {
-  namespace fs = std::filesystem;
-  const std::vector<fs::path> takes = studio::timelineTakes(project);
-  const fs::path given(name);
-  for (const fs::path& candidate :
-       {fs::absolute(given).lexically_normal(), (project.file.parent_path() / given).lexically_normal()})
-    for (size_t i = 0; i < takes.size(); ++i)
-      if (takes[i] == candidate) {
-        index = static_cast<int>(i);
-        return engine::Status::success();
-      }
-  int found = -1, matches = 0;
-  for (size_t i = 0; i < takes.size(); ++i)
-    if (takes[i].filename() == given.filename() && given.filename() == given) found = static_cast<int>(i), ++matches;
-  if (matches == 1) {
-    index = found;
-    return engine::Status::success();
-  }
-  std::string listed;
-  for (const auto& take : takes)
-    listed += (listed.empty() ? "" : ", ") + take.filename().string();
-  return engine::Status::failure(
-      project.file.string(),
-      "--take \"" + name + "\": " +
-          (matches > 1 ? "several takes have that file name, give its path"
-                       : "not one of the project's takes (" + (listed.empty() ? "none" : listed) + ")"));
+  engine::TakeLookup found;
+  const engine::Status status = engine::findTake(project, studio::timelineTakes(project), name,
+                                                 engine::TakeScope::project_takes, "--take", found);
+  if (status) index = found.index;
+  return status;
 }
 
 // Once the take's solve is in: ok when it solved and the requested frame is in the take, else the problem.

@@ -419,4 +419,33 @@ TEST_F(Cli, UnsolvedFramesAreCountedInAWarning) {
     EXPECT_EQ(weights[305][c], weights[300][c]); // repeats frame 299
 }
 
+// `--take` and batch's TAKEs name a take by path or by the file name or stem of one of the project's takes, as the
+// studio's --take does: the same take gives the same bytes, and a name that fits nothing lists the takes.
+TEST_F(Cli, TakesAreNamedByPathOrByTheirFileName) {
+  const auto by_path = scratch_ / "by_path.csv", by_name = scratch_ / "by_name.csv";
+  const std::string take = (dir_->path() / "sample/takes/performance.c3d").string();
+  CliRun run =
+      mocapblend("retarget " + project() + " --take '" + take + "' --out '" + by_path.string() + "'", scratch_);
+  ASSERT_EQ(run.code, 0) << run.err;
+  run = mocapblend("retarget " + project() + " --take performance.c3d --out '" + by_name.string() + "'", scratch_);
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(readText(by_name), readText(by_path));
+  // the sample has performance.c3d and performance.trc: the stem alone is ambiguous
+  run = mocapblend("retarget " + project() + " --take performance --out '" + by_name.string() + "'", scratch_);
+  EXPECT_EQ(run.code, 1);
+  EXPECT_NE(run.err.find(": --take \"performance\": several takes have that name, give its path\n"), std::string::npos)
+      << run.err;
+  run = mocapblend("retarget " + project() + " --take cheeks.trc --out '" + by_name.string() + "'", scratch_);
+  EXPECT_EQ(run.code, 1);
+  EXPECT_NE(run.err.find(": --take \"cheeks.trc\": no such file, and not one of the project's takes (performance.c3d"),
+            std::string::npos)
+      << run.err;
+  // batch: by name, and a TAKE that names nothing fails alone in the table
+  const auto out = scratch_ / "batch";
+  run = mocapblend("batch " + project() + " performance.c3d cheeks.trc --out '" + out.string() + "'", scratch_);
+  EXPECT_EQ(run.code, 1) << run.err;
+  EXPECT_EQ(readText(out / "performance.csv"), readText(by_path));
+  EXPECT_NE(run.err.find("cheeks.trc: cannot read: no such file"), std::string::npos) << run.err;
+}
+
 } // namespace

@@ -1,7 +1,7 @@
 // Every subcommand's words, checked before it runs: its --help text, a wrong number of positionals, a missing required
 // option, an unknown option and an option without its value give the same bytes and exit codes as before the commands
 // declared them in one CommandSpec each. data/help/<command>.txt hold the --help texts as the binary printed them
-// before that change.
+// before that change, and since then each deliberate change of a text (git log tests/cli/data/help).
 #include <gtest/gtest.h>
 
 #include <filesystem>
