@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "engine/solve/fit_report.h"
+#include "panels/timeline_layout.h"
 #include "region_palette_colour.h"
 
 namespace studio {
@@ -115,7 +116,7 @@ void drawStatus(TimelinePanelContext& context) {
 
 // The brush region's four most expressive shapes, with a legend: ranked by the peak of a 1/4 s moving average, so
 // sustained expressions win over frame-to-frame solver noise.
-void drawCurves(const TimelinePanelContext& context, const ImVec2& origin, const glm::vec2& size) {
+void drawCurves(const TimelinePanelContext& context, const ImVec2& origin, const glm::vec2& size, float legend_y) {
   const Document& doc = *context.document;
   const SolveResult& solve = *context.solve;
   const int frames = context.clock.frameCount();
@@ -153,12 +154,14 @@ void drawCurves(const TimelinePanelContext& context, const ImVec2& origin, const
         solve.region_count > 1 || doc.regionCount() == 1
             ? doc.masks.region_names[std::min(region, doc.regionCount() - 1)] + "/" + doc.rig.shapes[i].name
             : doc.rig.shapes[i].name;
-    draw->AddText(ImVec2(legend_x, origin.y + 3.0f), colour, label.c_str());
-    legend_x += ImGui::CalcTextSize(label.c_str()).x + 14.0f;
+    const float label_width = ImGui::CalcTextSize(label.c_str()).x;
+    if (legend_x + label_width <= end.x) draw->AddText(ImVec2(legend_x, legend_y), colour, label.c_str());
+    legend_x += label_width + 14.0f;
   }
 }
 
-// The scrub bar: second ticks, the curves, the playhead; a drag on it seeks.
+// The scrub bar: the legend, the curves with second ticks, the tick numbers (timeline_layout.h), the playhead; a
+// drag anywhere on it seeks.
 void drawScrubBar(TimelinePanelContext& context, const glm::vec2& size) {
   PlaybackClock& clock = context.clock;
   const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -169,21 +172,21 @@ void drawScrubBar(TimelinePanelContext& context, const glm::vec2& size) {
   const ImVec2 end(origin.x + size.x, origin.y + size.y);
   draw->AddRectFilled(origin, end, IM_COL32(24, 25, 28, 255), 3.0f);
   if (frames <= 1) return;
-  auto frameX = [&](double f) { return origin.x + static_cast<float>(f / (frames - 1)) * size.x; };
-  // Second ticks.
-  const double rate = clock.rate();
-  for (int f = 0; f < frames; f += std::max(1, static_cast<int>(std::lround(rate)))) {
-    draw->AddLine(ImVec2(frameX(f), origin.y), ImVec2(frameX(f), end.y), IM_COL32(48, 50, 56, 255));
-    char label[16];
-    std::snprintf(label, sizeof label, "%d", f);
-    draw->AddText(ImVec2(frameX(f) + 3.0f, end.y - ImGui::GetTextLineHeight() - 1.0f), IM_COL32(110, 114, 122, 255),
-                  label);
+  const ScrubBarLayout layout = scrubBarLayout(origin.y, size.y, ImGui::GetTextLineHeight());
+  char label[16];
+  std::snprintf(label, sizeof label, "%d", frames - 1);
+  for (const Tick& tick : frameTicks(frames, clock.rate(), origin.x, size.x, ImGui::CalcTextSize(label).x)) {
+    draw->AddLine(ImVec2(tick.x, layout.curves.top), ImVec2(tick.x, layout.curves.bottom), IM_COL32(48, 50, 56, 255));
+    if (!tick.label || layout.labels.height() <= 0.0f) continue;
+    std::snprintf(label, sizeof label, "%d", tick.frame);
+    draw->AddText(ImVec2(tick.x + 3.0f, layout.labels.top + 1.0f), IM_COL32(110, 114, 122, 255), label);
   }
   const Document& doc = *context.document;
   if (solved(context) && context.solve->frame_count == frames && context.solve->shape_count == doc.rig.shapeCount())
-    drawCurves(context, origin, size);
+    drawCurves(context, ImVec2(origin.x, layout.curves.top), glm::vec2(size.x, layout.curves.height()),
+               layout.legend.height() > 0.0f ? layout.legend.top + 2.0f : layout.curves.top + 3.0f);
   // Playhead.
-  const float x = frameX(clock.frame());
+  const float x = origin.x + static_cast<float>(clock.frame()) / static_cast<float>(frames - 1) * size.x;
   draw->AddLine(ImVec2(x, origin.y), ImVec2(x, end.y), IM_COL32(255, 190, 60, 255), 2.0f);
 }
 
