@@ -14,9 +14,7 @@ engine::Project projectForSolve(const Document& doc) {
   engine::Project project = doc.project;
   project.takes = timelineTakes(doc.project);
   if (doc.unreadable_masks.empty()) return project;
-  const auto unreadable = [&](const engine::MaskSource& m) {
-    return std::find(doc.unreadable_masks.begin(), doc.unreadable_masks.end(), m.region) != doc.unreadable_masks.end();
-  };
+  const auto unreadable = [&](const engine::MaskSource& m) { return doc.keptMaskFile(m.region) != nullptr; };
   const auto readable = std::find_if_not(project.masks.begin(), project.masks.end(), unreadable);
   if (readable == project.masks.end()) return project;
   const std::filesystem::path substitute = readable->path;

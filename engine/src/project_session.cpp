@@ -23,8 +23,9 @@ namespace {
 
 constexpr size_t kRememberedMaskChanges = 64; // maskChangeSince() answers exactly this far back
 
-bool contains(const std::vector<std::string>& names, const std::string& name) {
-  return std::find(names.begin(), names.end(), name) != names.end();
+template <typename T>
+bool contains(const std::vector<T>& items, const T& item) {
+  return std::find(items.begin(), items.end(), item) != items.end();
 }
 
 // A region name becomes a PNG's file name.
@@ -53,7 +54,7 @@ Status openProjectSession(const std::filesystem::path& path, std::unique_ptr<Pro
   if (Status status = loadMaskSet(s.project.masks, s.masks, &unreadable); !status) return status;
   for (const UnreadableMask& u : unreadable) {
     const std::string& region = s.project.masks[static_cast<size_t>(u.region)].region;
-    s.unreadable_masks.push_back(region);
+    s.unreadable_masks.push_back({region, s.project.masks[static_cast<size_t>(u.region)].path});
     s.mask_warnings.push_back(u.status.text() + ": region \"" + region +
                               "\" opens empty; saving keeps the file unless you paint the region");
   }
@@ -83,29 +84,44 @@ Status saveProjectSession(ProjectSession& s, const std::filesystem::path& path_i
   const std::filesystem::path path = std::filesystem::absolute(path_in, ec);
   const std::filesystem::path folder = path.parent_path();
   const bool moved = s.project.file.empty() || s.project.file.parent_path() != folder;
-  // The project's mask list follows the painted regions (names may have been edited, regions added).
-  std::vector<MaskSource> sources;
+  // The project's mask list follows the painted regions (names may have been edited, regions added or reordered).
+  // A region keeps its include/exclude lists and, saved in place, its file: both matched by name, not by slot, so a
+  // renamed or reordered region never writes into another region's file. A region without a file of its own (new,
+  // renamed, or saved elsewhere) gets masks/<name>.png, or masks/<name>-2.png, ... when that path is taken.
+  std::vector<MaskSource> sources(static_cast<size_t>(s.regionCount()));
+  std::vector<std::filesystem::path> taken;
   for (int k = 0; k < s.regionCount(); ++k) {
-    MaskSource source;
+    MaskSource& source = sources[static_cast<size_t>(k)];
     source.region = s.masks.region_names[k];
-    // a region keeps its include/exclude lists (matched by name: they name the region's shapes, not its slot)
     for (const MaskSource& old : s.project.masks)
       if (old.region == source.region) {
         source.include_shapes = old.include_shapes;
         source.exclude_shapes = old.exclude_shapes;
+        if (!moved && !old.path.empty()) source.path = old.path;
       }
-    if (!moved && k < static_cast<int>(s.project.masks.size()) && !s.project.masks[k].path.empty())
-      source.path = s.project.masks[k].path;
-    else
-      source.path = folder / "masks" / (source.region + ".png");
-    sources.push_back(source);
+    if (const KeptMaskFile* kept = s.keptMaskFile(source.region); kept != nullptr && !moved) source.path = kept->file;
+    if (!source.path.empty()) taken.push_back(source.path.lexically_normal());
+  }
+  // the files of regions that are gone stay on disk (nothing is deleted); a new file does not take their paths
+  // either, so an older project.json that still names them keeps its masks
+  if (!moved)
+    for (const MaskSource& old : s.project.masks)
+      if (!old.path.empty()) taken.push_back(old.path.lexically_normal());
+  for (MaskSource& source : sources) {
+    for (int n = 1; source.path.empty(); ++n) {
+      std::string file_name = source.region;
+      if (n > 1) file_name.append("-").append(std::to_string(n)); // append, not "-" + ...: GCC 12's -Wrestrict
+      const std::filesystem::path candidate = folder / "masks" / (file_name + ".png");
+      if (!contains(taken, candidate.lexically_normal())) source.path = candidate;
+    }
+    taken.push_back(source.path.lexically_normal());
   }
   // the project and its masks are one set: staged, then committed together (FileTransaction), so a failed or killed
   // save leaves the previous project and masks, never new masks beside an old project.json
   FileTransaction tx;
   if (Status status = tx.begin(folder); !status) return status;
   for (int k = 0; k < s.regionCount(); ++k) {
-    const bool kept = !moved && contains(s.unreadable_masks, s.masks.region_names[k]);
+    const bool kept = !moved && s.keptMaskFile(s.masks.region_names[k]) != nullptr;
     if (kept) continue; // the file could not be read and the region was not painted: do not replace it
     if (Status status = writeMaskPng16(tx.stage(sources[k].path), s.masks.image, k); !status) {
       status.file = sources[k].path.string();
@@ -122,6 +138,12 @@ Status saveProjectSession(ProjectSession& s, const std::filesystem::path& path_i
   s.undo.markSaved();
   s.changed(kPartFile);
   return Status::success();
+}
+
+const KeptMaskFile* ProjectSession::keptMaskFile(const std::string& region) const {
+  const auto it = std::find_if(unreadable_masks.begin(), unreadable_masks.end(),
+                               [&](const KeptMaskFile& kept) { return kept.region == region; });
+  return it == unreadable_masks.end() ? nullptr : &*it;
 }
 
 // [SECTION] Revisions and derived data
@@ -295,7 +317,9 @@ bool ProjectSession::endStroke() {
   if (!pushed) return false;
   // Painting a region whose file could not be read makes it the user's: the next save writes it.
   if (stroke_brush_.mode != BrushMode::kSmooth && stroke_brush_.region < regionCount())
-    std::erase(unreadable_masks, masks.region_names[static_cast<size_t>(stroke_brush_.region)]);
+    std::erase_if(unreadable_masks, [&](const KeptMaskFile& kept) {
+      return kept.region == masks.region_names[static_cast<size_t>(stroke_brush_.region)];
+    });
   return true;
 }
 
@@ -310,7 +334,7 @@ void ProjectSession::cancelStroke() {
 // [SECTION] Regions
 
 void ProjectSession::pushRegionEdit(std::optional<MaskImage> mask_before, std::vector<std::string> names_before,
-                                    std::vector<std::string> unreadable_before, const std::string& label) {
+                                    std::vector<KeptMaskFile> unreadable_before, const std::string& label) {
   auto command = std::make_unique<RegionEditCommand>(this, std::move(mask_before), std::move(names_before),
                                                      std::move(unreadable_before), label);
   notePending(command->parts());
@@ -346,8 +370,8 @@ Status ProjectSession::removeRegion(int region) {
   if (Status s = removeMaskRegion(masks.image, region); !s) return s;
   const std::string name = masks.region_names[static_cast<size_t>(region)];
   masks.region_names.erase(masks.region_names.begin() + region);
-  std::vector<std::string> unreadable_before = unreadable_masks;
-  std::erase(unreadable_masks, name);
+  std::vector<KeptMaskFile> unreadable_before = unreadable_masks;
+  std::erase_if(unreadable_masks, [&](const KeptMaskFile& kept) { return kept.region == name; });
   pushRegionEdit(std::move(before), std::move(names_before), std::move(unreadable_before), "Remove region " + name);
   return Status::success();
 }
@@ -363,9 +387,10 @@ Status ProjectSession::renameRegion(int region, const std::string& name) {
     return Status::failure(project.file.string(),
                            "region name \"" + name + "\" is empty, already used or not a valid file name");
   std::vector<std::string> names_before = masks.region_names;
-  std::vector<std::string> unreadable_before = unreadable_masks;
-  // An unreadable region keeps its protection under its new name.
-  std::replace(unreadable_masks.begin(), unreadable_masks.end(), old_name, name);
+  std::vector<KeptMaskFile> unreadable_before = unreadable_masks;
+  // An unreadable region keeps its protection, and its file, under its new name.
+  for (KeptMaskFile& kept : unreadable_masks)
+    if (kept.region == old_name) kept.region = name;
   masks.region_names[static_cast<size_t>(region)] = name;
   pushRegionEdit(std::nullopt, std::move(names_before), std::move(unreadable_before), "Rename region " + name);
   return Status::success();
@@ -407,7 +432,7 @@ Status ProjectSession::replaceMasks(MaskSet&& replacement, const std::string& la
   std::vector<std::string> names_before = std::move(masks.region_names);
   masks.image = std::move(replacement.image);
   masks.region_names = std::move(replacement.region_names);
-  std::vector<std::string> unreadable_before = unreadable_masks;
+  std::vector<KeptMaskFile> unreadable_before = unreadable_masks;
   if (!keep_unreadable) unreadable_masks.clear(); // every region holds new content: a save writes them all
   pushRegionEdit(std::move(before), std::move(names_before), std::move(unreadable_before), label);
   return Status::success();

@@ -8,7 +8,7 @@
 namespace engine {
 
 RegionEditCommand::RegionEditCommand(ProjectSession* session, std::optional<MaskImage> mask_before,
-                                     std::vector<std::string> names_before, std::vector<std::string> unreadable_before,
+                                     std::vector<std::string> names_before, std::vector<KeptMaskFile> unreadable_before,
                                      std::string label)
     : session_(session), other_names_(std::move(names_before)), other_unreadable_(std::move(unreadable_before)),
       label_(std::move(label)) {
@@ -31,8 +31,8 @@ std::size_t RegionEditCommand::bytes() const {
   std::size_t total = sizeof(*this) + label_.capacity() + (swap_ ? swap_->bytes() : 0);
   for (const std::string& name : other_names_)
     total += name.capacity();
-  for (const std::string& name : other_unreadable_)
-    total += name.capacity();
+  for (const KeptMaskFile& kept : other_unreadable_)
+    total += kept.region.capacity() + kept.file.native().capacity();
   return total;
 }
 

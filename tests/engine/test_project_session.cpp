@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <memory>
 #include <string>
@@ -74,7 +75,8 @@ fs::path ProjectSessionTest::project_;
 struct State {
   std::vector<float> mask_data;
   int width = 0, height = 0, regions = 0;
-  std::vector<std::string> names, unreadable;
+  std::vector<std::string> names;
+  std::vector<engine::KeptMaskFile> unreadable;
   engine::BasisFrames basis_neutral;
   std::map<std::string, engine::BasisFrames> basis_shapes;
   std::map<std::string, Eigen::Vector2d> marker_uv;
@@ -159,18 +161,19 @@ TEST_F(ProjectSessionTest, AMissingMaskOpensItsRegionEmptyWithAWarningAndASaveKe
   test_support::TempDir dir;
   fs::copy(project_.parent_path(), dir / "copy", fs::copy_options::recursive);
   const fs::path project = dir / "copy" / "project.json";
-  fs::remove(dir / "copy/masks/left_upper.png");
+  const fs::path left_upper = dir / "copy/masks/left_upper.png";
+  fs::remove(left_upper);
   std::unique_ptr<ProjectSession> s;
   ASSERT_TRUE(engine::openProjectSession(project, s).ok());
   ASSERT_EQ(s->mask_warnings.size(), 1u);
   EXPECT_NE(s->mask_warnings[0].find("left_upper.png"), std::string::npos) << s->mask_warnings[0];
   EXPECT_NE(s->mask_warnings[0].find("opens empty"), std::string::npos) << s->mask_warnings[0];
-  EXPECT_EQ(s->unreadable_masks, std::vector<std::string>{"left_upper"});
+  EXPECT_EQ(s->unreadable_masks, (std::vector<engine::KeptMaskFile>{{"left_upper", left_upper}}));
   // renamed, it keeps its protection; the rename's undo gives the old name back to it
   ASSERT_TRUE(s->renameRegion(0, "brow").ok());
-  EXPECT_EQ(s->unreadable_masks, std::vector<std::string>{"brow"});
+  EXPECT_EQ(s->unreadable_masks, (std::vector<engine::KeptMaskFile>{{"brow", left_upper}}));
   ASSERT_TRUE(s->undo.undo());
-  EXPECT_EQ(s->unreadable_masks, std::vector<std::string>{"left_upper"});
+  EXPECT_EQ(s->unreadable_masks, (std::vector<engine::KeptMaskFile>{{"left_upper", left_upper}}));
   ASSERT_TRUE(engine::saveProjectSession(*s, project).ok());
   EXPECT_FALSE(fs::exists(dir / "copy/masks/left_upper.png")) << "the missing file stays missing";
   // painting it makes it the user's
@@ -416,6 +419,54 @@ TEST_F(ProjectSessionTest, SaveThenReopenRoundTrips) {
   for (size_t i = 0; i < s.masks.image.data.size(); ++i)
     worst = std::max(worst, std::abs(reopened->masks.image.data[i] - s.masks.image.data[i]));
   EXPECT_LT(worst, 1e-4f) << "16-bit PNGs, normalized again";
+}
+
+// Saved in place, a region writes the file of its name, never another region's: before, the mask paths went by slot,
+// so a renamed region kept its old file name (after accepting suggested regions, brow_left sat in left_upper.png)
+// and a reordered region wrote into the file of the region that had its slot before.
+TEST_F(ProjectSessionTest, SavedInPlaceEachRegionWritesTheFileOfItsName) {
+  test_support::TempDir dir;
+  fs::copy(project_.parent_path(), dir / "copy", fs::copy_options::recursive);
+  const fs::path project = dir / "copy" / "project.json", masks = dir / "copy" / "masks";
+  const std::string left_upper_bytes = test_support::readText(masks / "left_upper.png");
+  std::unique_ptr<ProjectSession> s;
+  ASSERT_TRUE(engine::openProjectSession(project, s).ok());
+  ASSERT_TRUE(s->renameRegion(0, "brow_left").ok());
+  const std::vector<int> order = {0, 2, 1, 3}; // left_lower before right_upper
+  ASSERT_TRUE(s->reorderRegions(order).ok());
+  ASSERT_EQ(s->masks.region_names, (std::vector<std::string>{"brow_left", "left_lower", "right_upper", "right_lower"}));
+  ASSERT_TRUE(engine::saveProjectSession(*s, project).ok());
+  for (const engine::MaskSource& source : s->project.masks)
+    EXPECT_EQ(source.path, masks / (source.region + ".png")) << source.region;
+  // the renamed region's old file is left as it was (nothing is deleted), and no region writes into it
+  EXPECT_EQ(test_support::readText(masks / "left_upper.png"), left_upper_bytes);
+  std::unique_ptr<ProjectSession> reopened;
+  ASSERT_TRUE(engine::openProjectSession(project, reopened).ok());
+  EXPECT_EQ(reopened->masks.region_names, s->masks.region_names);
+  ASSERT_EQ(reopened->masks.image.data.size(), s->masks.image.data.size());
+  float worst = 0.0f;
+  for (size_t i = 0; i < s->masks.image.data.size(); ++i)
+    worst = std::max(worst, std::abs(reopened->masks.image.data[i] - s->masks.image.data[i]));
+  EXPECT_LT(worst, 1e-4f) << "each region reads back its own mask";
+}
+
+// An unreadable region, renamed and saved in place, keeps naming its file (which it does not overwrite).
+TEST_F(ProjectSessionTest, ARenamedUnreadableRegionKeepsItsFile) {
+  test_support::TempDir dir;
+  fs::copy(project_.parent_path(), dir / "copy", fs::copy_options::recursive);
+  const fs::path project = dir / "copy" / "project.json", corrupt = dir / "copy" / "masks" / "left_upper.png";
+  std::ofstream(corrupt, std::ios::binary | std::ios::trunc) << "not a png";
+  std::unique_ptr<ProjectSession> s;
+  ASSERT_TRUE(engine::openProjectSession(project, s).ok());
+  ASSERT_TRUE(s->renameRegion(0, "brow").ok());
+  ASSERT_TRUE(engine::saveProjectSession(*s, project).ok());
+  EXPECT_EQ(s->project.masks[0].region, "brow");
+  EXPECT_EQ(s->project.masks[0].path, corrupt);
+  EXPECT_EQ(test_support::readText(corrupt), "not a png");
+  EXPECT_FALSE(fs::exists(dir / "copy" / "masks" / "brow.png"));
+  std::unique_ptr<ProjectSession> reopened;
+  ASSERT_TRUE(engine::openProjectSession(project, reopened).ok());
+  EXPECT_EQ(reopened->unreadable_masks, (std::vector<engine::KeptMaskFile>{{"brow", corrupt}}));
 }
 
 } // namespace

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/mask/mask_image.h"
+#include "engine/mask/mask_set.h"
 #include "engine/paint/mask_swap_command.h"
 #include "engine/paint/undo_command.h"
 
@@ -24,7 +25,7 @@ public:
   // @param[in] unreadable_before  session->unreadable_masks before the edit
   // @param[in] label              menu text, e.g. "Add region brow"
   RegionEditCommand(ProjectSession* session, std::optional<MaskImage> mask_before,
-                    std::vector<std::string> names_before, std::vector<std::string> unreadable_before,
+                    std::vector<std::string> names_before, std::vector<KeptMaskFile> unreadable_before,
                     std::string label);
 
   void undo() override { swap(); }
@@ -40,8 +41,8 @@ private:
 
   ProjectSession* session_;
   std::optional<MaskSwapCommand> swap_;
-  std::vector<std::string> other_names_;      // the names of the state not currently applied
-  std::vector<std::string> other_unreadable_; // its unreadable mask files
+  std::vector<std::string> other_names_;       // the names of the state not currently applied
+  std::vector<KeptMaskFile> other_unreadable_; // its unreadable mask files
   std::string label_;
 };
 

@@ -114,9 +114,11 @@ public:
 
   // Mask files that could not be read at open (missing, corrupt, another size): the region opened empty. A save does
   // not overwrite such a file unless the region was painted (a stroke or a replacement of the masks erases its name
-  // here; a rename follows it).
-  std::vector<std::string> unreadable_masks; // region names
-  std::vector<std::string> mask_warnings;    // one message per unreadable file, naming it and saying what happens
+  // here; a rename follows it, and the region keeps naming its file).
+  std::vector<KeptMaskFile> unreadable_masks;
+  // The entry of unreadable_masks for `region` (a name), or null.
+  const KeptMaskFile* keptMaskFile(const std::string& region) const;
+  std::vector<std::string> mask_warnings; // one message per unreadable file, naming it and saying what happens
 
   // The revisions of the derived weights and of the project edits (basis, markers), under the names the studio's
   // views and jobs have always read (revisions() holds them).
@@ -229,7 +231,7 @@ private:
   // One step for a region edit already applied: the masks (when the image changed), the names and the unreadable
   // list as they were before it.
   void pushRegionEdit(std::optional<MaskImage> mask_before, std::vector<std::string> names_before,
-                      std::vector<std::string> unreadable_before, const std::string& label);
+                      std::vector<KeptMaskFile> unreadable_before, const std::string& label);
   // One step for a project edit already applied. @return false (nothing pushed) when it changed nothing
   bool pushProjectEdit(ProjectPoses before, const std::string& label);
   // A failure while a stroke or a marker move is open ("<what>: a stroke is being painted"), else ok.
@@ -264,8 +266,10 @@ Status openProjectSession(const std::filesystem::path& path, std::unique_ptr<Pro
 
 // Writes the masks (16-bit PNGs at the project's mask paths) and the project file as one FileTransaction (after a
 // failure or a kill: the previous project and masks, or the new ones, never a mix), and marks the undo stack saved.
-// Saving to another folder writes the masks into <folder>/masks/. In the same folder, the file of a region in
-// unreadable_masks is left as it is (and the project keeps naming it).
+// Each region writes the file the project names for its name; a new or renamed region, or every region when saved
+// to another folder, writes <folder>/masks/<name>.png (<name>-2.png, ... when taken). Files of removed or renamed
+// regions are not deleted. In the same folder, the file of a region in unreadable_masks is left as it is (and the
+// project keeps naming it).
 // @param[in,out] session  project.file and the mask paths are updated to the new location
 // @param[in]     path     the project file to write
 // @return ok, or the first write failure (naming the file)
