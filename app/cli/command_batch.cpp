@@ -109,9 +109,10 @@ int runBatch(const Arguments& args) {
   // a TAKE may be a path or the name of one of the project's takes; one that names nothing stays as given, so its
   // row in the table says the file is missing and the other takes still run
   std::vector<std::filesystem::path> takes;
+  const std::vector<std::filesystem::path> known = engine::projectTakes(project);
   for (auto word = args.positionals().begin() + 1; word != args.positionals().end(); ++word) {
     engine::TakeLookup found{*word};
-    (void)engine::findTake(project, engine::projectTakes(project), *word, engine::TakeScope::any_file, "TAKE", found);
+    (void)engine::findTake(project, known, *word, engine::TakeScope::any_file, "TAKE", found);
     takes.push_back(found.path);
   }
   if (takes.empty()) takes = project.takes;

@@ -89,7 +89,7 @@ Status saveProjectSession(ProjectSession& s, const std::filesystem::path& path_i
   // renamed or reordered region never writes into another region's file. A region without a file of its own (new,
   // renamed, or saved elsewhere) gets masks/<name>.png, or masks/<name>-2.png, ... when that path is taken.
   std::vector<MaskSource> sources(static_cast<size_t>(s.regionCount()));
-  std::vector<std::filesystem::path> taken;
+  std::vector<bool> keep_file(sources.size(), false); // unreadable and not painted: the file is left as it is
   for (int k = 0; k < s.regionCount(); ++k) {
     MaskSource& source = sources[static_cast<size_t>(k)];
     source.region = s.masks.region_names[k];
@@ -99,11 +99,16 @@ Status saveProjectSession(ProjectSession& s, const std::filesystem::path& path_i
         source.exclude_shapes = old.exclude_shapes;
         if (!moved && !old.path.empty()) source.path = old.path;
       }
-    if (const KeptMaskFile* kept = s.keptMaskFile(source.region); kept != nullptr && !moved) source.path = kept->file;
-    if (!source.path.empty()) taken.push_back(source.path.lexically_normal());
+    if (const KeptMaskFile* kept = s.keptMaskFile(source.region); kept != nullptr && !moved) {
+      source.path = kept->file;
+      keep_file[static_cast<size_t>(k)] = true;
+    }
   }
-  // the files of regions that are gone stay on disk (nothing is deleted); a new file does not take their paths
-  // either, so an older project.json that still names them keeps its masks
+  // Taken: the paths given above, and, saved in place, those of regions that are gone (their files stay on disk,
+  // nothing is deleted), so an older project.json that still names them keeps its masks.
+  std::vector<std::filesystem::path> taken;
+  for (const MaskSource& source : sources)
+    if (!source.path.empty()) taken.push_back(source.path.lexically_normal());
   if (!moved)
     for (const MaskSource& old : s.project.masks)
       if (!old.path.empty()) taken.push_back(old.path.lexically_normal());
@@ -121,8 +126,7 @@ Status saveProjectSession(ProjectSession& s, const std::filesystem::path& path_i
   FileTransaction tx;
   if (Status status = tx.begin(folder); !status) return status;
   for (int k = 0; k < s.regionCount(); ++k) {
-    const bool kept = !moved && s.keptMaskFile(s.masks.region_names[k]) != nullptr;
-    if (kept) continue; // the file could not be read and the region was not painted: do not replace it
+    if (keep_file[static_cast<size_t>(k)]) continue;
     if (Status status = writeMaskPng16(tx.stage(sources[k].path), s.masks.image, k); !status) {
       status.file = sources[k].path.string();
       return status;
@@ -144,6 +148,10 @@ const KeptMaskFile* ProjectSession::keptMaskFile(const std::string& region) cons
   const auto it = std::find_if(unreadable_masks.begin(), unreadable_masks.end(),
                                [&](const KeptMaskFile& kept) { return kept.region == region; });
   return it == unreadable_masks.end() ? nullptr : &*it;
+}
+
+void ProjectSession::forgetKeptMaskFile(const std::string& region) {
+  std::erase_if(unreadable_masks, [&](const KeptMaskFile& kept) { return kept.region == region; });
 }
 
 // [SECTION] Revisions and derived data
@@ -317,9 +325,7 @@ bool ProjectSession::endStroke() {
   if (!pushed) return false;
   // Painting a region whose file could not be read makes it the user's: the next save writes it.
   if (stroke_brush_.mode != BrushMode::kSmooth && stroke_brush_.region < regionCount())
-    std::erase_if(unreadable_masks, [&](const KeptMaskFile& kept) {
-      return kept.region == masks.region_names[static_cast<size_t>(stroke_brush_.region)];
-    });
+    forgetKeptMaskFile(masks.region_names[static_cast<size_t>(stroke_brush_.region)]);
   return true;
 }
 
@@ -371,7 +377,7 @@ Status ProjectSession::removeRegion(int region) {
   const std::string name = masks.region_names[static_cast<size_t>(region)];
   masks.region_names.erase(masks.region_names.begin() + region);
   std::vector<KeptMaskFile> unreadable_before = unreadable_masks;
-  std::erase_if(unreadable_masks, [&](const KeptMaskFile& kept) { return kept.region == name; });
+  forgetKeptMaskFile(name);
   pushRegionEdit(std::move(before), std::move(names_before), std::move(unreadable_before), "Remove region " + name);
   return Status::success();
 }

@@ -50,6 +50,9 @@ struct UnreadableMask {
   int region = 0; // index into sources
   Status status;  // why, naming the file
 };
+Status loadMaskSet(const std::vector<MaskSource>& sources, MaskSet& out,
+                   std::vector<UnreadableMask>* unreadable = nullptr);
+
 // A region whose mask file could not be read (ProjectSession::unreadable_masks): a save leaves the file as it is and
 // the project keeps naming it for the region, under whatever name the region has then.
 struct KeptMaskFile {
@@ -57,7 +60,5 @@ struct KeptMaskFile {
   std::filesystem::path file; // the file the project names for it
   bool operator==(const KeptMaskFile&) const = default;
 };
-Status loadMaskSet(const std::vector<MaskSource>& sources, MaskSet& out,
-                   std::vector<UnreadableMask>* unreadable = nullptr);
 
 } // namespace engine

@@ -228,6 +228,8 @@ private:
   // r_k(v), m_k(q), then the influence: incrementally over live_rect_ during a stroke, else whole.
   void refreshMaskWeights();
   void refreshInfluence();
+  // Drops `region`'s entry of unreadable_masks (painted or removed: the file is no longer kept as it is).
+  void forgetKeptMaskFile(const std::string& region);
   // One step for a region edit already applied: the masks (when the image changed), the names and the unreadable
   // list as they were before it.
   void pushRegionEdit(std::optional<MaskImage> mask_before, std::vector<std::string> names_before,
